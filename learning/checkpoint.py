@@ -1,0 +1,59 @@
+"""Checkpoints that rebuild their model alone (nanoGPT style).
+
+A checkpoint is a dict saved with torch.save (loadable with weights_only=True):
+    model_config  dict of the model's config dataclass (kind, frame, sizes, Gumbel settings)
+    model         state dict (normalisation statistics are buffers inside it)
+    normaliser    the same statistics, readable without building the model
+    optimizer     Adam state (for --resume), epoch, step, best_val, generator (RNG state)
+    train_config  the training config as a dict; plus anything the trainer adds
+Files are written atomically (temporary name, then rename).
+"""
+from __future__ import annotations
+
+import os
+
+import torch
+
+from .models import EffectModel, build_model, config_dict
+
+
+class CheckpointError(ValueError):
+    pass
+
+
+def save(path, model: EffectModel, **extra) -> None:
+    ckpt = {"model_config": config_dict(model.config), "model": model.state_dict(),
+            "normaliser": model.normaliser(), **extra}
+    tmp = f"{path}.tmp"
+    torch.save(ckpt, tmp)
+    os.replace(tmp, path)
+
+
+def load(path) -> dict:
+    path = os.fspath(path)
+    if not os.path.isfile(path):
+        raise CheckpointError(f"{path}: no such checkpoint")
+    try:
+        ckpt = torch.load(path, map_location="cpu", weights_only=True)
+    except Exception as e:  # a truncated or foreign file
+        raise CheckpointError(f"{path}: not a readable checkpoint ({type(e).__name__})") from None
+    if not isinstance(ckpt, dict) or "model_config" not in ckpt or "model" not in ckpt:
+        raise CheckpointError(f"{path}: not a learning/ checkpoint (no model_config)")
+    return ckpt
+
+
+def load_model(path, expect_kind: str | None = None):
+    """-> (model in eval mode, meta: the checkpoint dict without the state dicts)."""
+    ckpt = load(path)
+    kind = ckpt["model_config"].get("kind")
+    if expect_kind is not None and kind != expect_kind:
+        raise CheckpointError(f"{path}: checkpoint holds a {kind!r} model, not {expect_kind!r}")
+    try:
+        model = build_model(ckpt["model_config"])
+        model.load_state_dict(ckpt["model"])
+    except (ValueError, TypeError, KeyError, RuntimeError) as e:
+        msg = str(e).splitlines()[0] if str(e) else type(e).__name__
+        raise CheckpointError(f"{path}: cannot rebuild the model ({msg})") from None
+    model.eval()
+    meta = {k: v for k, v in ckpt.items() if k not in ("model", "optimizer", "generator")}
+    return model, meta

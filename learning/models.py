@@ -1,0 +1,284 @@
+"""Relational DeepSym and its two baselines, DeepSym and Attentive DeepSym.
+
+Every model maps raw object features (B, N, 9) + mask (B, N) + action (B, 4) to a predicted
+effect per object (B, N, 6) in normalised units (`predict` gives metres). Input features
+and the per-object action row are built in `learning.features`; the normalisation
+statistics are buffers of the model, so `config + state_dict` rebuilds a working model.
+
+Relational DeepSym (the paper, Sec. III-B):
+    z_i   = GumbelSigmoid(encoder(o_i))                      object symbol, n_bits
+    q, k  = attention(o_i)                                   one MLP, two outputs, per head
+    A_j   = GumbelSigmoid(Q_j K_j^T / sqrt(d))               relation matrix of head j
+    h_i^j = (A_j @ value(concat(z, a)))_i ;  h_i = concat_j h_i^j
+    e_i   = decoder(h_i)
+  Padded objects take no part: A is zeroed in their rows and columns.
+DeepSym (baseline): objects reordered [grasped, target, rest...], padded to n_max, flattened;
+    one encoder -> Gumbel-sigmoid scene code -> decoder(code, offsets) -> all effects,
+    put back in the original object order.
+Attentive DeepSym (baseline): per-object encoder -> Gumbel-sigmoid symbols; one layer of
+    standard softmax multi-head self-attention (with a residual) over concat(z_i, a_i);
+    decoder per object.
+
+Gumbel-sigmoid: training draws logistic noise from the caller's torch.Generator;
+`hard=True` gives exact 0/1 values with straight-through gradients, `hard=False` the soft
+relaxation sigmoid((logit + noise) / tau). In eval mode there is no noise: hard models use
+logit > 0, soft models sigmoid(logit / tau).
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import asdict, dataclass, fields
+from typing import Optional
+
+import torch
+import torch.nn as nn
+
+from .features import (ACTION_FEATURES, EFFECT_DIM, FRAMES, IN_FEATURES, action_rows,
+                       object_inputs, offsets_onehot)
+
+KINDS = ("relational", "deepsym", "attentive")
+
+
+@dataclass
+class ModelConfig:
+    kind: str = "relational"
+    frame: str = "state"           # "state" (action-independent) or "paper" (relative to grasped)
+    n_bits: int = 4                # object-symbol bits (the paper's Fig. 4 shows 4-bit symbols)
+    hidden: int = 128              # width of the hidden layers of every MLP
+    layers: int = 2                # hidden layers per MLP
+    tau: float = 1.0               # Gumbel-sigmoid temperature
+    hard: bool = True              # straight-through 0/1 (True) or soft relaxation (False)
+    ground_z: Optional[float] = None  # table-top height for the "state" frame, if known
+
+
+@dataclass
+class RelationalConfig(ModelConfig):
+    kind: str = "relational"
+    n_heads: int = 4               # relation heads = binary relations
+    d_qk: int = 32                 # query/key size per head (d in Eq. 1)
+    d_value: int = 64              # output size of the aggregation MLP, per head in h_i
+
+
+@dataclass
+class DeepSymConfig(ModelConfig):
+    kind: str = "deepsym"
+    n_max: int = 4                 # fixed object slots of the flattened input
+    code_bits: int = 0             # scene-code bits; 0 means n_bits * n_max
+
+
+@dataclass
+class AttentiveConfig(ModelConfig):
+    kind: str = "attentive"
+    n_heads: int = 4               # softmax attention heads
+    d_model: int = 128             # width of the attention layer
+
+
+CONFIGS = {"relational": RelationalConfig, "deepsym": DeepSymConfig, "attentive": AttentiveConfig}
+
+
+def make_config(kind: str, **overrides) -> ModelConfig:
+    if kind not in CONFIGS:
+        raise ValueError(f"unknown model kind {kind!r}; expected one of {KINDS}")
+    cls = CONFIGS[kind]
+    names = {f.name for f in fields(cls)}
+    return cls(**{k: v for k, v in overrides.items() if k in names and v is not None})
+
+
+def mlp(n_in: int, hidden: int, layers: int, n_out: int) -> nn.Sequential:
+    dims = [n_in] + [hidden] * layers
+    mods: list[nn.Module] = []
+    for a, b in zip(dims[:-1], dims[1:]):
+        mods += [nn.Linear(a, b), nn.ReLU()]
+    mods.append(nn.Linear(dims[-1], n_out))
+    return nn.Sequential(*mods)
+
+
+def gumbel_sigmoid(logits: torch.Tensor, tau: float, hard: bool, training: bool,
+                   generator: Optional[torch.Generator] = None) -> torch.Tensor:
+    """Binary stochastic units: see the module docstring for the three regimes."""
+    if not training:
+        return (logits > 0).to(logits.dtype) if hard else torch.sigmoid(logits / tau)
+    u = torch.rand(logits.shape, generator=generator, dtype=logits.dtype, device=logits.device)
+    u = u.clamp(1e-6, 1 - 1e-6)
+    soft = torch.sigmoid((logits + torch.log(u) - torch.log1p(-u)) / tau)
+    if not hard:
+        return soft
+    return (soft > 0.5).to(soft.dtype) + (soft - soft.detach())  # exact 0/1 forward, ST grad
+
+
+class EffectModel(nn.Module):
+    """Shared parts: config, normalisation buffers, input building, prediction in metres."""
+
+    def __init__(self, config: ModelConfig):
+        super().__init__()
+        if config.frame not in FRAMES:
+            raise ValueError(f"unknown frame {config.frame!r}; expected one of {FRAMES}")
+        self.config = config
+        self.register_buffer("in_mean", torch.zeros(IN_FEATURES))
+        self.register_buffer("in_std", torch.ones(IN_FEATURES))
+        self.register_buffer("eff_mean", torch.zeros(EFFECT_DIM))
+        self.register_buffer("eff_std", torch.ones(EFFECT_DIM))
+
+    def set_normaliser(self, stats: dict) -> None:
+        for name in ("in_mean", "in_std", "eff_mean", "eff_std"):
+            getattr(self, name).copy_(torch.as_tensor(stats[name], dtype=torch.float32))
+
+    def normaliser(self) -> dict:
+        return {k: getattr(self, k).clone() for k in ("in_mean", "in_std", "eff_mean", "eff_std")}
+
+    def inputs(self, obj, mask, action):
+        """Normalised frame features (B, N, 9), zero on padded rows."""
+        x = object_inputs(obj, mask, action, self.config.frame, self.config.ground_z)  # (B, N, 9)
+        x = (x - self.in_mean) / self.in_std  # (B, N, 9)
+        return x * mask.unsqueeze(-1).to(x.dtype)  # (B, N, 9)
+
+    def gs(self, logits, generator):
+        return gumbel_sigmoid(logits, self.config.tau, self.config.hard, self.training, generator)
+
+    def normalise_effect(self, effect):
+        return (effect - self.eff_mean) / self.eff_std
+
+    @torch.no_grad()
+    def predict(self, obj, mask, action) -> torch.Tensor:
+        """Effects in metres (B, N, 6), deterministic; padded rows zero."""
+        was = self.training
+        self.eval()
+        out = self(obj, mask, action) * self.eff_std + self.eff_mean  # (B, N, 6)
+        self.train(was)
+        return out * mask.unsqueeze(-1).to(out.dtype)
+
+    def symbol_logits(self, obj, mask, action):
+        """(object-bit logits (B, N, n_bits) or None, relation logits (B, H, N, N) or None)."""
+        raise NotImplementedError
+
+
+class RelationalDeepSym(EffectModel):
+    def __init__(self, config: RelationalConfig):
+        super().__init__(config)
+        c = config
+        self.encoder = mlp(IN_FEATURES, c.hidden, c.layers, c.n_bits)
+        self.attention = mlp(IN_FEATURES, c.hidden, c.layers, 2 * c.n_heads * c.d_qk)
+        self.value = mlp(c.n_bits + ACTION_FEATURES, c.hidden, c.layers, c.d_value)
+        self.decoder = mlp(c.n_heads * c.d_value, c.hidden, c.layers, EFFECT_DIM)
+
+    def symbol_logits(self, obj, mask, action):
+        c = self.config
+        x = self.inputs(obj, mask, action)  # (B, N, 9)
+        B, N, _ = x.shape
+        qk = self.attention(x).view(B, N, 2, c.n_heads, c.d_qk)  # (B, N, 2, H, d)
+        q = qk[:, :, 0].transpose(1, 2)  # (B, H, N, d)
+        k = qk[:, :, 1].transpose(1, 2)  # (B, H, N, d)
+        rel = q @ k.transpose(-1, -2) / math.sqrt(c.d_qk)  # (B, H, N, N)
+        return self.encoder(x), rel  # (B, N, n_bits), (B, H, N, N)
+
+    def forward(self, obj, mask, action, generator=None):
+        c = self.config
+        m = mask.to(obj.dtype)  # (B, N)
+        bit_logits, rel_logits = self.symbol_logits(obj, mask, action)
+        B, N = m.shape
+        z = self.gs(bit_logits, generator) * m[..., None]  # (B, N, n_bits)
+        pair = m[:, None, :, None] * m[:, None, None, :]  # (B, 1, N, N)
+        A = self.gs(rel_logits, generator) * pair  # (B, H, N, N)
+        v = self.value(torch.cat([z, action_rows(action, mask)], dim=-1))  # (B, N, d_value)
+        h = torch.einsum("bhij,bjd->bihd", A, v).reshape(B, N, c.n_heads * c.d_value)  # (B, N, H*dv)
+        return self.decoder(h)  # (B, N, 6)
+
+
+class DeepSym(EffectModel):
+    def __init__(self, config: DeepSymConfig):
+        super().__init__(config)
+        c = config
+        self.code_bits = c.code_bits or c.n_bits * c.n_max
+        self.encoder = mlp(c.n_max * (IN_FEATURES + 1), c.hidden, c.layers, self.code_bits)
+        self.decoder = mlp(self.code_bits + 6, c.hidden, c.layers, c.n_max * EFFECT_DIM)
+
+    def _slots(self, obj, mask, action):
+        """Pad to n_max and order slots [grasped, target, rest (original order), padding]."""
+        n_max = self.config.n_max
+        B, N, _ = obj.shape
+        if N > n_max:
+            raise ValueError(f"DeepSym was built for at most {n_max} objects, got {N}")
+        x = self.inputs(obj, mask, action)  # (B, N, 9)
+        x = torch.cat([x, x.new_zeros(B, n_max - N, x.shape[-1])], dim=1)  # (B, n_max, 9)
+        ms = torch.cat([mask, mask.new_zeros(B, n_max - N)], dim=1)  # (B, n_max)
+        idx = torch.arange(n_max, device=obj.device)[None, :]  # (1, n_max)
+        key = torch.where(ms, 2, 3)  # rest 2, padding 3
+        key = torch.where(idx == action[:, 2:3], torch.ones_like(key), key)  # target 1
+        key = torch.where(idx == action[:, 0:1], torch.zeros_like(key), key)  # grasped 0
+        perm = torch.sort(key, dim=1, stable=True).indices  # (B, n_max)
+        xs = x.gather(1, perm[..., None].expand_as(x))  # (B, n_max, 9)
+        mss = ms.gather(1, perm).to(x.dtype)  # (B, n_max)
+        return torch.cat([xs, mss[..., None]], dim=-1), perm  # (B, n_max, 10), (B, n_max)
+
+    def scene_logits(self, obj, mask, action):
+        slots, perm = self._slots(obj, mask, action)
+        return self.encoder(slots.flatten(1)), perm  # (B, code_bits), (B, n_max)
+
+    def symbol_logits(self, obj, mask, action):
+        return None, None  # the code is per scene, not per object
+
+    def forward(self, obj, mask, action, generator=None):
+        B, N, _ = obj.shape
+        logits, perm = self.scene_logits(obj, mask, action)
+        code = self.gs(logits, generator)  # (B, code_bits)
+        out = self.decoder(torch.cat([code, offsets_onehot(action)], dim=-1))  # (B, n_max*6)
+        out = out.view(B, self.config.n_max, EFFECT_DIM)  # (B, n_max, 6) in slot order
+        inv = torch.argsort(perm, dim=1)  # (B, n_max)
+        out = out.gather(1, inv[..., None].expand_as(out))  # (B, n_max, 6) in object order
+        return out[:, :N]  # (B, N, 6)
+
+
+class AttentiveDeepSym(EffectModel):
+    def __init__(self, config: AttentiveConfig):
+        super().__init__(config)
+        c = config
+        if c.d_model % c.n_heads:
+            raise ValueError("d_model must be divisible by n_heads")
+        self.encoder = mlp(IN_FEATURES, c.hidden, c.layers, c.n_bits)
+        self.embed = nn.Linear(c.n_bits + ACTION_FEATURES, c.d_model)
+        self.qkv = nn.Linear(c.d_model, 3 * c.d_model)
+        self.proj = nn.Linear(c.d_model, c.d_model)
+        self.decoder = mlp(c.d_model, c.hidden, c.layers, EFFECT_DIM)
+
+    def symbol_logits(self, obj, mask, action):
+        return self.encoder(self.inputs(obj, mask, action)), None  # (B, N, n_bits)
+
+    def forward(self, obj, mask, action, generator=None):
+        c = self.config
+        B, N, _ = obj.shape
+        bit_logits, _ = self.symbol_logits(obj, mask, action)
+        z = self.gs(bit_logits, generator) * mask[..., None].to(obj.dtype)  # (B, N, n_bits)
+        u = self.embed(torch.cat([z, action_rows(action, mask)], dim=-1))  # (B, N, D)
+        dh = c.d_model // c.n_heads
+        qkv = self.qkv(u).view(B, N, 3, c.n_heads, dh).permute(2, 0, 3, 1, 4)  # (3, B, H, N, dh)
+        q, k, v = qkv[0], qkv[1], qkv[2]  # (B, H, N, dh)
+        att = q @ k.transpose(-1, -2) / math.sqrt(dh)  # (B, H, N, N)
+        att = att.masked_fill(~mask[:, None, None, :], float("-inf")).softmax(-1)  # (B, H, N, N)
+        o = (att @ v).transpose(1, 2).reshape(B, N, c.d_model)  # (B, N, D)
+        return self.decoder(u + self.proj(o))  # (B, N, 6)
+
+
+MODELS = {"relational": RelationalDeepSym, "deepsym": DeepSym, "attentive": AttentiveDeepSym}
+
+
+def build_model(config) -> EffectModel:
+    """A model from its config (a ModelConfig or the dict saved in a checkpoint)."""
+    if isinstance(config, dict):
+        config = dict(config)
+        kind = config.pop("kind", None)
+        config = make_config(kind, **config)
+    return MODELS[config.kind](config)
+
+
+def config_dict(config: ModelConfig) -> dict:
+    return asdict(config)
+
+
+def init_weights(model: nn.Module, generator: torch.Generator) -> nn.Module:
+    """Re-draw every Linear layer as PyTorch's default init does, from `generator` alone."""
+    for mod in model.modules():
+        if isinstance(mod, nn.Linear):
+            nn.init.kaiming_uniform_(mod.weight, a=math.sqrt(5), generator=generator)
+            bound = 1 / math.sqrt(mod.in_features)
+            nn.init.uniform_(mod.bias, -bound, bound, generator=generator)
+    return model
