@@ -1,0 +1,469 @@
+"""The tabletop world: a UR10 on a table with short and long blocks, and the paper's action.
+
+One `TabletopWorld` owns one pybullet client (DIRECT unless `gui=True`). The blocks are
+always dynamic; what moves when a block is lifted or released is what the physics engine
+computes. The action is the paper's single pick-and-place skill:
+
+    grasp object i at its centre or 7.5 cm to the left/right of it (along y),
+    lift it, carry it, release it above object j at j's centre or 7.5 cm left/right of it.
+
+Phases of one action and what is measured:
+
+1. approach: the open gripper is placed above the grasp point, clear of every object
+   (a free-space move), then descends with a guarded move: it stops early if a finger or
+   the palm touches anything (and the grasp may then fail).
+2. grasp: the fingers close until they stop. The grasp succeeds only if both fingers touch
+   the commanded object; the object is then fixed to the palm (a rigid constraint, as a
+   firm grip would hold it).
+3. lift: the palm rises `lift_height`; blocks resting on the grasped one ride along or
+   slide off as friction decides. `effect[:, :3]` = position change over this phase.
+4. carry: up to a safe height, across, down to the hover pose above the target: the held
+   block's bottom `hover_gap` above the highest object under it. With nothing riding on
+   the held block this free-space move is instantaneous in the fast mode (nothing can
+   touch it); otherwise, and always in the full mode, it is simulated. `carry` = palm
+   displacement from the end of the lift to the hover pose.
+5. release: the fingers open, the gripper retracts, the blocks settle.
+   `effect[:, 3:]` = position change from the hover pose to the settled state.
+
+Positions are metres in the world frame; the table top is at z = TABLE_TOP_Z.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from dataclasses import dataclass
+
+import numpy as np
+import pybullet as pb
+
+from perception.robot import FINGER_HALF, FINGER_OPEN, PALM_HALF, Arm
+
+TABLE_TOP_Z = 0.70
+TABLE_CENTER_XY = (0.70, 0.0)
+TABLE_HALF_XY = (0.55, 0.75)
+ROBOT_BASE = (0.0, 0.0, TABLE_TOP_Z)
+# Where random scenes place blocks (x range, y range), in front of the robot.
+WORKSPACE = ((0.50, 0.95), (-0.45, 0.45))
+
+SHORT, LONG = 0, 1
+TYPE_NAMES = ("short", "long")
+BLOCK_HALF = {SHORT: (0.025, 0.025, 0.025), LONG: (0.025, 0.125, 0.025)}
+BLOCK_MASS = 0.1
+OFFSET = 0.075  # metres per unit of grasp/release offset, along y
+
+FEATURES = ("short", "long", "x", "y", "z", "qx", "qy", "qz", "qw")
+N_FEATURES = len(FEATURES)
+MAX_OBJECTS = 8
+
+
+@dataclass(frozen=True)
+class Action:
+    """The paper's pick-and-place action; offsets are in units of OFFSET along y."""
+
+    grasp_obj: int
+    grasp_offset: int
+    target_obj: int
+    release_offset: int
+
+    def as_array(self) -> np.ndarray:
+        return np.array(
+            (self.grasp_obj, self.grasp_offset, self.target_obj, self.release_offset), dtype=np.int64
+        )
+
+    @staticmethod
+    def random(n_objects: int, rng: np.random.Generator) -> "Action":
+        grasp, target = rng.choice(n_objects, size=2, replace=False)
+        offsets = rng.integers(-1, 2, size=2)
+        return Action(int(grasp), int(offsets[0]), int(target), int(offsets[1]))
+
+
+@dataclass(frozen=True)
+class WorldConfig:
+    fidelity: str = "fast"  # "fast": kinematic arm, dragged gripper; "full": motor-controlled arm
+    gui: bool = False
+    time_step: float = 1.0 / 120.0
+    solver_iterations: int = 20
+    lift_height: float = 0.15  # palm rise during the lift phase (m)
+    hover_gap: float = 0.01  # held block's bottom above the surface below it at release (m)
+    speed: float = 0.6  # palm speed on the guarded approach (m/s)
+    # Peak palm acceleration when something rides on the held block, below the friction
+    # limit (mu g ~ 5.9 m/s^2) so that a block resting on it rides along.
+    gentle_accel: float = 4.0
+    settle_tol: float = 5e-3  # settled when every block moves less than this (m/s)...
+    max_settle_steps: int = 240  # ...or after this many steps
+    friction: float = 0.6
+
+    def __post_init__(self):
+        if self.fidelity not in ("fast", "full"):
+            raise ValueError(f"fidelity must be 'fast' or 'full', got {self.fidelity!r}")
+
+
+@dataclass
+class StepResult:
+    pre: np.ndarray  # (N, 9) object features before the action
+    post: np.ndarray  # (N, 9) after the action, settled
+    effect: np.ndarray  # (N, 6) lift displacement, release displacement (m)
+    carry: np.ndarray  # (3,) palm displacement from after-lift to hover
+    grasp_ok: bool
+    valid: bool  # every object still on the table, nothing exploded
+    sim_steps: int
+
+
+class TabletopWorld:
+    """A UR10, a table and N blocks in one pybullet client."""
+
+    def __init__(self, config: WorldConfig = WorldConfig()):
+        self.config = config
+        self.client = pb.connect(pb.GUI if config.gui else pb.DIRECT)
+        cid = self._cid = dict(physicsClientId=self.client)
+        pb.setGravity(0, 0, -9.81, **cid)
+        pb.setPhysicsEngineParameter(
+            fixedTimeStep=config.time_step, numSolverIterations=config.solver_iterations, **cid
+        )
+        table_half = (TABLE_HALF_XY[0], TABLE_HALF_XY[1], TABLE_TOP_Z / 2)
+        self.table = pb.createMultiBody(
+            0,
+            pb.createCollisionShape(pb.GEOM_BOX, halfExtents=table_half, **cid),
+            pb.createVisualShape(pb.GEOM_BOX, halfExtents=table_half, rgbaColor=(0.75, 0.6, 0.45, 1), **cid),
+            basePosition=(TABLE_CENTER_XY[0] - 0.25, TABLE_CENTER_XY[1], TABLE_TOP_Z / 2),
+            **cid,
+        )
+        pb.changeDynamics(self.table, -1, lateralFriction=config.friction, **cid)
+        self.arm = Arm(self.client, ROBOT_BASE, config.fidelity)
+        self._shapes = {}
+        for kind, half in BLOCK_HALF.items():
+            color = (0.85, 0.3, 0.25, 1) if kind == SHORT else (0.25, 0.45, 0.85, 1)
+            self._shapes[kind] = (
+                pb.createCollisionShape(pb.GEOM_BOX, halfExtents=half, **cid),
+                pb.createVisualShape(pb.GEOM_BOX, halfExtents=half, rgbaColor=color, **cid),
+            )
+        self.bodies: list[int] = []
+        self.types: list[int] = []
+        self.sim_steps = 0
+
+    # --- scene ---------------------------------------------------------------------------
+    def place(self, types, positions, orientations=None) -> None:
+        """Build a scene from explicit block types and base positions (and quaternions)."""
+        for body in self.bodies:
+            pb.removeBody(body, **self._cid)
+        self.bodies, self.types = [], [int(t) for t in types]
+        for i, kind in enumerate(self.types):
+            if kind not in BLOCK_HALF:
+                raise ValueError(f"unknown block type {kind} (0 short, 1 long)")
+            col, vis = self._shapes[kind]
+            orn = (0, 0, 0, 1) if orientations is None else tuple(orientations[i])
+            body = pb.createMultiBody(BLOCK_MASS, col, vis, basePosition=tuple(positions[i]), baseOrientation=orn, **self._cid)
+            pb.changeDynamics(body, -1, lateralFriction=self.config.friction, **self._cid)
+            self.bodies.append(body)
+        self.arm.reset_home()
+
+    def reset(self, n_objects: int, rng: np.random.Generator, types=None) -> None:
+        """A random scene: random types (unless given) and non-overlapping poses, all on the table."""
+        if not 1 <= n_objects <= MAX_OBJECTS:
+            raise ValueError(f"n_objects must be in 1..{MAX_OBJECTS}, got {n_objects}")
+        types = rng.integers(0, 2, size=n_objects) if types is None else np.asarray(types)
+        positions = sample_layout(types, rng)
+        self.place(types, positions)
+        self.settle()
+
+    def observe(self) -> np.ndarray:
+        """(N, 9) features: type one-hot, position, orientation quaternion (xyzw)."""
+        obs = np.zeros((len(self.bodies), N_FEATURES), dtype=np.float64)
+        for i, body in enumerate(self.bodies):
+            pos, orn = pb.getBasePositionAndOrientation(body, **self._cid)
+            obs[i, self.types[i]] = 1.0
+            obs[i, 2:5] = pos
+            obs[i, 5:9] = orn
+        return obs
+
+    def positions(self) -> np.ndarray:
+        return np.array([pb.getBasePositionAndOrientation(b, **self._cid)[0] for b in self.bodies])
+
+    def all_on_table(self) -> bool:
+        pos = self.positions()
+        inside = np.all(np.abs(pos[:, :2] - np.array(TABLE_CENTER_XY) + (0.25, 0)) < np.array(TABLE_HALF_XY))
+        return bool(inside and np.all(pos[:, 2] > TABLE_TOP_Z))
+
+    # --- simulation helpers ----------------------------------------------------------------
+    def step(self, n: int = 1) -> None:
+        for _ in range(n):
+            pb.stepSimulation(**self._cid)
+        self.sim_steps += n
+
+    def settle(self, max_steps: int | None = None) -> None:
+        """Step until every block is (nearly) at rest at two checks in a row."""
+        max_steps = self.config.max_settle_steps if max_steps is None else max_steps
+        done, quiet = 0, 0
+        while done < max_steps and quiet < 2:
+            self.step(4)
+            done += 4
+            quiet = quiet + 1 if self._max_speed(self.bodies) < self.config.settle_tol else 0
+
+    def _max_speed(self, bodies) -> float:
+        """Largest linear speed (m/s) or rim speed of rotation (rad/s * 5 cm) among bodies."""
+        fastest = 0.0
+        for body in bodies:
+            lin, ang = pb.getBaseVelocity(body, **self._cid)
+            fastest = max(fastest, float(np.linalg.norm(lin)), 0.05 * float(np.linalg.norm(ang)))
+        return fastest
+
+    def _steps(self, seconds: float) -> int:
+        return max(1, int(round(seconds / self.config.time_step)))
+
+    def _touching(self, other: int, link: int | None = None) -> bool:
+        kwargs = {} if link is None else dict(linkIndexA=link)
+        return len(pb.getContactPoints(self.arm.gripper, other, **kwargs, **self._cid)) > 0
+
+    def _gripper_touches_any(self) -> bool:
+        """Does the gripper touch a block or the table?"""
+        return any(c[2] != self.arm.ur10 for c in pb.getContactPoints(bodyA=self.arm.gripper, **self._cid))
+
+    def _move(self, start, goal, guarded: bool = False, speed: float | None = None, max_accel: float | None = None) -> bool:
+        """Drive the palm along a straight line with a smooth (cosine) position profile.
+
+        The duration is set by the average `speed`, or, with `max_accel`, by the profile's
+        peak acceleration pi^2 d / (2 T^2). With `guarded`, stop as soon as the gripper
+        touches anything; returns False then.
+        """
+        start, goal = np.asarray(start, float), np.asarray(goal, float)
+        distance = float(np.linalg.norm(goal - start))
+        if max_accel is not None:
+            duration = np.pi * np.sqrt(distance / (2.0 * max_accel))
+        else:
+            duration = distance / (self.config.speed if speed is None else speed)
+        n = max(2, int(np.ceil(duration / self.config.time_step)))
+        fast = self.config.fidelity == "fast"
+        # IK only at a few waypoints in the fast mode (the arm is kinematic there).
+        q_every = max(1, n // 4) if fast else 1
+        for k in range(1, n + 1):
+            s = 0.5 - 0.5 * np.cos(np.pi * k / n)
+            target = start + s * (goal - start)
+            q = self.arm.ik(target) if (k % q_every == 0 or k == n) else None
+            self.arm.command_palm(target, q)
+            self.step()
+            if guarded and self._gripper_touches_any():
+                return False
+        if not fast:  # let the motor-controlled arm catch up with the last target
+            for _ in range(60):
+                self.step()
+                if np.linalg.norm(self.arm.palm_position() - goal) < 2e-3:
+                    break
+        return True
+
+    def _top_under(self, xy, half_xy, exclude=()) -> float:
+        """Highest surface z among objects whose footprint overlaps the box at xy."""
+        top = TABLE_TOP_Z
+        lo, hi = np.asarray(xy) - half_xy, np.asarray(xy) + half_xy
+        for body in self.bodies:
+            if body in exclude:
+                continue
+            amin, amax = pb.getAABB(body, **self._cid)
+            if amin[0] < hi[0] and amax[0] > lo[0] and amin[1] < hi[1] and amax[1] > lo[1]:
+                top = max(top, amax[2])
+        return top
+
+    # --- the action ------------------------------------------------------------------------
+    def execute(self, action: Action) -> StepResult:
+        n = len(self.bodies)
+        if not (0 <= action.grasp_obj < n and 0 <= action.target_obj < n) or action.grasp_obj == action.target_obj:
+            raise ValueError(f"invalid action {action} for {n} objects")
+        if action.grasp_offset not in (-1, 0, 1) or action.release_offset not in (-1, 0, 1):
+            raise ValueError(f"offsets must be in {{-1, 0, 1}}: {action}")
+        cfg, cid = self.config, self._cid
+        fast = cfg.fidelity == "fast"
+        steps_before = self.sim_steps
+        pre = self.observe()
+        held = self.bodies[action.grasp_obj]
+        finger_reach = 2 * FINGER_HALF[2]  # palm bottom to fingertip
+
+        # 1. approach: above everything under the gripper's footprint, then guarded descent.
+        gmin, gmax = pb.getAABB(held, **cid)
+        grasp_xy = pre[action.grasp_obj, 2:4] + (0.0, action.grasp_offset * OFFSET)
+        fingertip_z = 0.5 * (gmin[2] + gmax[2]) - 0.015
+        palm_grasp = np.array((*grasp_xy, fingertip_z + finger_reach + PALM_HALF[2]))
+        footprint = (FINGER_OPEN + FINGER_HALF[0], max(FINGER_HALF[1], PALM_HALF[1]))
+        palm_above = palm_grasp.copy()
+        palm_above[2] = max(palm_grasp[2], self._top_under(grasp_xy, footprint) + 0.01 + finger_reach + PALM_HALF[2])
+        self.arm.set_fingers(FINGER_OPEN)
+        if fast and self._path_clear(palm_above, palm_grasp):
+            self.arm.teleport_palm(palm_grasp)  # nothing in the swept volume of the gripper
+        else:
+            self.arm.teleport_palm(palm_above)
+            self.step(2)
+            self._move(palm_above, palm_grasp, guarded=palm_above[2] > palm_grasp[2] + 1e-6)
+
+        # 2. grasp: close until the fingers stop; success needs both fingers on the block.
+        self.arm.set_fingers(0.0)
+        self.step(self._steps(0.06))
+        grasp_ok = self._touching(held, 0) and self._touching(held, 1)
+        grip = self._attach(held) if grasp_ok else None
+
+        # 3. lift, then wait for what it set in motion.
+        palm_now = self.arm.palm_position()
+        palm_lift = palm_now + (0.0, 0.0, cfg.lift_height)
+        alone = grasp_ok and self._held_alone(held)
+        if fast and (alone or not grasp_ok):
+            self._teleport_holding(held if grasp_ok else None, palm_lift)
+        else:
+            self._move(palm_now, palm_lift, max_accel=cfg.gentle_accel)
+            self._settle_except(held, max_steps=60)
+        after_lift = self.positions()
+        lift = after_lift - pre[:, 2:5]
+
+        # 4. carry to the hover pose above the target.
+        target_xy = after_lift[action.target_obj, :2] + (0.0, action.release_offset * OFFSET)
+        riders = [b for i, b in enumerate(self.bodies) if b != held and lift[i, 2] > 0.5 * cfg.lift_height]
+        palm_start = self.arm.palm_position()
+        if grasp_ok:
+            hmin, hmax = pb.getAABB(held, **cid)
+            below_palm = palm_start[2] - hmin[2]  # palm centre to the held block's bottom
+            half_xy = 0.5 * (np.array(hmax[:2]) - np.array(hmin[:2]))
+            surface = self._top_under(target_xy, half_xy, exclude=[held, *riders])
+            palm_hover = np.array((*target_xy, surface + cfg.hover_gap + below_palm))
+        else:
+            palm_hover = np.array((*target_xy, palm_lift[2]))
+        carry = palm_hover - palm_start
+        if fast and not riders:
+            # Nothing rides on the held block: the free-space path touches nothing.
+            self._teleport_holding(held if grasp_ok else None, palm_hover)
+        else:
+            self._carry(held, riders, palm_start, palm_hover)
+        at_hover = self.positions()
+
+        # 5. release, retract, settle.
+        if grip is not None:
+            pb.removeConstraint(grip, **cid)
+        self.arm.set_fingers(FINGER_OPEN)
+        self.step(self._steps(0.04))
+        palm_now = self.arm.palm_position()
+        if not fast:
+            self._move(palm_now, palm_now + (0.0, 0.0, 0.08), speed=1.0)
+        self.arm.teleport_palm(palm_now + (0.0, 0.0, 0.5))
+        self.settle()
+        post = self.observe()
+        release = post[:, 2:5] - at_hover
+        effect = np.concatenate([lift, release], axis=1)
+        valid = self.all_on_table() and bool(np.all(np.abs(effect) < 1.0))
+        return StepResult(pre, post, effect, carry, bool(grasp_ok), valid, self.sim_steps - steps_before)
+
+    def _attach(self, held: int) -> int:
+        """Fix the held block to the palm in its current relative pose."""
+        cid = self._cid
+        rel_pos, rel_orn = self._relative_to_palm(held)
+        grip = pb.createConstraint(
+            self.arm.gripper, -1, held, -1, pb.JOINT_FIXED, (0, 0, 0), rel_pos, (0, 0, 0), rel_orn, **cid
+        )
+        pb.changeConstraint(grip, maxForce=200, **cid)
+        return grip
+
+    def _relative_to_palm(self, body: int):
+        palm_pos, palm_orn = pb.getBasePositionAndOrientation(self.arm.gripper, **self._cid)
+        obj_pos, obj_orn = pb.getBasePositionAndOrientation(body, **self._cid)
+        inv_pos, inv_orn = pb.invertTransform(palm_pos, palm_orn)
+        return pb.multiplyTransforms(inv_pos, inv_orn, obj_pos, obj_orn)
+
+    def _teleport_holding(self, held: int | None, palm_position) -> None:
+        """Free-space move of the gripper and (if any) the block it holds, in no time."""
+        cid = self._cid
+        if held is not None:
+            rel_pos, rel_orn = self._relative_to_palm(held)
+        self.arm.teleport_palm(palm_position)
+        if held is not None:
+            palm_orn = pb.getBasePositionAndOrientation(self.arm.gripper, **cid)[1]
+            new_pos, new_orn = pb.multiplyTransforms(palm_position, palm_orn, rel_pos, rel_orn)
+            pb.resetBasePositionAndOrientation(held, new_pos, new_orn, **cid)
+            pb.resetBaseVelocity(held, (0, 0, 0), (0, 0, 0), **cid)
+        self.step(2)
+
+    def _held_alone(self, held: int) -> bool:
+        """True if nothing but the fingers and what it stands on touches the held block."""
+        cid = self._cid
+        bottom = pb.getAABB(held, **cid)[0][2]
+        for contact in pb.getContactPoints(bodyA=held, **cid):
+            other = contact[2]
+            if other in (self.arm.gripper, self.table):
+                continue
+            if pb.getAABB(other, **cid)[1][2] > bottom + 0.005:  # not merely underneath
+                return False
+        for contact in pb.getContactPoints(bodyA=self.arm.gripper, **cid):
+            if contact[2] != held:
+                return False
+        return True
+
+    def _path_clear(self, palm_from, palm_to) -> bool:
+        """No object's AABB meets the volume the open gripper sweeps from one pose to the other."""
+        lo_z = min(palm_from[2], palm_to[2]) - PALM_HALF[2] - 2 * FINGER_HALF[2]
+        hi_z = max(palm_from[2], palm_to[2]) + PALM_HALF[2]
+        x, y = palm_to[0], palm_to[1]
+        boxes = [  # (min xyz, max xyz): the two finger columns and the palm column
+            ((x + s * FINGER_OPEN - FINGER_HALF[0], y - FINGER_HALF[1], lo_z),
+             (x + s * FINGER_OPEN + FINGER_HALF[0], y + FINGER_HALF[1], hi_z))
+            for s in (-1.0, 1.0)
+        ]
+        boxes.append(((x - PALM_HALF[0], y - PALM_HALF[1], lo_z + 2 * FINGER_HALF[2]), (x + PALM_HALF[0], y + PALM_HALF[1], hi_z)))
+        for body in self.bodies:
+            amin, amax = pb.getAABB(body, **self._cid)
+            for bmin, bmax in boxes:
+                if all(amin[k] < bmax[k] - 1e-3 and amax[k] > bmin[k] + 1e-3 for k in range(3)):
+                    return False
+        return True
+
+    def _settle_except(self, held: int, max_steps: int) -> None:
+        """Let whatever the lift set in motion come to rest (the held block excepted)."""
+        others = [b for b in self.bodies if b != held]
+        done = 0
+        while done < max_steps:
+            self.step(4)
+            done += 4
+            if self._max_speed(others) < 0.02:
+                break
+
+    def _carry(self, held: int, riders, start, hover) -> None:
+        """Up to a height clear of every stack, across, and down to the hover pose (simulated)."""
+        cid = self._cid
+        moving = {held, *riders}
+        tallest = max([pb.getAABB(b, **cid)[1][2] for b in self.bodies if b not in moving], default=TABLE_TOP_Z)
+        lowest_moving = min(pb.getAABB(b, **cid)[0][2] for b in moving)
+        palm_z = np.asarray(start)[2]
+        safe_z = max(palm_z, palm_z + (tallest + 0.03 - lowest_moving), hover[2])
+        above_target = np.array((hover[0], hover[1], safe_z))
+        accel = self.config.gentle_accel
+        if safe_z > palm_z + 1e-6:
+            self._move(start, (start[0], start[1], safe_z), max_accel=accel)
+            start = np.array((start[0], start[1], safe_z))
+        self._move(start, above_target, max_accel=accel)
+        self._move(above_target, hover, max_accel=accel)
+        self.step(4)
+
+    # --- lifetime ----------------------------------------------------------------------------
+    def close(self) -> None:
+        if self.client is not None and pb.isConnected(self.client):
+            pb.disconnect(self.client)
+        self.client = None
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+
+
+def sample_layout(types, rng: np.random.Generator, max_tries: int = 2000) -> np.ndarray:
+    """Random non-overlapping base positions (on the table top) for blocks of `types`."""
+    positions: list[np.ndarray] = []
+    margin = 0.04
+    for kind in types:
+        half = np.array(BLOCK_HALF[int(kind)])
+        for _ in range(max_tries):
+            x = rng.uniform(WORKSPACE[0][0], WORKSPACE[0][1])
+            y = rng.uniform(WORKSPACE[1][0] + half[1], WORKSPACE[1][1] - half[1])
+            ok = all(
+                abs(x - p[0]) > half[0] + h[0] + margin or abs(y - p[1]) > half[1] + h[1] + margin
+                for p, h in positions
+            )
+            if ok:
+                positions.append((np.array((x, y, TABLE_TOP_Z + half[2])), half))
+                break
+        else:
+            raise ValueError(f"{len(types)} blocks do not fit on the table workspace")
+    return np.array([p for p, _ in positions])
