@@ -210,7 +210,10 @@ class Arm:
             forces=[force, force], positionGains=[0.5, 0.5], physicsClientId=self.client,
         )
 
-    def reset_home(self) -> None:
+    def reset_home(self, palm_position) -> None:
+        """Open the fingers and put the gripper at its waiting pose (a free-space move)."""
         self.set_arm_joints(HOME_JOINTS)
         self.set_fingers(FINGER_OPEN)
-        self.teleport_palm(self.flange_pose()[0] - np.array((0.0, 0.0, PALM_HALF[2])))
+        for f in (0, 1):
+            pb.resetJointState(self.gripper, f, FINGER_OPEN, physicsClientId=self.client)
+        self.teleport_palm(palm_position)

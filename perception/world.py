@@ -44,6 +44,7 @@ TABLE_HALF_XY = (0.55, 0.75)
 ROBOT_BASE = (0.0, 0.0, TABLE_TOP_Z)
 # Where random scenes place blocks (x range, y range), in front of the robot.
 WORKSPACE = ((0.50, 0.95), (-0.45, 0.45))
+HOME_PALM = (0.45, 0.0, TABLE_TOP_Z + 0.45)  # where the gripper waits between actions
 
 SHORT, LONG = 0, 1
 TYPE_NAMES = ("short", "long")
@@ -155,7 +156,7 @@ class TabletopWorld:
             body = pb.createMultiBody(BLOCK_MASS, col, vis, basePosition=tuple(positions[i]), baseOrientation=orn, **self._cid)
             pb.changeDynamics(body, -1, lateralFriction=self.config.friction, **self._cid)
             self.bodies.append(body)
-        self.arm.reset_home()
+        self.arm.reset_home(HOME_PALM)
 
     def reset(self, n_objects: int, rng: np.random.Generator, types=None) -> None:
         """A random scene: random types (unless given) and non-overlapping poses, all on the table."""
@@ -338,7 +339,7 @@ class TabletopWorld:
         palm_now = self.arm.palm_position()
         if not fast:
             self._move(palm_now, palm_now + (0.0, 0.0, 0.08), speed=1.0)
-        self.arm.teleport_palm(palm_now + (0.0, 0.0, 0.5))
+        self.arm.reset_home(HOME_PALM)  # a free-space move back to the home posture
         self.settle()
         post = self.observe()
         release = post[:, 2:5] - at_hover
