@@ -64,6 +64,7 @@ class Config:
     clip: float = 10.0             # gradient-norm clip
     threads: int = 2               # torch CPU threads
     resume: bool = False           # continue from out/last.pt
+    stop_after: Optional[int] = None  # stop this invocation at that epoch (schedule unchanged)
     progress: bool = True          # tqdm bar
 
 
@@ -88,6 +89,7 @@ def parse(argv=None) -> Config:
     p.add_argument("--clip", type=float, default=10.0)
     p.add_argument("--threads", type=int, default=2)
     p.add_argument("--resume", action="store_true")
+    p.add_argument("--stop-after", type=int, help="stop at this epoch; --resume continues")
     p.add_argument("--no-progress", dest="progress", action="store_false")
     cfg = Config(**vars(p.parse_args(argv)))
     for name in ("epochs", "bits", "heads", "hidden", "batch_size", "threads"):
@@ -123,7 +125,7 @@ def _restore(cfg: Config, path: str):
     if cfg.model is not None and cfg.model != kind:
         raise checkpoint.CheckpointError(f"{path}: run holds a {kind!r} model, not {cfg.model!r}")
     # the run's settings win, except how long to train and how to show it
-    for k in ("epochs", "time_budget", "threads", "progress", "data", "resume"):
+    for k in ("epochs", "time_budget", "threads", "progress", "data", "resume", "stop_after"):
         setattr(saved, k, getattr(cfg, k))
     return saved, ckpt
 
@@ -198,9 +200,14 @@ def run(cfg: Config) -> dict:
 
     bar = tqdm(total=cfg.epochs, initial=state["epoch"], disable=not cfg.progress, file=sys.stderr,
                desc=f"{model.config.kind} seed {cfg.seed}", unit="epoch", leave=False)
-    done = (cfg.epochs is not None and state["epoch"] >= cfg.epochs) or \
-        (cfg.time_budget is not None and state["elapsed"] >= cfg.time_budget)
-    while not done:
+    def finished() -> bool:
+        return (cfg.epochs is not None and state["epoch"] >= cfg.epochs) or \
+            (cfg.time_budget is not None and state["elapsed"] >= cfg.time_budget)
+
+    def stop() -> bool:
+        return finished() or (cfg.stop_after is not None and state["epoch"] >= cfg.stop_after)
+
+    while not stop():
         t0 = time.perf_counter()
         model.train()
         loss_sum, n_seen = 0.0, 0
@@ -239,11 +246,9 @@ def run(cfg: Config) -> dict:
             f.write(json.dumps(row) + "\n")
         bar.update(1)
         bar.set_postfix(loss=f"{row['train_loss']:.4f}", val_cm=f"{val:.3f}")
-        done = (cfg.epochs is not None and state["epoch"] >= cfg.epochs) or \
-            (cfg.time_budget is not None and state["elapsed"] >= cfg.time_budget)
     bar.close()
     summary = {"best_val_error_cm": state["best_val"], "best_epoch": state["best_epoch"],
-               "epochs": state["epoch"], "wall_s": state["elapsed"]}
+               "epochs": state["epoch"], "wall_s": state["elapsed"], "finished": finished()}
     note(f"{PROG}: {cfg.out}: {summary['epochs']} epochs, {summary['wall_s']:.1f} s, "
          f"best val error {summary['best_val_error_cm']:.3f} cm (epoch {summary['best_epoch']})")
     return summary
