@@ -1,0 +1,609 @@
+"""Collect random pick-and-place transitions in parallel workers.
+
+    python -m perception.collect --objects 2 3 4 --samples N --workers W --seed S --out DIR
+        [--resume | --force] [--fidelity fast|full] [--episode-length K] [--shard-size M]
+
+N samples are collected per object count. The work is cut into shards of M samples (the
+last shard of an object count may be smaller). A shard is an independent task: a fresh
+`TabletopWorld` and its own generator `default_rng(SeedSequence([seed, n, shard_index]))`,
+so its bytes depend only on (seed, n, shard index, fidelity, episode length, shard size):
+not on the worker count nor on which worker ran it. Inside a shard, episodes of up to K
+random actions follow `world.reset(n, rng)`; every valid transition is kept (failed grasps
+too, flagged by grasp_ok); an invalid one (an object left the table) is dropped and a new
+episode starts.
+
+Each finished shard is written atomically by its worker, and meta.json is rewritten after
+every finished shard, so Ctrl-C or a killed worker loses no finished shard; `--resume`
+validates the shards on disk, skips the finished ones and completes the run. The on-disk
+format and the loader are in `perception.dataset`.
+"""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import hashlib
+import math
+import multiprocessing as mp
+import os
+import queue
+import shutil
+import signal
+import sys
+import time
+from collections import Counter
+from dataclasses import dataclass
+
+import numpy as np
+
+from perception import dataset as ds
+from perception.world import FEATURES, MAX_OBJECTS, TABLE_TOP_Z, Action, LONG, TabletopWorld, WorldConfig, sample_layout
+
+# The options that fix a dataset's content; `--resume` must agree with the stored ones.
+IDENTITY = ("objects", "samples", "seed", "fidelity", "episode_length", "shard_size")
+MAX_SHARD_SIZE = 100_000
+PROGRESS_EVERY = 20  # samples between a worker's progress messages
+
+
+@dataclass(frozen=True)
+class CollectConfig:
+    """What `python -m perception.collect` runs with (each field is a command-line option)."""
+
+    objects: tuple[int, ...] = (2, 3, 4)  # object counts, one sub-dataset (n<k>/ shards) each
+    samples: int = 1000  # kept samples per object count
+    workers: int = 1  # worker processes (1: collect in this process); never changes the data
+    seed: int = 0  # root seed; shard (n, i) draws from SeedSequence([seed, n, i])
+    out: str = "data/default"  # output folder: meta.json and n<k>/shard_<i>.npz
+    resume: bool = False  # continue an interrupted run in `out` (finished shards are kept)
+    force: bool = False  # clear a non-empty `out` (only if it holds a dataset) and start over
+    fidelity: str = "fast"  # world fidelity: "fast" (kinematic arm) or "full" (motor-controlled)
+    episode_length: int = 8  # actions per episode before the scene is reset
+    shard_size: int = 1000  # samples per shard (the unit of work, of resuming and of files)
+    progress: bool = True  # show a tqdm progress bar over samples (stderr)
+
+    def identity(self) -> dict:
+        d = dataclasses.asdict(self)
+        d["objects"] = list(self.objects)
+        return {k: d[k] for k in IDENTITY}
+
+
+@dataclass(frozen=True)
+class ShardTask:
+    out: str
+    objects: int
+    index: int
+    samples: int
+    seed: int
+    fidelity: str
+    episode_length: int
+
+    @property
+    def file(self) -> str:
+        return ds.shard_name(self.objects, self.index)
+
+
+class CollectError(Exception):
+    """A problem that ends the run with a one-line message (no traceback)."""
+
+
+# --- one shard -----------------------------------------------------------------------------------
+def shard_stats(arrays: dict, lift_height: float) -> dict:
+    """Additive statistics of one shard, a pure function of its stored arrays."""
+    grasp = arrays["action"][:, 0]
+    effect = arrays["effect"]
+    S, n = effect.shape[:2]
+    others = np.ones((S, n), bool)
+    others[np.arange(S), grasp] = False
+    rode = ((effect[:, :, 2] > 0.5 * lift_height) & others).any(axis=1)
+    heights, tallest = Counter(), Counter()
+    from perception.predicates import stack_heights
+
+    for post in arrays["obj_post"]:
+        h = stack_heights(post.astype(np.float64))
+        heights.update(h)
+        tallest[max(h, default=0)] += 1
+    return {
+        "samples": int(S),
+        "interactions": int(arrays["interactions"]),
+        "dropped": int(arrays["dropped"]),
+        "grasp_ok": int(arrays["grasp_ok"].sum()),
+        "rode_along": int(rode.sum()),
+        "stack_heights": {str(k): int(v) for k, v in sorted(heights.items())},
+        "tallest_stack": {str(k): int(v) for k, v in sorted(tallest.items())},
+    }
+
+
+def collect_shard(task: ShardTask, progress=None) -> dict:
+    """Run one shard in a fresh world, write it atomically; -> its meta.json entry."""
+    start = time.perf_counter()
+    rng = np.random.default_rng(np.random.SeedSequence([task.seed, task.objects, task.index]))
+    config = WorldConfig(fidelity=task.fidelity)
+    world = TabletopWorld(config)
+    build_seconds = time.perf_counter() - start
+    n, K = task.objects, task.episode_length
+    cols = {k: [] for k in ("obj_pre", "obj_post", "action", "effect", "carry", "grasp_ok", "episode", "step")}
+    interactions = dropped = local_episode = kept = reported = sim_steps = 0
+    max_dropped = 10 * task.samples + 1000
+    try:
+        while kept < task.samples:
+            for attempt in range(100):  # a random layout may (rarely) not fit: draw again
+                try:
+                    world.reset(n, rng)
+                    break
+                except ValueError:
+                    if attempt == 99:
+                        raise
+            episode = ds.episode_id(n, task.index, local_episode)
+            for step in range(K):
+                action = Action.random(n, rng)
+                result = world.execute(action)
+                interactions += 1
+                sim_steps += result.sim_steps
+                if not result.valid:
+                    dropped += 1
+                    if dropped > max_dropped:
+                        raise RuntimeError(f"{dropped} invalid interactions for {kept} kept samples")
+                    break
+                cols["obj_pre"].append(result.pre)
+                cols["obj_post"].append(result.post)
+                cols["action"].append(action.as_array())
+                cols["effect"].append(result.effect)
+                cols["carry"].append(result.carry)
+                cols["grasp_ok"].append(result.grasp_ok)
+                cols["episode"].append(episode)
+                cols["step"].append(step)
+                kept += 1
+                if progress is not None and kept - reported >= PROGRESS_EVERY:
+                    progress(kept - reported)
+                    reported = kept
+                if kept == task.samples:
+                    break
+            local_episode += 1
+    finally:
+        world.close()
+    arrays = {
+        "obj_pre": np.asarray(cols["obj_pre"], np.float32).reshape(kept, n, len(FEATURES)),
+        "obj_post": np.asarray(cols["obj_post"], np.float32).reshape(kept, n, len(FEATURES)),
+        "action": np.asarray(cols["action"], np.int64).reshape(kept, 4),
+        "effect": np.asarray(cols["effect"], np.float32).reshape(kept, n, len(ds.EFFECT_NAMES)),
+        "carry": np.asarray(cols["carry"], np.float32).reshape(kept, 3),
+        "grasp_ok": np.asarray(cols["grasp_ok"], bool).reshape(kept),
+        "episode": np.asarray(cols["episode"], np.int64).reshape(kept),
+        "step": np.asarray(cols["step"], np.int32).reshape(kept),
+        "interactions": np.int64(interactions),
+        "dropped": np.int64(dropped),
+    }
+    sha = ds.write_shard(os.path.join(task.out, *task.file.split("/")), arrays)
+    if progress is not None and kept > reported:
+        progress(kept - reported)
+    seconds = time.perf_counter() - start
+    return {
+        "file": task.file, "objects": n, "index": task.index, "samples": kept, "sha256": sha,
+        "done": True, "seconds": round(seconds, 4), "build_seconds": round(build_seconds, 4),
+        "sim_steps": int(sim_steps), "stats": shard_stats(arrays, config.lift_height),
+    }
+
+
+def _worker_main(tasks, results) -> None:
+    """A worker process: run shards from `tasks` until the None sentinel."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)  # the main process handles Ctrl-C
+    pid = os.getpid()
+    while True:
+        task = tasks.get()
+        if task is None:
+            return
+        results.put(("start", pid, task.file))
+        try:
+            entry = collect_shard(task, progress=lambda k: results.put(("progress", pid, k)))
+        except Exception as e:  # noqa: BLE001 - reported to the main process as one line
+            results.put(("error", pid, f"{task.file}: {type(e).__name__}: {e}"))
+            return
+        results.put(("done", pid, entry))
+
+
+# --- the run -------------------------------------------------------------------------------------
+def _plan(config: CollectConfig) -> list[ShardTask]:
+    tasks = []
+    for n in config.objects:
+        for i in range(math.ceil(config.samples / config.shard_size)):
+            size = min(config.shard_size, config.samples - i * config.shard_size)
+            tasks.append(ShardTask(config.out, n, i, size, config.seed, config.fidelity, config.episode_length))
+    return tasks
+
+
+def _summarise(entries: list[dict], lift_height: float) -> dict:
+    """Statistics over finished shard entries, per object count and in total."""
+
+    def combine(group):
+        tot = Counter()
+        heights, tallest = Counter(), Counter()
+        seconds = 0.0
+        for e in group:
+            s = e["stats"]
+            for k in ("samples", "interactions", "dropped", "grasp_ok", "rode_along"):
+                tot[k] += s[k]
+            heights.update({k: v for k, v in s["stack_heights"].items()})
+            tallest.update({k: v for k, v in s["tallest_stack"].items()})
+            seconds += float(e.get("seconds") or 0.0)
+        samples, inter = tot["samples"], tot["interactions"]
+        towers = sum(heights.values())
+        return {
+            "samples": samples,
+            "interactions": inter,
+            "dropped": tot["dropped"],
+            "dropped_fraction": tot["dropped"] / inter if inter else None,
+            "grasp_success_rate": tot["grasp_ok"] / samples if samples else None,
+            "ride_along_fraction": tot["rode_along"] / samples if samples else None,
+            "stack_heights": {k: heights[k] for k in sorted(heights, key=int)},
+            "stack_height_fractions": {k: heights[k] / towers for k in sorted(heights, key=int)} if towers else {},
+            "tallest_stack": {k: tallest[k] for k in sorted(tallest, key=int)},
+            "worker_seconds": round(seconds, 3),
+            "interactions_per_s_per_worker": inter / seconds if seconds > 0 else None,
+            "samples_per_s_per_worker": samples / seconds if seconds > 0 else None,
+        }
+
+    per = {}
+    for n in sorted({e["objects"] for e in entries}):
+        per[str(n)] = combine([e for e in entries if e["objects"] == n])
+    return {
+        "definitions": {
+            "stack_heights": "towers by height over post-states (perception.predicates.stack_heights; 1 = a lone block)",
+            "tallest_stack": "samples by the height of the tallest tower in the post-state",
+            "ride_along_fraction": f"samples where a non-grasped object rose more than {lift_height / 2:g} m during the lift",
+            "dropped": "interactions not kept because an object left the table (the episode then restarts)",
+            "interactions_per_s_per_worker": "interactions / summed shard wall time (world building included)",
+        },
+        "per_objects": per,
+        "total": combine(entries),
+    }
+
+
+def _base_meta(config: CollectConfig, tasks: list[ShardTask]) -> dict:
+    world = WorldConfig(fidelity=config.fidelity)
+    return {
+        "format_version": ds.FORMAT_VERSION,
+        "created_by": "perception.collect",
+        "complete": False,
+        "config": config.identity(),
+        "objects": list(config.objects),
+        "counts": {str(n): config.samples for n in config.objects},
+        "seed": config.seed,
+        "fidelity": config.fidelity,
+        "episode_length": config.episode_length,
+        "shard_size": config.shard_size,
+        "features": list(FEATURES),
+        "units": "m",
+        "units_detail": {"positions": "m (world frame)", "orientations": "unit quaternion xyzw",
+                         "effect": "m", "carry": "m", "type": "one-hot (short, long)"},
+        "effect_names": list(ds.EFFECT_NAMES),
+        "action_fields": list(ds.ACTION_FIELDS),
+        "action_offset_m": 0.075,
+        "carry_names": list(ds.CARRY_NAMES),
+        "table_top_z": TABLE_TOP_Z,
+        "world_config": dataclasses.asdict(world),
+        "shard_arrays": {k: [np.dtype(d).name, list(s)] for k, (d, s) in ds.SHARD_ARRAYS.items()},
+        "shards": [
+            {"file": t.file, "objects": t.objects, "index": t.index, "samples": t.samples, "done": False}
+            for t in tasks
+        ],
+        "runs": [],
+    }
+
+
+def _prepare_out(config: CollectConfig) -> dict | None:
+    """Check and prepare --out; -> the stored meta when resuming an existing run."""
+    out = config.out
+    if os.path.exists(out) and not os.path.isdir(out):
+        raise CollectError(f"--out {out} exists and is not a folder")
+    existing = os.path.isdir(out) and bool(os.listdir(out))
+    meta_path = os.path.join(out, ds.META_NAME)
+    if existing and config.resume:
+        if not os.path.exists(meta_path):
+            raise CollectError(f"cannot resume: {meta_path} is missing (not a perception dataset folder)")
+        try:
+            return ds.read_meta(out)
+        except ds.DatasetError as e:
+            raise CollectError(f"cannot resume: {e}") from None
+    if existing and not config.force:
+        raise CollectError(f"--out {out} is not empty; pass --resume to continue it or --force to overwrite it")
+    if existing and config.force:
+        if not os.path.exists(meta_path):
+            raise CollectError(f"--out {out} is not empty and holds no dataset (no meta.json); refusing to clear it")
+        try:
+            for name in os.listdir(out):
+                path = os.path.join(out, name)
+                if os.path.isdir(path) and not os.path.islink(path):
+                    shutil.rmtree(path)
+                else:
+                    os.unlink(path)
+        except OSError as e:
+            raise CollectError(f"cannot clear --out {out}: {e.strerror or e}") from None
+    try:
+        os.makedirs(out, exist_ok=True)
+        probe = os.path.join(out, ".write_probe.tmp")
+        with open(probe, "wb") as f:
+            f.write(b"")
+        os.unlink(probe)
+    except OSError as e:
+        raise CollectError(f"--out {out} is not writable: {e.strerror or e}") from None
+    return None
+
+
+def _resumable_entries(config: CollectConfig, stored: dict, tasks: list[ShardTask]) -> dict:
+    """Validate the shards on disk of a run being resumed; -> {file: entry} of finished ones."""
+    stored_identity = stored.get("config", {})
+    for key, value in config.identity().items():
+        if stored_identity.get(key) != value:
+            raise CollectError(
+                f"cannot resume {config.out}: --{key.replace('_', '-')} is {value!r}, the stored run has {stored_identity.get(key)!r}"
+            )
+    ds.remove_temporaries(config.out)
+    recorded = {e["file"]: e for e in stored["shards"] if e.get("done")}
+    lift = WorldConfig(fidelity=config.fidelity).lift_height
+    finished = {}
+    for t in tasks:
+        path = os.path.join(config.out, *t.file.split("/"))
+        if not os.path.exists(path):
+            continue
+        entry = recorded.get(t.file)
+        try:
+            arrays = ds.read_shard(path, t.objects, t.samples, entry.get("sha256") if entry else None)
+        except ds.DatasetError:
+            os.unlink(path)  # corrupt or truncated: collect it again
+            continue
+        if entry is None:  # written, but the run stopped before meta.json recorded it
+            data = ds.shard_bytes(arrays)
+            entry = {"file": t.file, "objects": t.objects, "index": t.index, "samples": t.samples,
+                     "sha256": hashlib.sha256(data).hexdigest(), "done": True, "seconds": None,
+                     "build_seconds": None, "sim_steps": None, "stats": shard_stats(arrays, lift)}
+        finished[t.file] = entry
+    return finished
+
+
+def _raise_interrupt(signum, frame):
+    raise KeyboardInterrupt
+
+
+def _run_pool(pending: list[ShardTask], workers: int, on_progress, on_done) -> None:
+    """Run the tasks in `workers` processes; raises CollectError if a worker fails or dies."""
+    method = "fork" if "fork" in mp.get_all_start_methods() else "spawn"
+    ctx = mp.get_context(method)
+    tasks, results = ctx.Queue(), ctx.Queue()
+    procs = [ctx.Process(target=_worker_main, args=(tasks, results), daemon=True) for _ in range(min(workers, len(pending)))]
+    for p in procs:
+        p.start()
+    for t in pending:
+        tasks.put(t)
+    for _ in procs:
+        tasks.put(None)
+    running: dict[int, str] = {}
+    remaining = len(pending)
+    try:
+        while remaining:
+            try:
+                kind, pid, payload = results.get(timeout=0.25)
+            except queue.Empty:
+                for p in procs:
+                    if p.exitcode is not None and p.exitcode != 0:
+                        shard = running.get(p.pid)
+                        what = f" while collecting {shard}" if shard else ""
+                        raise CollectError(f"worker {p.pid} died (exit code {p.exitcode}){what}")
+                if all(p.exitcode is not None for p in procs):
+                    raise CollectError("all workers exited with shards left to collect")
+                continue
+            if kind == "start":
+                running[pid] = payload
+            elif kind == "progress":
+                on_progress(payload)
+            elif kind == "done":
+                running.pop(pid, None)
+                remaining -= 1
+                on_done(payload)
+            elif kind == "error":
+                raise CollectError(f"worker failed on {payload}")
+    finally:
+        for p in procs:
+            if p.is_alive():
+                p.terminate()
+        for p in procs:
+            p.join(timeout=5)
+        tasks.cancel_join_thread()
+        results.cancel_join_thread()
+
+
+def collect(config: CollectConfig) -> dict:
+    """Run (or resume) a collection; -> the final meta. Raises CollectError on failure."""
+    _validate(config)
+    stored = _prepare_out(config)
+    tasks = _plan(config)
+    meta = _base_meta(config, tasks)
+    finished = {}
+    if stored is not None:
+        finished = _resumable_entries(config, stored, tasks)
+        meta["runs"] = list(stored.get("runs", []))
+    entries = {t.file: finished.get(t.file) or {"file": t.file, "objects": t.objects, "index": t.index,
+                                                "samples": t.samples, "done": False} for t in tasks}
+    lift = WorldConfig(fidelity=config.fidelity).lift_height
+
+    def save(complete: bool, run: dict) -> None:
+        meta["shards"] = [entries[t.file] for t in tasks]
+        meta["complete"] = complete
+        meta["stats"] = _summarise([e for e in meta["shards"] if e.get("done")], lift)
+        meta["runs"] = [*runs_before, run]
+        ds.write_meta(config.out, meta)
+
+    runs_before = list(meta["runs"])
+    pending = [t for t in tasks if not entries[t.file].get("done")]
+    run = {"workers": config.workers, "resumed": stored is not None, "shards_at_start": len(tasks) - len(pending),
+           "shards_collected": 0, "samples_collected": 0, "interactions": 0, "wall_seconds": 0.0, "status": "running"}
+    started = time.perf_counter()
+    try:
+        save(False, run)
+    except OSError as e:
+        raise CollectError(f"--out {config.out} is not writable: {e.strerror or e}") from None
+
+    bar = None
+    if config.progress:
+        from tqdm import tqdm
+
+        bar = tqdm(total=config.samples * len(config.objects), initial=sum(e["samples"] for e in entries.values() if e.get("done")),
+                   unit="sample", desc=f"collect {config.out}", file=sys.stderr, dynamic_ncols=True, smoothing=0.05)
+
+    def on_progress(k: int) -> None:
+        if bar is not None:
+            bar.update(k)
+
+    def on_done(entry: dict) -> None:
+        entries[entry["file"]] = entry
+        run["shards_collected"] += 1
+        run["samples_collected"] += entry["samples"]
+        run["interactions"] += entry["stats"]["interactions"]
+        run["wall_seconds"] = round(time.perf_counter() - started, 3)
+        save(False, run)
+
+    old_term = signal.signal(signal.SIGTERM, _raise_interrupt) if _in_main_thread() else None
+    try:
+        if config.workers == 1 or len(pending) <= 1:
+            for t in pending:
+                on_done(collect_shard(t, progress=on_progress))
+        else:
+            _run_pool(pending, config.workers, on_progress, on_done)
+    except KeyboardInterrupt:
+        _stop(run, started, "interrupted", save, config.out)
+        done = sum(1 for e in entries.values() if e.get("done"))
+        raise CollectError(f"interrupted: {done} of {len(tasks)} shards finished and kept in {config.out}; "
+                           "continue with --resume") from None
+    except CollectError as e:
+        _stop(run, started, "failed", save, config.out)
+        raise CollectError(f"{e}; finished shards are kept, continue with --resume") from None
+    finally:
+        if old_term is not None:
+            signal.signal(signal.SIGTERM, old_term)
+        if bar is not None:
+            bar.close()
+    run["status"] = "complete"
+    run["wall_seconds"] = round(time.perf_counter() - started, 3)
+    run["interactions_per_s"] = run["interactions"] / run["wall_seconds"] if run["wall_seconds"] > 0 else None
+    save(True, run)
+    return meta
+
+
+def _stop(run: dict, started: float, status: str, save, out: str) -> None:
+    run["status"] = status
+    run["wall_seconds"] = round(time.perf_counter() - started, 3)
+    ds.remove_temporaries(out)
+    try:
+        save(False, run)
+    except OSError:
+        pass
+
+
+def _in_main_thread() -> bool:
+    import threading
+
+    return threading.current_thread() is threading.main_thread()
+
+
+# --- the command line ----------------------------------------------------------------------------
+class _Parser(argparse.ArgumentParser):
+    def error(self, message):  # one line, no usage block
+        raise SystemExit(f"error: {message} (see --help)")
+
+
+def _parser() -> argparse.ArgumentParser:
+    d = CollectConfig()
+    p = _Parser(prog="python -m perception.collect", description=__doc__.split("\n\n")[0],
+                formatter_class=argparse.ArgumentDefaultsHelpFormatter)
+    # Identity options default to None so that --resume can take them from meta.json.
+    p.add_argument("--objects", type=int, nargs="+", default=None, help=f"object counts (default {' '.join(map(str, d.objects))})")
+    p.add_argument("--samples", type=int, default=None, help=f"samples per object count (default {d.samples})")
+    p.add_argument("--workers", type=int, default=d.workers, help="worker processes")
+    p.add_argument("--seed", type=int, default=None, help=f"root seed (default {d.seed})")
+    p.add_argument("--out", required=True, help="output folder")
+    mode = p.add_mutually_exclusive_group()
+    mode.add_argument("--resume", action="store_true", help="continue an interrupted run in --out")
+    mode.add_argument("--force", action="store_true", help="clear a non-empty --out dataset and start over")
+    p.add_argument("--fidelity", choices=("fast", "full"), default=None, help=f"world fidelity (default {d.fidelity})")
+    p.add_argument("--episode-length", type=int, default=None, help=f"actions per episode (default {d.episode_length})")
+    p.add_argument("--shard-size", type=int, default=None, help=f"samples per shard (default {d.shard_size})")
+    p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    return p
+
+
+def config_from_args(argv=None) -> CollectConfig:
+    args = _parser().parse_args(argv)
+    values = {k: getattr(args, k) for k in IDENTITY}
+    if args.resume:  # options not given come from the run being resumed
+        try:
+            stored = ds.read_meta(args.out).get("config", {}) if os.path.isdir(args.out) and os.listdir(args.out) else {}
+        except ds.DatasetError as e:
+            raise CollectError(f"cannot resume: {e}") from None
+        for k in IDENTITY:
+            if values[k] is None and k in stored:
+                values[k] = stored[k]
+    defaults = CollectConfig()
+    for k in IDENTITY:
+        if values[k] is None:
+            values[k] = getattr(defaults, k)
+    return CollectConfig(objects=tuple(sorted(values["objects"])), samples=values["samples"], workers=args.workers,
+                         seed=values["seed"], out=args.out, resume=args.resume, force=args.force,
+                         fidelity=values["fidelity"], episode_length=values["episode_length"],
+                         shard_size=values["shard_size"], progress=not args.no_progress)
+
+
+def _validate(config: CollectConfig) -> None:
+    if not config.objects:
+        raise CollectError("--objects needs at least one object count")
+    if len(set(config.objects)) != len(config.objects):
+        raise CollectError(f"--objects has repeated counts: {' '.join(map(str, config.objects))}")
+    for n in config.objects:
+        if not 2 <= n <= MAX_OBJECTS:
+            raise CollectError(f"--objects {n}: scenes need 2..{MAX_OBJECTS} objects (the action moves one object onto another)")
+        if not _fits(n):
+            raise CollectError(f"--objects {n}: {n} blocks do not fit on the table workspace")
+    if config.samples <= 0:
+        raise CollectError(f"--samples must be positive, got {config.samples}")
+    if config.workers < 1:
+        raise CollectError(f"--workers must be at least 1, got {config.workers}")
+    if config.seed < 0:
+        raise CollectError(f"--seed must be non-negative, got {config.seed}")
+    if config.fidelity not in ("fast", "full"):
+        raise CollectError(f"--fidelity must be fast or full, got {config.fidelity!r}")
+    if config.episode_length < 1:
+        raise CollectError(f"--episode-length must be at least 1, got {config.episode_length}")
+    if not 1 <= config.shard_size <= MAX_SHARD_SIZE:
+        raise CollectError(f"--shard-size must be in 1..{MAX_SHARD_SIZE}, got {config.shard_size}")
+    if math.ceil(config.samples / config.shard_size) > ds.MAX_SHARDS:
+        raise CollectError(f"--samples {config.samples} needs more than {ds.MAX_SHARDS} shards; raise --shard-size")
+
+
+def _fits(n: int) -> bool:
+    """Can n blocks (all long: the worst case) be laid out? A few tries with fixed seeds."""
+    for s in range(10):
+        try:
+            sample_layout([LONG] * n, np.random.default_rng(s))
+            return True
+        except ValueError:
+            continue
+    return False
+
+
+def main(argv=None) -> int:
+    try:
+        config = config_from_args(argv)
+        meta = collect(config)
+    except CollectError as e:
+        raise SystemExit(f"error: {e}") from None
+    total = meta["stats"]["total"]
+    run = meta["runs"][-1]
+    rate = run.get("interactions_per_s")
+    print(
+        f"{config.out}: {total['samples']} samples ({', '.join(f'{n} objects: {c}' for n, c in meta['counts'].items())}), "
+        f"grasp success {total['grasp_success_rate']:.1%}, dropped {total['dropped']}"
+        + (f", {rate:.1f} interactions/s this run" if rate else "")
+    )
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

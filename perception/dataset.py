@@ -1,0 +1,367 @@
+"""The on-disk transition dataset: shards, meta.json, and the loader.
+
+A dataset folder (written by `python -m perception.collect`) looks like::
+
+    DIR/meta.json              the run's config, field names, units, counts, statistics
+    DIR/n2/shard_00000.npz     transitions of scenes with 2 objects, shard 0
+    DIR/n2/shard_00001.npz
+    DIR/n3/shard_00000.npz     ...
+
+A shard holds S transitions of scenes with a fixed object count n, as uncompressed-header,
+deflate-compressed `.npy` members of a zip file (readable with `numpy.load`):
+
+    obj_pre   (S, n, 9) float32  object features before the action (`FEATURES`, world frame, m)
+    obj_post  (S, n, 9) float32  object features after the action, settled
+    action    (S, 4)    int64    grasp_obj, grasp_offset, target_obj, release_offset
+    effect    (S, n, 6) float32  lift dx, dy, dz, release dx, dy, dz (m)
+    carry     (S, 3)    float32  palm displacement from the end of the lift to the hover pose (m)
+    grasp_ok  (S,)      bool     both fingers held the grasped block
+    episode   (S,)      int64    episode id, unique in the dataset (see `episode_id`)
+    step      (S,)      int32    index of the action in its episode (0, 1, ...)
+    interactions ()     int64    actions executed to produce the shard (kept + dropped)
+    dropped      ()     int64    interactions dropped because an object left the table
+
+The two scalars make a shard self-describing for the statistics in meta.json (they are not
+part of `TransitionData`). Shards are byte-deterministic: every zip entry carries the same
+fixed timestamp, so the same arrays give the same file, whatever the clock or the machine
+that wrote them. Shards and meta.json are written atomically (a temporary name in the same
+folder, then `os.replace`), so a reader never sees half a file.
+
+`load(path)` merges the shards into one `TransitionData`, padded to the largest object
+count with a mask, in a fixed order (object count, then shard index). Whatever is wrong
+with the folder raises `DatasetError` (a `ValueError`) with a one-line message that names
+the file and the problem.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import io
+import json
+import os
+import tempfile
+import zipfile
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from perception.world import FEATURES, N_FEATURES
+
+FORMAT_VERSION = 1
+META_NAME = "meta.json"
+EFFECT_NAMES = ("lift_dx", "lift_dy", "lift_dz", "release_dx", "release_dy", "release_dz")
+ACTION_FIELDS = ("grasp_obj", "grasp_offset", "target_obj", "release_offset")
+CARRY_NAMES = ("dx", "dy", "dz")
+ZIP_DATE = (1980, 1, 1, 0, 0, 0)  # the earliest date a zip entry can hold; fixed for determinism
+
+# name -> (dtype, shape with "S" for the sample count and "n" for the object count)
+SHARD_ARRAYS = {
+    "obj_pre": (np.float32, ("S", "n", N_FEATURES)),
+    "obj_post": (np.float32, ("S", "n", N_FEATURES)),
+    "action": (np.int64, ("S", 4)),
+    "effect": (np.float32, ("S", "n", len(EFFECT_NAMES))),
+    "carry": (np.float32, ("S", 3)),
+    "grasp_ok": (np.bool_, ("S",)),
+    "episode": (np.int64, ("S",)),
+    "step": (np.int32, ("S",)),
+}
+SHARD_SCALARS = {"interactions": np.int64, "dropped": np.int64}
+
+# Episode ids: ((n * MAX_SHARDS) + shard index) * MAX_EPISODES_PER_SHARD + local episode.
+MAX_SHARDS = 100_000
+MAX_EPISODES_PER_SHARD = 1_000_000
+
+
+class DatasetError(ValueError):
+    """A dataset folder, meta.json or shard that cannot be used; the message names the file."""
+
+
+def episode_id(n_objects: int, shard_index: int, local_episode: int) -> int:
+    """Globally unique episode id of the `local_episode`-th episode of shard `shard_index`."""
+    if not (0 <= shard_index < MAX_SHARDS and 0 <= local_episode < MAX_EPISODES_PER_SHARD):
+        raise ValueError(f"episode id out of range: shard {shard_index}, episode {local_episode}")
+    return (int(n_objects) * MAX_SHARDS + int(shard_index)) * MAX_EPISODES_PER_SHARD + int(local_episode)
+
+
+def shard_name(n_objects: int, shard_index: int) -> str:
+    """Path of a shard relative to the dataset folder (always with '/')."""
+    return f"n{int(n_objects)}/shard_{int(shard_index):05d}.npz"
+
+
+# --- atomic, deterministic writing ------------------------------------------------------------
+def atomic_write_bytes(path, data: bytes) -> None:
+    """Write `data` to `path` through a temporary file in the same folder and os.replace."""
+    path = os.fspath(path)
+    folder = os.path.dirname(os.path.abspath(path))
+    fd, tmp = tempfile.mkstemp(prefix="." + os.path.basename(path) + ".", suffix=".tmp", dir=folder)
+    try:
+        with os.fdopen(fd, "wb") as f:
+            f.write(data)
+            f.flush()
+            os.fsync(f.fileno())
+        os.chmod(tmp, 0o644)
+        os.replace(tmp, path)
+    except BaseException:
+        try:
+            os.unlink(tmp)
+        except OSError:
+            pass
+        raise
+
+
+def remove_temporaries(folder) -> int:
+    """Delete leftovers of interrupted atomic writes (`.<name>.<random>.tmp`) under folder."""
+    removed = 0
+    for root, _dirs, files in os.walk(folder):
+        for name in files:
+            if name.startswith(".") and name.endswith(".tmp"):
+                try:
+                    os.unlink(os.path.join(root, name))
+                    removed += 1
+                except OSError:
+                    pass
+    return removed
+
+
+def _check_arrays(arrays: dict, where: str, n_objects: int | None = None) -> tuple[int, int]:
+    """Check names, dtypes and shapes of shard arrays; -> (S, n). Raises DatasetError."""
+    missing = [k for k in (*SHARD_ARRAYS, *SHARD_SCALARS) if k not in arrays]
+    if missing:
+        raise DatasetError(f"{where}: missing arrays {', '.join(missing)}")
+    pre = arrays["obj_pre"]
+    if pre.ndim != 3 or pre.shape[2] != N_FEATURES:
+        raise DatasetError(f"{where}: obj_pre has shape {pre.shape}, expected (S, n, {N_FEATURES})")
+    S, n = int(pre.shape[0]), int(pre.shape[1])
+    if n_objects is not None and n != n_objects:
+        raise DatasetError(f"{where}: holds {n}-object scenes, expected {n_objects}")
+    for name, (dtype, shape) in SHARD_ARRAYS.items():
+        arr = arrays[name]
+        want = tuple(S if d == "S" else n if d == "n" else d for d in shape)
+        if arr.shape != want:
+            raise DatasetError(f"{where}: {name} has shape {arr.shape}, expected {want} (S={S}, n={n})")
+        if arr.dtype != np.dtype(dtype):
+            raise DatasetError(f"{where}: {name} has dtype {arr.dtype}, expected {np.dtype(dtype)}")
+    for name, dtype in SHARD_SCALARS.items():
+        arr = arrays[name]
+        if arr.shape != () or arr.dtype != np.dtype(dtype):
+            raise DatasetError(f"{where}: {name} must be a {np.dtype(dtype)} scalar, got {arr.dtype} {arr.shape}")
+    for name in ("obj_pre", "obj_post", "effect", "carry"):
+        if not np.isfinite(arrays[name]).all():
+            raise DatasetError(f"{where}: {name} has non-finite values")
+    action = arrays["action"]
+    if S and ((action[:, [0, 2]] < 0).any() or (action[:, [0, 2]] >= n).any() or (action[:, 0] == action[:, 2]).any()):
+        raise DatasetError(f"{where}: action object indices out of range 0..{n - 1} or grasp == target")
+    if S and not np.isin(action[:, [1, 3]], (-1, 0, 1)).all():
+        raise DatasetError(f"{where}: action offsets must be -1, 0 or 1")
+    return S, n
+
+
+def shard_bytes(arrays: dict) -> bytes:
+    """The exact bytes of a shard file holding `arrays` (deterministic)."""
+    buf = io.BytesIO()
+    with zipfile.ZipFile(buf, "w", compression=zipfile.ZIP_DEFLATED, compresslevel=6) as zf:
+        for name in (*SHARD_ARRAYS, *SHARD_SCALARS):
+            member = io.BytesIO()
+            np.lib.format.write_array(member, np.asarray(arrays[name], order="C"), allow_pickle=False)
+            info = zipfile.ZipInfo(name + ".npy", date_time=ZIP_DATE)
+            info.compress_type = zipfile.ZIP_DEFLATED
+            info.create_system = 3
+            info.external_attr = 0o644 << 16
+            zf.writestr(info, member.getvalue())
+    return buf.getvalue()
+
+
+def write_shard(path, arrays: dict) -> str:
+    """Validate, convert and atomically write one shard; -> sha256 hex digest of the file.
+
+    `arrays` holds the SHARD_ARRAYS (anything array-like, cast to the stored dtypes) and
+    optionally the SHARD_SCALARS (0 if absent).
+    """
+    converted = {}
+    for name, (dtype, _shape) in SHARD_ARRAYS.items():
+        if name not in arrays:
+            raise DatasetError(f"{os.fspath(path)}: missing arrays {name}")
+        converted[name] = np.asarray(arrays[name]).astype(dtype, copy=False)
+    for name, dtype in SHARD_SCALARS.items():
+        converted[name] = np.asarray(arrays.get(name, 0), dtype=dtype).reshape(())
+    _check_arrays(converted, os.fspath(path))
+    data = shard_bytes(converted)
+    os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
+    atomic_write_bytes(path, data)
+    return hashlib.sha256(data).hexdigest()
+
+
+def read_shard(path, n_objects: int | None = None, samples: int | None = None, sha256: str | None = None) -> dict:
+    """Read and validate one shard -> dict of arrays (SHARD_ARRAYS and SHARD_SCALARS).
+
+    Optional expectations (from meta.json) are checked too: the object count, the sample
+    count and the file's sha256. Any problem raises DatasetError naming the file.
+    """
+    where = os.fspath(path)
+    try:
+        with open(where, "rb") as f:
+            data = f.read()
+    except FileNotFoundError:
+        raise DatasetError(f"{where}: shard file is missing") from None
+    except OSError as e:
+        raise DatasetError(f"{where}: cannot read shard ({e.strerror or e})") from None
+    if sha256 is not None and hashlib.sha256(data).hexdigest() != sha256:
+        raise DatasetError(f"{where}: checksum mismatch (corrupt, truncated or replaced shard)")
+    arrays = {}
+    try:
+        with zipfile.ZipFile(io.BytesIO(data)) as zf:
+            names = set(zf.namelist())
+            for name in (*SHARD_ARRAYS, *SHARD_SCALARS):
+                if name + ".npy" not in names:
+                    continue
+                with zf.open(name + ".npy") as member:
+                    arrays[name] = np.lib.format.read_array(io.BytesIO(member.read()), allow_pickle=False)
+    except (zipfile.BadZipFile, zipfile.LargeZipFile, EOFError, ValueError, OSError, KeyError) as e:
+        raise DatasetError(f"{where}: corrupt or truncated shard ({type(e).__name__}: {str(e).splitlines()[0] if str(e) else 'unreadable'})") from None
+    except Exception as e:  # zlib.error and friends: any decoding failure is a corrupt shard
+        raise DatasetError(f"{where}: corrupt or truncated shard ({type(e).__name__})") from None
+    S, _n = _check_arrays(arrays, where, n_objects)
+    if samples is not None and S != samples:
+        raise DatasetError(f"{where}: holds {S} samples, meta.json says {samples}")
+    return arrays
+
+
+# --- meta.json -----------------------------------------------------------------------------------
+def write_meta(folder, meta: dict) -> None:
+    """Atomically write DIR/meta.json (sorted keys, stable formatting)."""
+    text = json.dumps(meta, indent=1, sort_keys=True, default=_json_default) + "\n"
+    atomic_write_bytes(os.path.join(os.fspath(folder), META_NAME), text.encode())
+
+
+def _json_default(value):
+    if isinstance(value, np.integer):
+        return int(value)
+    if isinstance(value, np.floating):
+        return float(value)
+    if isinstance(value, np.ndarray):
+        return value.tolist()
+    raise TypeError(f"not JSON serialisable: {type(value).__name__}")
+
+
+def read_meta(folder) -> dict:
+    """Read and check DIR/meta.json (presence, JSON, format version, shard list)."""
+    folder = os.fspath(folder)
+    if not os.path.isdir(folder):
+        raise DatasetError(f"{folder}: no such dataset folder")
+    path = os.path.join(folder, META_NAME)
+    try:
+        with open(path, "rb") as f:
+            meta = json.loads(f.read().decode())
+    except FileNotFoundError:
+        raise DatasetError(f"{path}: missing (not a perception dataset folder)") from None
+    except (OSError, UnicodeDecodeError, ValueError) as e:
+        raise DatasetError(f"{path}: unreadable meta.json ({type(e).__name__}: {str(e).splitlines()[0] if str(e) else ''})") from None
+    if not isinstance(meta, dict):
+        raise DatasetError(f"{path}: meta.json must hold a JSON object")
+    version = meta.get("format_version")
+    if version != FORMAT_VERSION:
+        raise DatasetError(f"{path}: format version {version!r}, this loader reads version {FORMAT_VERSION}")
+    shards = meta.get("shards")
+    if not isinstance(shards, list) or not all(
+        isinstance(s, dict) and isinstance(s.get("file"), str) and isinstance(s.get("objects"), int)
+        and isinstance(s.get("index"), int) for s in shards
+    ):
+        raise DatasetError(f"{path}: meta.json has no valid shard list")
+    return meta
+
+
+# --- the loader ------------------------------------------------------------------------------------
+@dataclass(frozen=True)
+class TransitionData:
+    """All transitions of a dataset, padded to n_max objects (S samples, N = n_max)."""
+
+    obj_pre: np.ndarray  # (S, N, 9) float32, zeros where padded
+    obj_post: np.ndarray  # (S, N, 9) float32
+    mask: np.ndarray  # (S, N) bool, True for real objects
+    action: np.ndarray  # (S, 4) int64: grasp_obj, grasp_offset, target_obj, release_offset
+    effect: np.ndarray  # (S, N, 6) float32: lift dx dy dz, release dx dy dz (m)
+    carry: np.ndarray  # (S, 3) float32
+    grasp_ok: np.ndarray  # (S,) bool
+    episode: np.ndarray  # (S,) int64, unique in the dataset
+    step: np.ndarray  # (S,) int32
+    n_objects: np.ndarray  # (S,) int64
+    meta: dict = field(default_factory=dict, compare=False)
+
+    def __len__(self) -> int:
+        return int(self.mask.shape[0])
+
+    @property
+    def n_max(self) -> int:
+        return int(self.mask.shape[1])
+
+
+def load(path, objects=None, n_max: int | None = None, partial: bool = False) -> TransitionData:
+    """Load a dataset folder into one TransitionData.
+
+    objects: only these object counts (default: all in the dataset).
+    n_max: pad to this many objects (default: the largest loaded object count).
+    partial: accept an unfinished collection (only its finished shards are loaded);
+        otherwise an unfinished one is an error.
+    """
+    folder = os.fspath(path)
+    meta = read_meta(folder)
+    meta_path = os.path.join(folder, META_NAME)
+    done = [s for s in meta["shards"] if s.get("done")]
+    if not meta.get("complete") and not partial:
+        raise DatasetError(
+            f"{meta_path}: collection unfinished ({len(done)} of {len(meta['shards'])} shards); "
+            f"complete it with `python -m perception.collect --resume --out {folder}`"
+        )
+    available = sorted({s["objects"] for s in meta["shards"]})
+    if objects is None:
+        wanted = available
+    else:
+        wanted = sorted({int(o) for o in ([objects] if np.isscalar(objects) else objects)})
+        absent = [o for o in wanted if o not in available]
+        if absent:
+            raise DatasetError(f"{meta_path}: no {absent} object scenes in this dataset (it has {available})")
+    chosen = sorted((s for s in done if s["objects"] in wanted), key=lambda s: (s["objects"], s["index"]))
+    if not chosen:
+        raise DatasetError(f"{meta_path}: no finished shards to load")
+    width = max(wanted) if n_max is None else int(n_max)
+    if width < max(s["objects"] for s in chosen):
+        raise DatasetError(f"{meta_path}: n_max={width} is below the largest object count {max(wanted)}")
+
+    parts = []
+    for entry in chosen:
+        file = os.path.join(folder, *entry["file"].split("/"))
+        arrays = read_shard(file, entry["objects"], entry.get("samples"), entry.get("sha256"))
+        parts.append((entry["objects"], arrays))
+    total = sum(len(a["action"]) for _, a in parts)
+
+    out = {
+        "obj_pre": np.zeros((total, width, N_FEATURES), np.float32),
+        "obj_post": np.zeros((total, width, N_FEATURES), np.float32),
+        "mask": np.zeros((total, width), bool),
+        "effect": np.zeros((total, width, len(EFFECT_NAMES)), np.float32),
+        "action": np.zeros((total, 4), np.int64),
+        "carry": np.zeros((total, 3), np.float32),
+        "grasp_ok": np.zeros(total, bool),
+        "episode": np.zeros(total, np.int64),
+        "step": np.zeros(total, np.int32),
+        "n_objects": np.zeros(total, np.int64),
+    }
+    row = 0
+    for n, arrays in parts:
+        S = len(arrays["action"])
+        rows = slice(row, row + S)
+        for name in ("obj_pre", "obj_post", "effect"):
+            out[name][rows, :n] = arrays[name]
+        out["mask"][rows, :n] = True
+        for name in ("action", "carry", "grasp_ok", "episode", "step"):
+            out[name][rows] = arrays[name]
+        out["n_objects"][rows] = n
+        row += S
+    return TransitionData(**out, meta=meta)
+
+
+__all__ = [
+    "ACTION_FIELDS", "CARRY_NAMES", "DatasetError", "EFFECT_NAMES", "FEATURES", "FORMAT_VERSION",
+    "META_NAME", "TransitionData", "atomic_write_bytes", "episode_id", "load", "read_meta",
+    "read_shard", "remove_temporaries", "shard_name", "write_meta", "write_shard",
+]
