@@ -186,7 +186,8 @@ def collect_shard(task: ShardTask, progress=None) -> dict:
 
 def _worker_main(tasks, results) -> None:
     """A worker process: run shards from `tasks` until the None sentinel."""
-    signal.signal(signal.SIGINT, signal.SIG_IGN)  # the main process handles Ctrl-C
+    signal.signal(signal.SIGINT, signal.SIG_IGN)  # the main process handles Ctrl-C...
+    signal.signal(signal.SIGTERM, signal.SIG_DFL)  # ...and ends the workers with SIGTERM
     pid = os.getpid()
     while True:
         task = tasks.get()
@@ -401,6 +402,9 @@ def _run_pool(pending: list[ShardTask], workers: int, on_progress, on_done) -> N
                 on_done(payload)
             elif kind == "error":
                 raise CollectError(f"worker failed on {payload}")
+    except KeyboardInterrupt:
+        _drain_finished(results, on_done)
+        raise
     finally:
         for p in procs:
             if p.is_alive():
@@ -409,6 +413,19 @@ def _run_pool(pending: list[ShardTask], workers: int, on_progress, on_done) -> N
             p.join(timeout=5)
         tasks.cancel_join_thread()
         results.cancel_join_thread()
+
+
+def _drain_finished(results, on_done) -> None:
+    """Record the shards whose 'done' message is already queued (on the way out)."""
+    while True:
+        try:
+            kind, _pid, payload = results.get(timeout=0.05)
+        except queue.Empty:
+            return
+        except Exception:  # noqa: BLE001 - a half-sent message: stop draining
+            return
+        if kind == "done":
+            on_done(payload)
 
 
 def collect(config: CollectConfig) -> dict:

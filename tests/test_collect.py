@@ -1,0 +1,274 @@
+"""Data collection: determinism, resume after interruption, faults, bad input, meta.json."""
+
+from __future__ import annotations
+
+import dataclasses
+import hashlib
+import json
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import time
+
+import numpy as np
+import pytest
+
+from perception import collect as col
+from perception import dataset as ds
+from perception.world import MAX_OBJECTS, WorldConfig
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+# 2 and 3 objects, 3 shards each (5, 5, 2 samples), short episodes: a few seconds per run.
+ARGS = ["--objects", "2", "3", "--samples", "12", "--shard-size", "5", "--episode-length", "3", "--seed", "7", "--no-progress"]
+
+
+def run(out, *extra, workers=1):
+    return col.main([*ARGS, "--out", str(out), "--workers", str(workers), *extra])
+
+
+def hashes(folder) -> dict:
+    out = {}
+    for n in sorted(os.listdir(folder)):
+        sub = os.path.join(folder, n)
+        if os.path.isdir(sub):
+            for f in sorted(os.listdir(sub)):
+                with open(os.path.join(sub, f), "rb") as fh:
+                    out[f"{n}/{f}"] = hashlib.sha256(fh.read()).hexdigest()
+    return out
+
+
+def error_of(argv) -> str:
+    with pytest.raises(SystemExit) as e:
+        col.main(argv)
+    msg = e.value.code
+    assert isinstance(msg, str) and msg.startswith("error: "), msg  # non-zero exit, a message
+    assert "\n" not in msg and "Traceback" not in msg
+    return msg
+
+
+@pytest.fixture(scope="module")
+def reference(tmp_path_factory):
+    out = tmp_path_factory.mktemp("ref") / "data"
+    assert run(out) == 0
+    return out
+
+
+# --- determinism -----------------------------------------------------------------------------
+@pytest.mark.sim
+def test_same_seed_same_bytes_with_one_or_two_workers(reference, tmp_path):
+    ref = hashes(reference)
+    assert len(ref) == 6
+    assert run(tmp_path / "two", workers=2) == 0
+    assert hashes(tmp_path / "two") == ref
+    meta = json.loads((reference / "meta.json").read_text())
+    assert {s["file"]: s["sha256"] for s in meta["shards"]} == ref
+
+
+@pytest.mark.sim
+def test_other_seed_other_data(reference, tmp_path):
+    argv = [a if a != "7" else "8" for a in ARGS]
+    assert col.main([*argv, "--out", str(tmp_path / "s8")]) == 0
+    other = hashes(tmp_path / "s8")
+    assert other.keys() == hashes(reference).keys()
+    assert not set(other.values()) & set(hashes(reference).values())
+
+
+@pytest.mark.sim
+def test_loaded_data_is_consistent(reference):
+    d = ds.load(reference)
+    assert len(d) == 24 and d.n_max == 3
+    np.testing.assert_array_equal(d.n_objects, [2] * 12 + [3] * 12)
+    np.testing.assert_array_equal(d.mask.sum(1), d.n_objects)
+    assert not d.obj_pre[:12, 2].any()
+    # episodes are unique across shards and their steps count up from 0
+    for ep in np.unique(d.episode):
+        steps = d.step[d.episode == ep]
+        np.testing.assert_array_equal(steps, np.arange(len(steps)))
+        assert len(steps) <= 3
+    assert len({int(e) // ds.MAX_EPISODES_PER_SHARD for e in d.episode}) == 6  # (n, shard) pairs
+    # the post-state of a step is the pre-state of the next step of its episode
+    nxt = np.flatnonzero((d.episode[1:] == d.episode[:-1]))
+    np.testing.assert_allclose(d.obj_post[nxt], d.obj_pre[nxt + 1], atol=1e-6)
+    # a held block rises by the lift height
+    rows = np.flatnonzero(d.grasp_ok)
+    lift = WorldConfig().lift_height
+    np.testing.assert_allclose(d.effect[rows, d.action[rows, 0], 2], lift, atol=0.01)
+
+
+@pytest.mark.sim
+def test_meta_json(reference):
+    meta = json.loads((reference / "meta.json").read_text())
+    assert meta["complete"] is True and meta["format_version"] == ds.FORMAT_VERSION
+    assert meta["features"] == ["short", "long", "x", "y", "z", "qx", "qy", "qz", "qw"]
+    assert meta["units"] == "m" and meta["effect_names"][2] == "lift_dz"
+    assert meta["action_fields"] == ["grasp_obj", "grasp_offset", "target_obj", "release_offset"]
+    assert meta["counts"] == {"2": 12, "3": 12} and meta["seed"] == 7 and meta["fidelity"] == "fast"
+    assert meta["episode_length"] == 3 and meta["shard_size"] == 5
+    assert meta["world_config"] == dataclasses.asdict(WorldConfig(fidelity="fast"))
+    assert [s["file"] for s in meta["shards"]] == [f"n{n}/shard_0000{i}.npz" for n in (2, 3) for i in range(3)]
+    stats = meta["stats"]["total"]
+    assert stats["samples"] == 24 and stats["interactions"] == 24 + stats["dropped"]
+    assert 0 <= stats["grasp_success_rate"] <= 1 and 0 <= stats["ride_along_fraction"] <= 1
+    assert sum(stats["tallest_stack"].values()) == 24
+    assert stats["interactions_per_s_per_worker"] > 0
+    assert set(meta["stats"]["per_objects"]) == {"2", "3"}
+    assert meta["runs"][-1]["status"] == "complete"
+
+
+# --- resume --------------------------------------------------------------------------------------
+@pytest.mark.sim
+def test_resume_after_lost_and_truncated_shards(reference, tmp_path):
+    out = tmp_path / "data"
+    shutil.copytree(reference, out)
+    (out / "n2" / "shard_00001.npz").unlink()
+    victim = out / "n3" / "shard_00000.npz"
+    victim.write_bytes(victim.read_bytes()[:100])
+    with pytest.raises(ds.DatasetError, match="truncated|missing"):
+        ds.load(out)
+    assert run(out, "--resume") == 0
+    assert hashes(out) == hashes(reference)
+    assert len(ds.load(out)) == 24
+    meta = json.loads((out / "meta.json").read_text())
+    assert meta["runs"][-1]["shards_collected"] == 2 and meta["runs"][-1]["resumed"]
+
+
+@pytest.mark.sim
+def test_resume_adopts_a_shard_meta_did_not_record(reference, tmp_path):
+    out = tmp_path / "data"
+    shutil.copytree(reference, out)
+    meta = json.loads((out / "meta.json").read_text())
+    recorded = dict(meta["shards"][4])
+    meta["shards"][4] = {k: recorded[k] for k in ("file", "objects", "index", "samples")} | {"done": False}
+    meta["complete"] = False
+    ds.write_meta(out, meta)
+    (out / "n3" / ".shard_00002.npz.xyz.tmp").write_bytes(b"half a shard")
+    assert run(out, "--resume") == 0  # nothing left to collect: the file on disk is valid
+    after = json.loads((out / "meta.json").read_text())
+    assert after["complete"] and after["shards"][4]["sha256"] == recorded["sha256"]
+    assert after["shards"][4]["stats"] == recorded["stats"]
+    assert after["runs"][-1]["shards_collected"] == 0
+    assert not (out / "n3" / ".shard_00002.npz.xyz.tmp").exists()
+
+
+@pytest.mark.sim
+def test_ctrl_c_keeps_finished_shards_and_resume_completes(reference, tmp_path):
+    out = tmp_path / "data"
+    cmd = [sys.executable, "-m", "perception.collect", *ARGS, "--out", str(out), "--workers", "2"]
+    proc = subprocess.Popen(cmd, cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    deadline = time.monotonic() + 60
+    while time.monotonic() < deadline and proc.poll() is None:
+        if os.path.isdir(out / "n2") and any(f.endswith(".npz") for f in os.listdir(out / "n2")):
+            break
+        time.sleep(0.02)
+    proc.send_signal(signal.SIGINT)
+    _, err = proc.communicate(timeout=60)
+    if proc.returncode == 0:  # the whole run finished before the signal: nothing to test
+        pytest.skip("collection finished before it could be interrupted")
+    assert "interrupted" in err and "--resume" in err and "Traceback" not in err
+    meta = json.loads((out / "meta.json").read_text())
+    assert meta["complete"] is False and meta["runs"][-1]["status"] == "interrupted"
+    done = [s for s in meta["shards"] if s["done"]]
+    on_disk = hashes(out)  # finished shards; meta.json may miss one written just before the signal
+    assert on_disk and {s["file"] for s in done} <= set(on_disk)
+    assert all(on_disk[f] == hashes(reference)[f] for f in on_disk)
+    assert not [f for _, _, fs in os.walk(out) for f in fs if f.endswith(".tmp")]
+    with pytest.raises(ds.DatasetError, match="unfinished"):
+        ds.load(out)
+    if done:
+        assert len(ds.load(out, partial=True)) == sum(s["samples"] for s in done)
+    assert run(out, "--resume", workers=2) == 0
+    assert hashes(out) == hashes(reference)
+    runs = json.loads((out / "meta.json").read_text())["runs"]
+    assert runs[-1]["shards_collected"] == 6 - len(on_disk)  # the kept shards were not redone
+
+
+@pytest.mark.sim
+def test_killed_worker_loses_no_finished_shard(reference, tmp_path, monkeypatch):
+    out = tmp_path / "data"
+    real = col.collect_shard
+
+    def dies_on_one_shard(task, progress=None):
+        if (task.objects, task.index) == (3, 1):
+            time.sleep(0.5)  # let the other worker finish its shard
+            os.kill(os.getpid(), signal.SIGKILL)
+        return real(task, progress)
+
+    monkeypatch.setattr(col, "collect_shard", dies_on_one_shard)  # inherited by forked workers
+    msg = error_of([*ARGS, "--out", str(out), "--workers", "2"])
+    assert "died" in msg and "n3/shard_00001.npz" in msg and "--resume" in msg
+    meta = json.loads((out / "meta.json").read_text())
+    done = {s["file"] for s in meta["shards"] if s["done"]}
+    assert {"n2/shard_00000.npz", "n2/shard_00001.npz"} <= done
+    monkeypatch.setattr(col, "collect_shard", real)
+    assert run(out, "--resume", workers=2) == 0
+    assert hashes(out) == hashes(reference)
+
+
+# --- bad input ------------------------------------------------------------------------------------
+@pytest.mark.parametrize(
+    "extra, expect",
+    [
+        (["--objects", "1"], "--objects 1"),
+        (["--objects", str(MAX_OBJECTS + 1)], f"--objects {MAX_OBJECTS + 1}"),
+        (["--objects", "2", "2"], "repeated"),
+        (["--samples", "0"], "--samples must be positive"),
+        (["--samples", "-5"], "--samples must be positive"),
+        (["--samples", "abc"], "invalid int value"),
+        (["--workers", "0"], "--workers"),
+        (["--episode-length", "0"], "--episode-length"),
+        (["--shard-size", "0"], "--shard-size"),
+        (["--fidelity", "slow"], "invalid choice"),
+        (["--resume", "--force"], "not allowed with"),
+    ],
+)
+def test_bad_arguments(tmp_path, extra, expect):
+    msg = error_of(["--objects", "2", "--samples", "3", "--out", str(tmp_path / "d"), "--no-progress", *extra])
+    assert expect in msg
+    assert not (tmp_path / "d").exists()
+
+
+def test_unwritable_out(tmp_path):
+    blocker = tmp_path / "file"
+    blocker.write_text("x")
+    msg = error_of(["--objects", "2", "--samples", "3", "--out", str(blocker / "sub"), "--no-progress"])
+    assert "not writable" in msg and str(blocker) in msg
+    assert "not a folder" in error_of(["--objects", "2", "--samples", "3", "--out", str(blocker), "--no-progress"])
+
+
+def test_non_empty_out(tmp_path):
+    (tmp_path / "stuff.txt").write_text("mine")
+    msg = error_of(["--objects", "2", "--samples", "3", "--out", str(tmp_path), "--no-progress"])
+    assert "not empty" in msg and "--resume" in msg and "--force" in msg
+    msg = error_of(["--objects", "2", "--samples", "3", "--out", str(tmp_path), "--force", "--no-progress"])
+    assert "refusing" in msg
+    assert (tmp_path / "stuff.txt").read_text() == "mine"
+    msg = error_of(["--objects", "2", "--samples", "3", "--out", str(tmp_path), "--resume", "--no-progress"])
+    assert "meta.json: missing" in msg
+
+
+@pytest.mark.sim
+def test_resume_with_other_options_is_refused_and_force_restarts(reference, tmp_path):
+    out = tmp_path / "data"
+    shutil.copytree(reference, out)
+    msg = error_of([*[a if a != "7" else "9" for a in ARGS], "--out", str(out), "--resume"])
+    assert "--seed is 9" in msg and "7" in msg
+    # options left out on --resume come from meta.json
+    assert col.main(["--out", str(out), "--resume", "--no-progress"]) == 0
+    assert hashes(out) == hashes(reference)
+    (out / "n9").mkdir()
+    assert col.main(["--objects", "2", "--samples", "2", "--shard-size", "5", "--seed", "7", "--out", str(out),
+                     "--force", "--no-progress"]) == 0
+    assert sorted(hashes(out)) == ["n2/shard_00000.npz"]
+    assert len(ds.load(out)) == 2
+
+
+def test_cli_error_is_one_line_on_stderr(tmp_path):
+    proc = subprocess.run(
+        [sys.executable, "-m", "perception.collect", "--objects", "1", "--samples", "3", "--out", str(tmp_path / "d")],
+        cwd=ROOT, capture_output=True, text=True, timeout=60,
+    )
+    assert proc.returncode != 0
+    lines = [ln for ln in proc.stderr.splitlines() if ln.strip() and not ln.startswith("pybullet build time")]
+    assert len(lines) == 1 and lines[0].startswith("error: --objects 1"), proc.stderr
