@@ -128,22 +128,43 @@ def make_transitions(n_episodes: int = 40, steps: int = 5, n_objects=(2, 3), see
     return SimpleNamespace(**arrays, meta=meta)
 
 
-def write_dataset(data, path) -> str:
-    """Save `data` so that `learning.data.load(path)` reads it back."""
-    try:
-        from perception import dataset as pds  # the real writer, once perception has one
-        writer = getattr(pds, "save", None) or getattr(pds, "write", None)
-    except ImportError:
-        writer = None
-    if writer is not None:
-        try:
-            writer(data, path)
-            return str(path)
-        except (TypeError, AttributeError):
-            pass  # its writer wants its own TransitionData type; fall back to the plain form
+def write_dataset(data, path, check: bool = True) -> str:
+    """Save `data` so that `learning.data.load(path)` reads it back: in perception's on-disk
+    format (one shard per object count, perception.dataset.write_shard / write_meta) when
+    perception is importable, else as plain `transitions.npz` + `meta.json`.
+    check=False writes the arrays as they are (to test how readers reject bad shards)."""
+    path = os.fspath(path)
     os.makedirs(path, exist_ok=True)
+    try:
+        from perception import dataset as pds
+    except ImportError:
+        pds = None
     arrays = {k: v for k, v in vars(data).items() if isinstance(v, np.ndarray)}
-    np.savez(os.path.join(path, "transitions.npz"), **arrays)
-    with open(os.path.join(path, "meta.json"), "w") as f:
-        json.dump(data.meta, f)
-    return str(path)
+    if pds is None or not hasattr(pds, "write_shard"):
+        np.savez(os.path.join(path, "transitions.npz"), **arrays)
+        with open(os.path.join(path, "meta.json"), "w") as f:
+            json.dump(data.meta, f)
+        return path
+    counts = data.mask.sum(1)
+    shards = []
+    for index, n in enumerate(sorted(set(counts.tolist()))):
+        rows = counts == n
+        part = {k: arrays[k][rows][:, :n] if k in ("obj_pre", "obj_post", "effect") else arrays[k][rows]
+                for k in ("obj_pre", "obj_post", "action", "effect", "carry", "grasp_ok", "episode", "step")}
+        part["step"] = part["step"].astype(np.int32)
+        file = pds.shard_name(n, 0)
+        target = os.path.join(path, *file.split("/"))
+        if check:
+            sha = pds.write_shard(target, part)
+        else:
+            blob = pds.shard_bytes({**part, "interactions": np.int64(0), "dropped": np.int64(0)})
+            os.makedirs(os.path.dirname(target), exist_ok=True)
+            with open(target, "wb") as f:
+                f.write(blob)
+            sha = None
+        shards.append({"file": file, "objects": int(n), "index": 0, "samples": int(rows.sum()),
+                       "done": True, **({"sha256": sha} if sha else {})})
+    meta = {**data.meta, "format_version": pds.FORMAT_VERSION, "complete": True, "shards": shards,
+            "table_top_z": TABLE_TOP}
+    pds.write_meta(path, meta)
+    return path

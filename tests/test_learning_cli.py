@@ -1,0 +1,129 @@
+"""learning/ entry points run in process: train -> checkpoint -> evaluate, determinism,
+resume, and one-line errors for bad input."""
+import json
+import os
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+import torch
+
+from learning import checkpoint, evaluate, train
+from learning.symbols import encode
+from learning_fixtures import make_transitions, write_dataset
+
+FAST = ["--batch-size", "64", "--hidden", "32", "--no-progress", "--threads", "1"]
+
+
+@pytest.fixture(scope="module")
+def data_dir(tmp_path_factory):
+    return write_dataset(make_transitions(30, 4, (2, 3), seed=11), tmp_path_factory.mktemp("d") / "syn")
+
+
+def _train(data_dir, out, *extra):
+    return train.main(["--data", str(data_dir), "--out", str(out), *FAST, *extra])
+
+
+def _state(path):
+    return torch.load(path, weights_only=True)["model"]
+
+
+def _same(a, b):
+    return a.keys() == b.keys() and all(torch.equal(a[k], b[k]) for k in a)
+
+
+def test_same_seed_same_weights(data_dir, tmp_path):
+    _train(data_dir, tmp_path / "a", "--epochs", "2", "--seed", "3")
+    _train(data_dir, tmp_path / "b", "--epochs", "2", "--seed", "3")
+    _train(data_dir, tmp_path / "c", "--epochs", "2", "--seed", "4")
+    a, b, c = (_state(tmp_path / x / "last.pt") for x in "abc")
+    assert _same(a, b)
+    assert not _same(a, c)
+
+
+def test_resume_continues_exactly(data_dir, tmp_path):
+    _train(data_dir, tmp_path / "full", "--epochs", "3")
+    _train(data_dir, tmp_path / "part", "--epochs", "3", "--stop-after", "1")
+    assert len(open(tmp_path / "part" / "metrics.jsonl").readlines()) == 1
+    summary = _train(data_dir, tmp_path / "part", "--epochs", "3", "--resume")
+    assert summary["finished"] and summary["epochs"] == 3
+    assert _same(_state(tmp_path / "full" / "last.pt"), _state(tmp_path / "part" / "last.pt"))
+    rows = [json.loads(l) for l in open(tmp_path / "part" / "metrics.jsonl")]
+    assert [r["epoch"] for r in rows] == [1, 2, 3]
+    with pytest.raises(SystemExit, match="relational"):  # resuming as another model kind
+        _train(data_dir, tmp_path / "part", "--epochs", "4", "--resume", "--model", "deepsym")
+
+
+def test_train_then_evaluate(data_dir, tmp_path):
+    run = tmp_path / "rel"
+    _train(data_dir, run, "--epochs", "3", "--model", "relational")
+    for name in ("model.pt", "last.pt", "config.json", "metrics.jsonl"):
+        assert (run / name).is_file()
+    cfg = json.load(open(run / "config.json"))
+    assert cfg["model"]["frame"] == "state" and cfg["train"]["model"] == "relational"
+    row = json.loads(open(run / "metrics.jsonl").readline())
+    assert {"epoch", "wall_s", "train_loss", "val_error_cm"} <= row.keys()
+    res = evaluate.main(["--run", str(run), "--data", str(data_dir), "--threads", "1"])
+    out = run / "eval"
+    for name in ("metrics.json", "metrics.md", "sequence_error.png", "symbols.png", "relations.png"):
+        assert (out / name).is_file(), name
+    metrics = json.load(open(out / "metrics.json"))
+    assert np.isfinite(metrics["effect"]["sum_cm"]) and len(metrics["effect"]["per_dim_cm"]) == 6
+    assert metrics["effect"]["sum_cm_padded"] <= metrics["effect"]["sum_cm"]
+    assert metrics["sequence"]["k"][0] == 1 and res["effect"]["sum_cm"] == metrics["effect"]["sum_cm"]
+    assert "| **sum over 6 dims** |" in open(out / "metrics.md").read()
+    # the checkpoint alone gives the symbols symbolic/ uses
+    model, meta = checkpoint.load_model(run / "model.pt")
+    d = make_transitions(3, 2, 3, seed=1)
+    bits, rels = encode(model, d.obj_pre, d.mask)
+    assert bits.shape == (6, 3, 4) and rels.shape == (6, 4, 3, 3)
+    assert meta["frame"] == "state" and "normaliser" in meta
+
+
+@pytest.mark.parametrize("kind", ["deepsym", "attentive"])
+def test_baselines_through_the_clis(data_dir, tmp_path, kind):
+    run = tmp_path / kind
+    _train(data_dir, run, "--epochs", "1", "--model", kind, "--frame", "paper", "--bits", "3")
+    res = evaluate.main(["--run", str(run), "--model", kind, "--no-plots", "--max-actions", "2", "--threads", "1"])
+    assert np.isfinite(res["effect"]["sum_cm"]) and res["frame"] == "paper"
+
+
+def test_time_budget_stops(data_dir, tmp_path):
+    summary = _train(data_dir, tmp_path / "t", "--time-budget", "0.5")
+    assert summary["finished"] and summary["wall_s"] < 5
+
+
+def _one_line_error(capsys, fn, argv, match):
+    with pytest.raises(SystemExit) as e:
+        fn(argv)
+    code = e.value.code
+    msg = code if isinstance(code, str) else capsys.readouterr().err.strip()
+    assert code != 0 and code is not None
+    assert len(msg.strip().splitlines()) == 1 and match in msg, msg
+
+
+def test_bad_input_errors(data_dir, tmp_path, capsys):
+    _one_line_error(capsys, train.main, ["--data", str(tmp_path / "nope"), "--out", str(tmp_path / "o")], "no such data folder")
+    _one_line_error(capsys, train.main, ["--data", str(data_dir), "--out", str(tmp_path / "o"), "--model", "cnn"], "invalid choice")
+    _one_line_error(capsys, train.main, ["--data", str(data_dir), "--out", str(tmp_path / "o"), "--frame", "world"], "invalid choice")
+    _one_line_error(capsys, train.main, ["--data", str(data_dir), "--out", str(tmp_path / "o"), "--epochs", "0"], "at least 1")
+    bad = make_transitions(6, 2, 2)
+    bad.obj_post = bad.obj_post[:, :, :8]
+    bad_dir = write_dataset(bad, tmp_path / "bad", check=False)
+    _one_line_error(capsys, train.main, ["--data", bad_dir, "--out", str(tmp_path / "o")], "obj_post")
+    run = tmp_path / "r"
+    _train(data_dir, run, "--epochs", "1", "--model", "attentive")
+    _one_line_error(capsys, evaluate.main, ["--run", str(run), "--model", "relational"], "'attentive' model")
+    _one_line_error(capsys, evaluate.main, ["--run", str(tmp_path / "none")], "no such run")
+    (tmp_path / "junk").mkdir()
+    (tmp_path / "junk" / "model.pt").write_bytes(b"not a checkpoint")
+    _one_line_error(capsys, evaluate.main, ["--run", str(tmp_path / "junk")], "not a readable checkpoint")
+
+
+def test_exit_code_and_no_traceback_from_the_shell(tmp_path):
+    env = {**os.environ, "PYTHONPATH": os.path.dirname(os.path.dirname(os.path.abspath(__file__)))}
+    p = subprocess.run([sys.executable, "-m", "learning.evaluate", "--run", str(tmp_path / "none")],
+                       capture_output=True, text=True, env=env, timeout=120)
+    assert p.returncode == 1
+    assert p.stderr.strip().count("\n") == 0 and "Traceback" not in p.stderr
