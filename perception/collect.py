@@ -3,7 +3,8 @@
     python -m perception.collect --objects 2 3 4 --samples N --workers W --seed S --out DIR
         [--resume | --force] [--fidelity fast|full] [--episode-length K] [--shard-size M]
 
-N samples are collected per object count. The work is cut into shards of M samples (the
+N samples are collected per object count (or one N per object count: `--objects 2 3 4
+--samples 120000 180000 240000` gives the paper's sizes). The work is cut into shards of M samples (the
 last shard of an object count may be smaller). A shard is an independent task: a fresh
 `TabletopWorld` and its own generator `default_rng(SeedSequence([seed, n, shard_index]))`,
 so its bytes depend only on (seed, n, shard index, fidelity, episode length, shard size):
@@ -50,7 +51,7 @@ class CollectConfig:
     """What `python -m perception.collect` runs with (each field is a command-line option)."""
 
     objects: tuple[int, ...] = (2, 3, 4)  # object counts, one sub-dataset (n<k>/ shards) each
-    samples: int = 1000  # kept samples per object count
+    samples: int | tuple[int, ...] = 1000  # kept samples per object count (or one per count)
     workers: int = 1  # worker processes (1: collect in this process); never changes the data
     seed: int = 0  # root seed; shard (n, i) draws from SeedSequence([seed, n, i])
     out: str = "data/default"  # output folder: meta.json and n<k>/shard_<i>.npz
@@ -61,9 +62,16 @@ class CollectConfig:
     shard_size: int = 1000  # samples per shard (the unit of work, of resuming and of files)
     progress: bool = True  # show a tqdm progress bar over samples (stderr)
 
+    def counts(self) -> dict[int, int]:
+        """Object count -> samples to collect."""
+        if isinstance(self.samples, int):
+            return {n: self.samples for n in self.objects}
+        return dict(zip(self.objects, self.samples))
+
     def identity(self) -> dict:
         d = dataclasses.asdict(self)
         d["objects"] = list(self.objects)
+        d["samples"] = self.samples if isinstance(self.samples, int) else list(self.samples)
         return {k: d[k] for k in IDENTITY}
 
 
@@ -205,9 +213,9 @@ def _worker_main(tasks, results) -> None:
 # --- the run -------------------------------------------------------------------------------------
 def _plan(config: CollectConfig) -> list[ShardTask]:
     tasks = []
-    for n in config.objects:
-        for i in range(math.ceil(config.samples / config.shard_size)):
-            size = min(config.shard_size, config.samples - i * config.shard_size)
+    for n, samples in config.counts().items():
+        for i in range(math.ceil(samples / config.shard_size)):
+            size = min(config.shard_size, samples - i * config.shard_size)
             tasks.append(ShardTask(config.out, n, i, size, config.seed, config.fidelity, config.episode_length))
     return tasks
 
@@ -267,7 +275,7 @@ def _base_meta(config: CollectConfig, tasks: list[ShardTask]) -> dict:
         "complete": False,
         "config": config.identity(),
         "objects": list(config.objects),
-        "counts": {str(n): config.samples for n in config.objects},
+        "counts": {str(n): c for n, c in config.counts().items()},
         "seed": config.seed,
         "fidelity": config.fidelity,
         "episode_length": config.episode_length,
@@ -463,7 +471,7 @@ def collect(config: CollectConfig) -> dict:
     if config.progress:
         from tqdm import tqdm
 
-        bar = tqdm(total=config.samples * len(config.objects), initial=sum(e["samples"] for e in entries.values() if e.get("done")),
+        bar = tqdm(total=sum(config.counts().values()), initial=sum(e["samples"] for e in entries.values() if e.get("done")),
                    unit="sample", desc=f"collect {config.out}", file=sys.stderr, dynamic_ncols=True, smoothing=0.05)
 
     def on_progress(k: int) -> None:
@@ -533,7 +541,8 @@ def _parser() -> argparse.ArgumentParser:
                 formatter_class=argparse.ArgumentDefaultsHelpFormatter)
     # Identity options default to None so that --resume can take them from meta.json.
     p.add_argument("--objects", type=int, nargs="+", default=None, help=f"object counts (default {' '.join(map(str, d.objects))})")
-    p.add_argument("--samples", type=int, default=None, help=f"samples per object count (default {d.samples})")
+    p.add_argument("--samples", type=int, nargs="+", default=None,
+                   help=f"samples per object count, one value or one per --objects entry (default {d.samples})")
     p.add_argument("--workers", type=int, default=d.workers, help="worker processes")
     p.add_argument("--seed", type=int, default=None, help=f"root seed (default {d.seed})")
     p.add_argument("--out", required=True, help="output folder")
@@ -562,7 +571,16 @@ def config_from_args(argv=None) -> CollectConfig:
     for k in IDENTITY:
         if values[k] is None:
             values[k] = getattr(defaults, k)
-    return CollectConfig(objects=tuple(sorted(values["objects"])), samples=values["samples"], workers=args.workers,
+    objects, samples = list(values["objects"]), values["samples"]
+    if isinstance(samples, (list, tuple)):
+        if len(samples) == 1:
+            samples = int(samples[0])
+        elif len(samples) != len(objects):
+            raise CollectError(f"--samples takes one value or one per object count ({len(objects)}), got {len(samples)}")
+        else:  # sorted together with the object counts
+            objects, samples = map(list, zip(*sorted(zip(objects, samples))))
+            samples = tuple(int(c) for c in samples)
+    return CollectConfig(objects=tuple(sorted(objects)), samples=samples, workers=args.workers,
                          seed=values["seed"], out=args.out, resume=args.resume, force=args.force,
                          fidelity=values["fidelity"], episode_length=values["episode_length"],
                          shard_size=values["shard_size"], progress=not args.no_progress)
@@ -578,8 +596,12 @@ def _validate(config: CollectConfig) -> None:
             raise CollectError(f"--objects {n}: scenes need 2..{MAX_OBJECTS} objects (the action moves one object onto another)")
         if not _fits(n):
             raise CollectError(f"--objects {n}: {n} blocks do not fit on the table workspace")
-    if config.samples <= 0:
-        raise CollectError(f"--samples must be positive, got {config.samples}")
+    counts = config.counts()
+    if isinstance(config.samples, tuple) and len(config.samples) != len(config.objects):
+        raise CollectError(f"--samples takes one value or one per object count ({len(config.objects)})")
+    for c in counts.values():
+        if c <= 0:
+            raise CollectError(f"--samples must be positive, got {c}")
     if config.workers < 1:
         raise CollectError(f"--workers must be at least 1, got {config.workers}")
     if config.seed < 0:
@@ -590,8 +612,8 @@ def _validate(config: CollectConfig) -> None:
         raise CollectError(f"--episode-length must be at least 1, got {config.episode_length}")
     if not 1 <= config.shard_size <= MAX_SHARD_SIZE:
         raise CollectError(f"--shard-size must be in 1..{MAX_SHARD_SIZE}, got {config.shard_size}")
-    if math.ceil(config.samples / config.shard_size) > ds.MAX_SHARDS:
-        raise CollectError(f"--samples {config.samples} needs more than {ds.MAX_SHARDS} shards; raise --shard-size")
+    if math.ceil(max(counts.values()) / config.shard_size) > ds.MAX_SHARDS:
+        raise CollectError(f"--samples {max(counts.values())} needs more than {ds.MAX_SHARDS} shards; raise --shard-size")
 
 
 def _fits(n: int) -> bool:

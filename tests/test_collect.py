@@ -272,3 +272,13 @@ def test_cli_error_is_one_line_on_stderr(tmp_path):
     assert proc.returncode != 0
     lines = [ln for ln in proc.stderr.splitlines() if ln.strip() and not ln.startswith("pybullet build time")]
     assert len(lines) == 1 and lines[0].startswith("error: --objects 1"), proc.stderr
+
+
+def test_samples_per_object_count(tmp_path):
+    cfg = col.config_from_args(["--objects", "4", "2", "--samples", "30", "50", "--out", str(tmp_path / "d")])
+    assert cfg.objects == (2, 4) and cfg.counts() == {2: 50, 4: 30}
+    assert cfg.identity()["samples"] == [50, 30]
+    assert col.config_from_args(["--objects", "3", "2", "--samples", "7", "--out", "x"]).counts() == {2: 7, 3: 7}
+    tasks = col._plan(dataclasses.replace(cfg, shard_size=20))
+    assert [(t.objects, t.index, t.samples) for t in tasks] == [(2, 0, 20), (2, 1, 20), (2, 2, 10), (4, 0, 20), (4, 1, 10)]
+    assert "one value or one per object count" in error_of(["--objects", "2", "3", "4", "--samples", "1", "2", "--out", "x"])
