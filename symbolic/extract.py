@@ -1,0 +1,295 @@
+"""From a trained model and a transition dataset to symbols, operators and PDDL.
+
+    python -m symbolic.extract --run runs/NAME --data data/NAME --out domains/NAME \\
+        [--max-depth D] [--min-support K] [--holdout 0.1] [--seed 0]
+
+Writes to OUT: symbols.npz (the symbolic dataset), operators.json, domain.pddl,
+domain_prob.pddl (PPDDL), report.md and config.json (the configuration it ran with).
+
+The model-dependent part is small and separate: ``load_encoder(run)`` turns the checkpoint
+into ``encode_fn(features, mask) -> (bits, rel)`` and ``binarise`` only ever sees that
+function. Expected interfaces of the other packages:
+
+- ``learning.checkpoint.load_model(path)`` returns the model; the model has a method
+  ``symbols(features, mask)`` (or ``encode``) taking float features (S, N, F) and a bool mask
+  (S, N) and returning deterministic binary object symbols (S, N, B) and relations
+  (S, H, N, N) (no Gumbel noise; a bit is on when its logit is positive).
+- ``perception.dataset.load(dir)`` returns a mapping or object with the per-object features
+  before and after the action (``obj_pre`` / ``obj_post``, also accepted: ``state`` /
+  ``post_state``), ``action`` ((S, 4) [x, g, y, r] or per-object rows (S, N, 4)
+  [is-grasped, grasp offset, is-target, release offset]) and ``mask`` (S, N).
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from dataclasses import asdict, dataclass
+from pathlib import Path
+from typing import Callable, Mapping
+
+import numpy as np
+
+from .dataset import SymbolicDataset
+from .operators import LearnConfig, OperatorSet, exact_match, learn_operators, write_text_atomic
+from .pddl import write_domain, write_prob_domain
+
+
+@dataclass
+class ExtractConfig:
+    run: str
+    data: str
+    out: str
+    max_depth: int | None = 10
+    min_support: int = 5
+    merge_kinds: bool = True
+    merge_tolerance: float = 0.01
+    exists_bit_features: bool = True
+    holdout: float = 0.1      # share of transitions kept out of learning to measure exact match
+    batch_size: int = 4096
+    seed: int = 0
+    progress: bool = True
+
+
+class ExtractError(Exception):
+    """A user-facing, one-line error; ``code`` is the exit status."""
+
+    def __init__(self, message: str, code: int = 2):
+        super().__init__(message)
+        self.code = code
+
+
+EncodeFn = Callable[[np.ndarray, np.ndarray], tuple]
+
+
+# ------------------------------------------------------------------------------------------
+# Model- and data-dependent part
+# ------------------------------------------------------------------------------------------
+def load_encoder(run_dir: str | Path) -> EncodeFn:
+    """``encode_fn(features, mask) -> (bits, rel)`` from the checkpoint RUN/model.pt."""
+    path = Path(run_dir) / "model.pt"
+    if not path.is_file():
+        raise ExtractError(f"{run_dir}: no checkpoint (expected {path})")
+    try:
+        from learning.checkpoint import load_model
+    except ImportError as e:
+        raise ExtractError(f"cannot import learning.checkpoint.load_model ({e})") from None
+    try:
+        model = load_model(path)
+    except Exception as e:
+        raise ExtractError(f"{path}: cannot load the model ({type(e).__name__}: {e})") from None
+    method = getattr(model, "symbols", None) or getattr(model, "encode", None)
+    if method is None:
+        raise ExtractError(f"{path}: the model has no symbols(features, mask) method")
+    import torch
+
+    if hasattr(model, "eval"):
+        model.eval()
+
+    def encode(features, mask):
+        with torch.no_grad():
+            f = torch.as_tensor(np.asarray(features), dtype=torch.float32)
+            m = torch.as_tensor(np.asarray(mask), dtype=torch.bool)
+            bits, rel = method(f, m)
+        return bits.detach().cpu().numpy(), rel.detach().cpu().numpy()
+
+    return encode
+
+
+def _field(data, names, what, source):
+    get = data.get if isinstance(data, Mapping) else lambda n: getattr(data, n, None)
+    for n in names:
+        v = get(n)
+        if v is not None:
+            return np.asarray(v)
+    have = sorted(data) if isinstance(data, Mapping) else [k for k in dir(data) if not k.startswith("_")]
+    raise ExtractError(f"{source}: the dataset has no {what} (looked for {', '.join(names)}; has {have})")
+
+
+def action_from_rows(rows: np.ndarray) -> np.ndarray:
+    """Per-object action rows (S, N, 4) [is-grasped, grasp offset, is-target, release offset]
+    -> (S, 4) [x, g, y, r]."""
+    rows = np.asarray(rows)
+    s = np.arange(rows.shape[0])
+    x = rows[:, :, 0].argmax(1)
+    y = rows[:, :, 2].argmax(1)
+    return np.stack([x, np.rint(rows[s, x, 1]), y, np.rint(rows[s, y, 3])], 1).astype(np.int64)
+
+
+def load_transitions(data_dir: str | Path) -> dict:
+    """obj_pre, obj_post, action (S, 4), mask from ``perception.dataset.load``."""
+    if not Path(data_dir).exists():
+        raise ExtractError(f"{data_dir}: no such data folder")
+    try:
+        from perception.dataset import load
+    except ImportError as e:
+        raise ExtractError(f"cannot import perception.dataset.load ({e})") from None
+    try:
+        data = load(data_dir)
+    except Exception as e:
+        raise ExtractError(f"{data_dir}: cannot load the dataset ({type(e).__name__}: {e})") from None
+    out = {"obj_pre": _field(data, ("obj_pre", "state", "pre_state"), "pre-state features", data_dir),
+           "obj_post": _field(data, ("obj_post", "post_state", "next_state"), "post-state features", data_dir),
+           "action": _field(data, ("action", "actions"), "actions", data_dir),
+           "mask": _field(data, ("mask",), "object mask", data_dir)}
+    if out["action"].ndim == 3:
+        out["action"] = action_from_rows(out["action"])
+    return out
+
+
+# ------------------------------------------------------------------------------------------
+# Binarisation
+# ------------------------------------------------------------------------------------------
+def _binary(a, name: str) -> np.ndarray:
+    a = np.asarray(a)
+    if a.dtype != bool:
+        if a.size and not np.isin(a, (0, 1)).all():
+            raise ValueError(f"encode_fn returned non-binary {name} (values in "
+                             f"[{a.min():.3g}, {a.max():.3g}]); it must return 0/1 symbols")
+        a = a.astype(bool)
+    return a
+
+
+def binarise(encode_fn: EncodeFn, obj_pre, obj_post, action, mask, batch_size: int = 4096,
+             progress: bool = False, source: str = "binarise") -> SymbolicDataset:
+    """Symbols of every pre- and post-state. ``encode_fn(features, mask)`` -> bits (S, N, B),
+    rel (S, H, N, N), binary. Padded objects' symbols and relations are cleared."""
+    obj_pre, obj_post = np.asarray(obj_pre), np.asarray(obj_post)
+    mask = np.asarray(mask, dtype=bool)
+    action = np.asarray(action)
+    if obj_pre.ndim != 3 or obj_post.shape != obj_pre.shape:
+        raise ValueError(f"{source}: obj_pre and obj_post must be (S, N, F) of one shape, got "
+                         f"{obj_pre.shape} and {obj_post.shape}")
+    S, N, _ = obj_pre.shape
+    if mask.shape != (S, N):
+        raise ValueError(f"{source}: mask must be ({S}, {N}), got {mask.shape}")
+    outs = {"pre": ([], []), "post": ([], [])}
+    starts = range(0, S, max(1, batch_size))
+    if progress:
+        from tqdm import tqdm
+        starts = tqdm(starts, desc="binarise", unit="batch")
+    for a in starts:
+        m = mask[a:a + batch_size]
+        for key, feats in (("pre", obj_pre), ("post", obj_post)):
+            bits, rel = encode_fn(feats[a:a + batch_size], m)
+            bits, rel = _binary(bits, "bits"), _binary(rel, "relations")
+            n = len(m)
+            if bits.ndim != 3 or bits.shape[:2] != (n, N):
+                raise ValueError(f"{source}: encode_fn bits must be ({n}, {N}, B), got {bits.shape}")
+            if rel.ndim != 4 or rel.shape[0] != n or rel.shape[2:] != (N, N):
+                raise ValueError(f"{source}: encode_fn relations must be ({n}, H, {N}, {N}), got {rel.shape}")
+            bits = bits & m[:, :, None]
+            rel = rel & (m[:, None, :, None] & m[:, None, None, :])
+            outs[key][0].append(bits)
+            outs[key][1].append(rel)
+    cat = lambda l: np.concatenate(l) if l else np.zeros((0,), dtype=bool)
+    return SymbolicDataset(cat(outs["pre"][0]), cat(outs["pre"][1]), action,
+                           cat(outs["post"][0]), cat(outs["post"][1]), mask, source=source)
+
+
+# ------------------------------------------------------------------------------------------
+# Report and entry point
+# ------------------------------------------------------------------------------------------
+def report_markdown(cfg: ExtractConfig, ds: SymbolicDataset, ops: OperatorSet,
+                    heldout: float | None) -> str:
+    st = ops.stats
+    lines = [f"# Symbolic domain from `{cfg.run}` on `{cfg.data}`", "",
+             "## Symbolic dataset", "", ds.summary_markdown(), "",
+             "## Operators", "",
+             f"- {len(ops)} operators in {len(ops.groups)} groups of action kinds (g, r): "
+             + "; ".join(" ".join(f"({g},{r})" for g, r in grp) for grp in ops.groups),
+             f"- exact-match of predicted post-symbols, training transitions: "
+             f"{st.get('train_exact_match', float('nan')):.4f}"
+             + ("" if heldout is None else f"; held-out ({cfg.holdout:.0%}): {heldout:.4f}"),
+             f"- per kind (training): {st.get('train_exact_match_per_kind', {})}", "",
+             "| operator | offsets | support | p | preconditions | effects | lifted effects |",
+             "|---|---|---|---|---|---|---|"]
+    for op in ops.operators:
+        lines.append(f"| {op.name} | {' '.join(f'({g},{r})' for g, r in op.offsets)} | {op.support} "
+                     f"| {op.probability:.3f} | {' '.join(c.pddl() for c in op.preconditions)} "
+                     f"| {' '.join(e.pddl() for e in op.effects)} | {len(op.lifted_effects)} |")
+    return "\n".join(lines) + "\n"
+
+
+def run(cfg: ExtractConfig) -> dict:
+    encode_fn = load_encoder(cfg.run)
+    data = load_transitions(cfg.data)
+    try:
+        ds = binarise(encode_fn, data["obj_pre"], data["obj_post"], data["action"], data["mask"],
+                      cfg.batch_size, cfg.progress, source=str(cfg.data))
+    except ValueError as e:
+        raise ExtractError(str(e)) from None
+    except Exception as e:  # shape mismatch inside the model, etc.
+        msg = str(e).splitlines()[0] if str(e) else type(e).__name__
+        raise ExtractError(f"{cfg.data}: does not match the model in {cfg.run} ({type(e).__name__}: {msg})") from None
+    out = Path(cfg.out)
+    out.mkdir(parents=True, exist_ok=True)
+    paths = {"symbols": ds.save(out / "symbols.npz")}
+    rng = np.random.default_rng(cfg.seed)
+    train, test = ds, None
+    if 0 < cfg.holdout < 1 and ds.n_samples >= 20:
+        test, train = ds.split([cfg.holdout, 1 - cfg.holdout], rng)
+    lc = LearnConfig(max_depth=cfg.max_depth, min_support=cfg.min_support,
+                     exists_bit_features=cfg.exists_bit_features, merge_kinds=cfg.merge_kinds,
+                     merge_tolerance=cfg.merge_tolerance, seed=cfg.seed)
+    try:
+        ops = learn_operators(train, lc, progress=cfg.progress)
+    except ValueError as e:
+        raise ExtractError(str(e)) from None
+    if len(ops) == 0:
+        raise ExtractError(f"{cfg.data}: the decision trees yield no operator (every leaf is "
+                           f"'no change' or has fewer than --min-support {cfg.min_support} "
+                           f"transitions)", code=3)
+    heldout = None if test is None else exact_match(ops, test)
+    if heldout is not None:
+        ops = OperatorSet(ops.n_bits, ops.n_heads, ops.operators, ops.groups, ops.config,
+                          {**ops.stats, "heldout_exact_match": heldout, "heldout_samples": test.n_samples})
+    paths["operators"] = ops.save(out / "operators.json")
+    paths["domain"] = write_domain(ops, out / "domain.pddl")
+    paths["domain_prob"] = write_prob_domain(ops, out / "domain_prob.pddl")
+    paths["report"] = write_text_atomic(out / "report.md", report_markdown(cfg, ds, ops, heldout))
+    paths["config"] = write_text_atomic(out / "config.json", json.dumps(asdict(cfg), indent=1) + "\n")
+    return paths
+
+
+def parse_args(argv=None) -> ExtractConfig:
+    d = ExtractConfig("", "", "")
+    p = argparse.ArgumentParser(prog="python -m symbolic.extract", description=__doc__.split("\n")[0])
+    p.add_argument("--run", required=True, help="training run folder with model.pt")
+    p.add_argument("--data", required=True, help="transition dataset folder (perception.collect)")
+    p.add_argument("--out", required=True, help="output folder (e.g. domains/NAME)")
+    p.add_argument("--max-depth", type=int, default=d.max_depth, help="max depth of every tree (0: unlimited)")
+    p.add_argument("--min-support", type=int, default=d.min_support,
+                   help="min transitions per leaf; smaller leaves yield no operator")
+    p.add_argument("--no-merge-kinds", action="store_true", help="one model per (g, r) kind")
+    p.add_argument("--merge-tolerance", type=float, default=d.merge_tolerance)
+    p.add_argument("--no-exists-bit-features", action="store_true",
+                   help="existential features without a bit of the other object")
+    p.add_argument("--holdout", type=float, default=d.holdout)
+    p.add_argument("--batch-size", type=int, default=d.batch_size)
+    p.add_argument("--seed", type=int, default=d.seed)
+    p.add_argument("--no-progress", action="store_true")
+    a = p.parse_args(argv)
+    if a.min_support < 1:
+        p.error("--min-support must be >= 1")
+    return ExtractConfig(run=a.run, data=a.data, out=a.out,
+                         max_depth=None if a.max_depth == 0 else a.max_depth,
+                         min_support=a.min_support, merge_kinds=not a.no_merge_kinds,
+                         merge_tolerance=a.merge_tolerance,
+                         exists_bit_features=not a.no_exists_bit_features, holdout=a.holdout,
+                         batch_size=a.batch_size, seed=a.seed, progress=not a.no_progress)
+
+
+def main(argv=None) -> int:
+    cfg = parse_args(argv)
+    try:
+        paths = run(cfg)
+    except ExtractError as e:
+        print(f"error: {e}", file=sys.stderr)
+        return e.code
+    print(f"wrote {', '.join(str(p) for p in paths.values())}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,701 @@
+"""Learning lifted operators from a symbolic dataset with decision trees.
+
+The robot's one action is lifted over the grasped object ``?x``, the object released on ``?y``
+and the discrete offsets (g, r). For every group of action kinds (g, r) (each kind alone, or
+kinds merged because they behave alike, see ``LearnConfig.merge_kinds``) three trees are fit:
+
+1. **Operator tree** on features of the bound objects: bits of ``?x`` and ``?y``, relations
+   ``r_h(?x,?y)``, ``r_h(?y,?x)``, ``r_h(?x,?x)``, ``r_h(?y,?y)``, and existential features
+   about the other objects, ``exists ?z: r_h(?z,?x)`` (and ``r_h(?x,?z)``, ``r_h(?z,?y)``,
+   ``r_h(?y,?z)``), optionally with a bit of ``?z`` on or off in the body. Its class is the set
+   of changes of the atoms over {?x, ?y} (add / delete literals); when none of them change
+   but another object does, the class is "only others change"; "nothing changes" is the
+   no-op class. Each leaf whose support reaches ``min_support`` and whose majority class is
+   not "nothing changes" becomes an ``Operator``: the path's literals (positive and negated)
+   are its preconditions, the majority class its effects.
+
+2. **Object tree** for the lifted effects on every other object ``?z``: one row per (transition,
+   other object) of the transitions that ended in their operator's majority class; features:
+   the bound literals above (without existentials), ``?z``'s bits, ``?z``'s relations to and
+   from ``?x``, ``?y`` and itself, and which operator leaf the transition fell in; class: the
+   changes of ``?z``'s bits and of the relation atoms between ``?z`` and ``?x``/``?y``/itself.
+   Each leaf with a non-empty majority class becomes a quantified conditional effect
+   ``(forall (?z) (when (and <path>) (and <changes>)))`` of the operators it is consistent with.
+   This is what moves the blocks riding on a lifted block, or frees the block it stood on.
+
+3. **Pair tree** for changes of relations between two other objects ``?z``, ``?w`` (e.g. a
+   riding block that becomes "above" every block of the target tower): rows are ordered pairs
+   of other objects, features both objects' patterns plus ``r_h(?z,?w)``, ``r_h(?w,?z)``;
+   class: the changes of ``r_h(?z,?w)``. Leaves become ``(forall (?z ?w) (when ...))`` effects.
+
+All effects are evaluated on the pre-state (PDDL semantics: deletes first, then adds). The
+semantics is implemented once, in ``predict`` / ``apply_operators``, and the PDDL written by
+``symbolic.pddl`` says the same thing.
+"""
+from __future__ import annotations
+
+import json
+import os
+import tempfile
+from collections import Counter
+from dataclasses import asdict, dataclass, field, replace
+from pathlib import Path
+from typing import Iterable, Mapping, Sequence
+
+import numpy as np
+from sklearn.tree import DecisionTreeClassifier
+
+from .dataset import OFFSETS, SymbolicDataset
+from .symbols import (BOUND_VARS, W, X, Y, Z, ExistsLiteral, ForallEffect, Literal, bit,
+                      condition_from_json, evaluate_all, make_predicates, rel, sort_literals)
+
+FORMAT = "symbolic-operators/1"
+Kind = tuple[int, int]
+
+
+# ------------------------------------------------------------------------------------------
+# Data structures
+# ------------------------------------------------------------------------------------------
+@dataclass(frozen=True)
+class LearnConfig:
+    max_depth: int | None = 10          # of every tree
+    min_support: int = 5                # min samples per leaf; leaves below it yield nothing
+    exists_features: bool = True        # "exists ?z: r_h(?z, ?x)" etc.
+    exists_bit_features: bool = True    # "exists ?z: b_i(?z) and r_h(?z, ?x)" (and "not b_i")
+    merge_kinds: bool = True            # merge (g, r) kinds whose models predict each other
+    merge_tolerance: float = 0.01       # allowed exact-match loss when merging kinds
+    lifted_effects: bool = True         # learn the object and pair trees
+    lifted_min_leaf: int = 1            # min rows per leaf of those trees (rules still need min_support)
+    seed: int = 0
+
+
+@dataclass(frozen=True)
+class Outcome:
+    """One effect class seen in an operator's leaf (for the probabilistic domain)."""
+
+    probability: float
+    count: int
+    effects: tuple[Literal, ...]  # changes of atoms over ?x, ?y
+    lifted: bool                  # whether the operator's lifted effects happen in this outcome
+
+    def to_json(self) -> dict:
+        return {"probability": float(self.probability), "count": int(self.count),
+                "effects": [e.pddl() for e in self.effects], "lifted": bool(self.lifted)}
+
+    @staticmethod
+    def from_json(d: Mapping) -> "Outcome":
+        return Outcome(float(d["probability"]), int(d["count"]),
+                       tuple(Literal.from_pddl(s) for s in d["effects"]), bool(d["lifted"]))
+
+
+@dataclass(frozen=True)
+class Operator:
+    """A lifted operator ``name(?x ?y)``; ``?x != ?y`` is always required.
+
+    ``offsets``: the (g, r) action kinds it stands for; the first is the one to execute.
+    ``support``: training transitions in its leaf; ``probability``: share of them that showed
+    exactly ``effects`` (+ ``lifted_effects``); ``outcomes``: every class seen in the leaf.
+    """
+
+    name: str
+    offsets: tuple[Kind, ...]
+    preconditions: tuple  # Literal | ExistsLiteral, over ?x ?y
+    effects: tuple[Literal, ...]
+    lifted_effects: tuple[ForallEffect, ...] = ()
+    support: int = 0
+    probability: float = 1.0
+    outcomes: tuple[Outcome, ...] = ()
+    group: int = 0
+    leaf: int = 0
+
+    @property
+    def offset(self) -> Kind:
+        return self.offsets[0]
+
+    def to_json(self) -> dict:
+        return {"name": self.name, "parameters": list(BOUND_VARS),
+                "offsets": [list(k) for k in self.offsets],
+                "preconditions": [c.to_json() for c in self.preconditions],
+                "effects": [e.pddl() for e in self.effects],
+                "lifted_effects": [le.to_json() for le in self.lifted_effects],
+                "support": int(self.support), "probability": float(self.probability),
+                "outcomes": [o.to_json() for o in self.outcomes],
+                "group": int(self.group), "leaf": int(self.leaf)}
+
+    @staticmethod
+    def from_json(d: Mapping) -> "Operator":
+        return Operator(
+            name=d["name"], offsets=tuple((int(g), int(r)) for g, r in d["offsets"]),
+            preconditions=tuple(condition_from_json(c) for c in d["preconditions"]),
+            effects=tuple(Literal.from_pddl(s) for s in d["effects"]),
+            lifted_effects=tuple(ForallEffect.from_json(e) for e in d.get("lifted_effects", [])),
+            support=int(d.get("support", 0)), probability=float(d.get("probability", 1.0)),
+            outcomes=tuple(Outcome.from_json(o) for o in d.get("outcomes", [])),
+            group=int(d.get("group", 0)), leaf=int(d.get("leaf", 0)))
+
+
+@dataclass(frozen=True)
+class OperatorSet:
+    n_bits: int
+    n_heads: int
+    operators: tuple[Operator, ...]
+    groups: tuple[tuple[Kind, ...], ...] = ()
+    config: Mapping = field(default_factory=dict)
+    stats: Mapping = field(default_factory=dict)
+
+    @property
+    def predicates(self):
+        return make_predicates(self.n_bits, self.n_heads)
+
+    def __iter__(self):
+        return iter(self.operators)
+
+    def __len__(self):
+        return len(self.operators)
+
+    def by_name(self, name: str) -> Operator:
+        for op in self.operators:
+            if op.name == name:
+                return op
+        raise KeyError(f"no operator named {name!r}")
+
+    def to_json(self) -> dict:
+        return {"format": FORMAT, "n_bits": self.n_bits, "n_heads": self.n_heads,
+                "predicates": [{"name": p.name, "arity": p.arity, "doc": p.doc} for p in self.predicates],
+                "groups": [[list(k) for k in g] for g in self.groups],
+                "config": _jsonable(dict(self.config)), "stats": _jsonable(dict(self.stats)),
+                "operators": [op.to_json() for op in self.operators]}
+
+    @staticmethod
+    def from_json(d: Mapping, source: str = "operators") -> "OperatorSet":
+        if d.get("format") != FORMAT:
+            raise ValueError(f"{source}: not an operator file (format {d.get('format')!r}, expected {FORMAT!r})")
+        try:
+            return OperatorSet(int(d["n_bits"]), int(d["n_heads"]),
+                               tuple(Operator.from_json(o) for o in d["operators"]),
+                               tuple(tuple((int(g), int(r)) for g, r in grp) for grp in d.get("groups", [])),
+                               dict(d.get("config", {})), dict(d.get("stats", {})))
+        except (KeyError, TypeError, ValueError) as e:
+            raise ValueError(f"{source}: malformed operator file ({type(e).__name__}: {e})") from None
+
+    def save(self, path: str | os.PathLike) -> Path:
+        return write_text_atomic(path, json.dumps(self.to_json(), indent=1) + "\n")
+
+    @staticmethod
+    def load(path: str | os.PathLike) -> "OperatorSet":
+        path = Path(path)
+        try:
+            d = json.loads(path.read_text())
+        except FileNotFoundError:
+            raise ValueError(f"{path}: no such file") from None
+        except json.JSONDecodeError as e:
+            raise ValueError(f"{path}: not valid JSON ({e})") from None
+        return OperatorSet.from_json(d, str(path))
+
+
+def _jsonable(o):
+    if isinstance(o, dict):
+        return {str(k): _jsonable(v) for k, v in o.items()}
+    if isinstance(o, (list, tuple)):
+        return [_jsonable(v) for v in o]
+    if isinstance(o, np.generic):
+        return o.item()
+    return o
+
+
+def write_text_atomic(path: str | os.PathLike, text: str) -> Path:
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=path.name, suffix=".tmp")
+    try:
+        with os.fdopen(fd, "w") as f:
+            f.write(text)
+        os.replace(tmp, path)
+    finally:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+    return path
+
+
+def offset_tag(v: int) -> str:
+    return f"m{-v}" if v < 0 else str(v)
+
+
+def operator_name(kind: Kind, leaf: int) -> str:
+    return f"pick-place-g{offset_tag(kind[0])}-r{offset_tag(kind[1])}-leaf{leaf}"
+
+
+# ------------------------------------------------------------------------------------------
+# Features and change atoms
+# ------------------------------------------------------------------------------------------
+def bound_literals(B: int, H: int) -> list[Literal]:
+    out = [bit(i)(X) for i in range(B)] + [bit(i)(Y) for i in range(B)]
+    for a, b in ((X, Y), (Y, X), (X, X), (Y, Y)):
+        out += [rel(h)(a, b) for h in range(H)]
+    return out
+
+
+def exists_features(B: int, H: int, with_bits: bool) -> list[ExistsLiteral]:
+    """``exists ?z: r_h(?z,?x)`` etc., then (``with_bits``) the same with ``b_i(?z)`` or
+    ``not b_i(?z)`` in the body."""
+    rels = [rel(h)(a, b) for a, b in ((Z, X), (X, Z), (Z, Y), (Y, Z)) for h in range(H)]
+    out = [ExistsLiteral(Z, (r,)) for r in rels]
+    if with_bits:
+        out += [ExistsLiteral(Z, (b, r)) for r in rels for i in range(B)
+                for b in (bit(i)(Z), ~bit(i)(Z))]
+    return out
+
+
+def object_literals(B: int, H: int, v: str) -> list[Literal]:
+    """Pattern of another object ``v``: its bits and its relations with ?x, ?y and itself."""
+    out = [bit(i)(v) for i in range(B)]
+    for a, b in ((v, X), (X, v), (v, Y), (Y, v), (v, v)):
+        out += [rel(h)(a, b) for h in range(H)]
+    return out
+
+
+def pair_literals(H: int) -> list[Literal]:
+    return [rel(h)(Z, W) for h in range(H)] + [rel(h)(W, Z) for h in range(H)]
+
+
+@dataclass(frozen=True)
+class _InLeaf:
+    """Tree feature of the object/pair trees: the transition fell in operator leaf ``k``."""
+
+    k: int
+
+
+def _columns(specs, bits, rel_, rows, binding, mask) -> np.ndarray:
+    F = np.zeros((len(rows), len(specs)), dtype=bool)
+    for j, c in enumerate(specs):
+        F[:, j] = c.evaluate(bits, rel_, rows, binding, mask)
+    return F
+
+
+def _changes(atoms: Sequence[Literal], ds: SymbolicDataset, rows, binding) -> np.ndarray:
+    """(R, A) int8: +1 atom added, -1 deleted, 0 unchanged."""
+    C = np.zeros((len(rows), len(atoms)), dtype=np.int8)
+    for j, a in enumerate(atoms):
+        pre = a.evaluate(ds.pre_bits, ds.pre_rel, rows, binding)
+        post = a.evaluate(ds.post_bits, ds.post_rel, rows, binding)
+        C[:, j] = post.astype(np.int8) - pre.astype(np.int8)
+    return C
+
+
+def _change_literals(atoms: Sequence[Literal], row: np.ndarray) -> tuple[Literal, ...]:
+    return sort_literals(a if d > 0 else ~a for a, d in zip(atoms, row) if d)
+
+
+def _others_changed(ds: SymbolicDataset) -> np.ndarray:
+    u = ds.untouched_mask()
+    bch = (ds.pre_bits != ds.post_bits).any(axis=2)
+    rch = (ds.pre_rel != ds.post_rel).any(axis=1)
+    return (bch & u).any(1) | (rch & (u[:, :, None] | u[:, None, :])).any(axis=(1, 2))
+
+
+def _paths(tree: DecisionTreeClassifier) -> dict[int, list[tuple[int, bool]]]:
+    t = tree.tree_
+    out, stack = {}, [(0, [])]
+    while stack:
+        node, path = stack.pop()
+        if t.children_left[node] == -1:
+            out[node] = path
+            continue
+        f = int(t.feature[node])
+        stack.append((int(t.children_left[node]), path + [(f, False)]))   # feature <= 0.5
+        stack.append((int(t.children_right[node]), path + [(f, True)]))
+    return out
+
+
+def _staged_leaves(F: np.ndarray, y: np.ndarray, stages: Sequence[int], cfg: LearnConfig,
+                   min_leaf: int):
+    """Fit a decision tree in stages of growing feature sets: the first ``stages[0]`` columns
+    first; a leaf that is still impure is refined with the first ``stages[1]`` columns, and so
+    on. Simple features (a bound object's bits, another object's own pattern) thus win over
+    complex ones that separate the training data just as well (existentials, context), which
+    is what makes operators learned from small scenes hold in larger ones.
+    Returns [(path, member rows)], path = [(column, value)]."""
+    out = []
+
+    def grow(rows, path, stage):
+        depth = None if cfg.max_depth is None else cfg.max_depth - len(path)
+        if depth is not None and depth <= 0:
+            out.append((path, rows))
+            return
+        tree = DecisionTreeClassifier(max_depth=depth, min_samples_leaf=max(1, min_leaf),
+                                      random_state=cfg.seed)
+        sub = F[rows][:, : stages[stage]]
+        tree.fit(sub, y[rows])
+        leaf_of = tree.apply(sub)
+        for node, p in sorted(_paths(tree).items()):
+            members = rows[leaf_of == node]
+            if (stage + 1 < len(stages) and len(members) >= 2 * min_leaf
+                    and len(np.unique(y[members])) > 1):
+                grow(members, path + p, stage + 1)
+            else:
+                out.append((path + p, members))
+
+    grow(np.arange(len(y)), [], 0)
+    return out
+
+
+# ------------------------------------------------------------------------------------------
+# Learning
+# ------------------------------------------------------------------------------------------
+@dataclass
+class _Rule:
+    vars: tuple[str, ...]
+    path: list  # (spec, value) pairs; spec is a Literal or _InLeaf
+    effects: tuple[Literal, ...]
+    support: int
+    probability: float
+
+
+class _GroupLearner:
+    """Fits the three trees for one group of action kinds."""
+
+    def __init__(self, ds: SymbolicDataset, F: np.ndarray, specs: list, stages: list[int],
+                 cfg: LearnConfig, others: np.ndarray):
+        self.ds, self.F, self.specs, self.stages, self.cfg, self.others = ds, F, specs, stages, cfg, others
+        B, H = ds.n_bits, ds.n_heads
+        self.B, self.H = B, H
+        self.bound_atoms = bound_literals(B, H)
+        self.z_atoms = object_literals(B, H, Z)
+        self.pair_atoms = [rel(h)(Z, W) for h in range(H)]
+
+    def learn(self) -> list[Operator]:
+        ds, cfg = self.ds, self.cfg
+        S = ds.n_samples
+        rows = np.arange(S)
+        xs, ys = ds.action[:, 0], ds.action[:, 2]
+        C = _changes(self.bound_atoms, ds, rows, {X: xs, Y: ys})
+        only_others = (~C.any(1)) & self.others
+        label_rows = np.concatenate([C, only_others[:, None].astype(np.int8)], axis=1)
+        uniq, y = np.unique(label_rows, axis=0, return_inverse=True)
+        y = y.reshape(-1)
+        nothing = np.flatnonzero(~uniq.any(1))
+        nothing = int(nothing[0]) if nothing.size else -1
+        leaves = []  # (path, members, label counts, majority)
+        for path, members in _staged_leaves(self.F, y, self.stages, cfg, cfg.min_support):
+            if len(members) < cfg.min_support:
+                continue
+            counts = Counter(y[members].tolist())
+            major, n_major = max(counts.items(), key=lambda kv: (kv[1], kv[0] != nothing, -kv[0]))
+            if major == nothing:
+                continue
+            leaves.append((path, members, counts, major))
+        leaves.sort(key=lambda t: (-len(t[1]), t[0]))
+
+        def outcome(label: int, count: int, total: int) -> Outcome:
+            row = uniq[label]
+            return Outcome(count / total, count, _change_literals(self.bound_atoms, row[:-1]),
+                           bool(row.any()))
+
+        ops, leaf_index = [], np.full(S, -1)
+        for k, (path, members, counts, major) in enumerate(leaves):
+            pre = sort_literals((self.specs[f] if v else ~self.specs[f]) for f, v in path)
+            total = len(members)
+            outs = tuple(outcome(l, c, total) for l, c in
+                         sorted(counts.items(), key=lambda kv: (-kv[1], kv[0])))
+            main = outs[0]
+            ops.append(Operator(name="", offsets=(), preconditions=pre, effects=main.effects,
+                                support=total, probability=main.probability, outcomes=outs,
+                                leaf=k + 1))
+            ok = members[y[members] == major]
+            leaf_index[ok] = k
+        if not ops:
+            return []
+
+        rules: list[_Rule] = []
+        if cfg.lifted_effects:
+            rules += self._object_rules(leaf_index, len(ops))
+            rules += self._pair_rules(leaf_index, len(ops))
+        out = []
+        for k, op in enumerate(ops):
+            lifted = [le for r in rules if (le := _attach(r, k, op.preconditions)) is not None]
+            lifted = tuple(sorted(lifted, key=lambda le: (len(le.vars), -le.support, le.pddl())))
+            if not op.effects and not lifted:
+                continue  # "only others change" but no lifted rule survived: a no-op
+            out.append(replace(op, lifted_effects=lifted))
+        return out
+
+    def _rows(self, leaf_index: np.ndarray, n_vars: int):
+        """Rows (sample, z[, w]) of the other objects of transitions in an operator leaf."""
+        ds = self.ds
+        samples = np.flatnonzero(leaf_index >= 0)
+        u = ds.untouched_mask()[samples]
+        if n_vars == 1:
+            s, z = np.nonzero(u)
+            return samples[s], (z,)
+        pair = u[:, :, None] & u[:, None, :] & ~np.eye(ds.n_objects, dtype=bool)[None]
+        s, z, w = np.nonzero(pair)
+        return samples[s], (z, w)
+
+    def _tree_rules(self, vars_, rows, objs, atoms, pattern, leaf_index, n_ops) -> list[_Rule]:
+        """Rules for the other objects: a tree on their own pattern first, refined with the
+        bound objects' literals and the operator leaf where still impure."""
+        ds, cfg = self.ds, self.cfg
+        if len(rows) == 0:
+            return []
+        binding = {X: ds.action[rows, 0], Y: ds.action[rows, 2]}
+        binding.update(dict(zip(vars_, objs)))
+        C = _changes(atoms, ds, rows, binding)
+        if not C.any():
+            return []
+        uniq, y = np.unique(C, axis=0, return_inverse=True)
+        y = y.reshape(-1)
+        lits = list(pattern) + self.bound_atoms
+        specs = lits + [_InLeaf(k) for k in range(n_ops)]
+        F = np.concatenate([_columns(lits, ds.pre_bits, ds.pre_rel, rows, binding, ds.mask),
+                            leaf_index[rows][:, None] == np.arange(n_ops)[None]], axis=1)
+        stages = [len(pattern), F.shape[1]]
+        rules = []
+        for path, members in _staged_leaves(F, y, stages, cfg, cfg.lifted_min_leaf):
+            if len(members) < cfg.min_support:
+                continue
+            counts = Counter(y[members].tolist())
+            major, n = max(counts.items(), key=lambda kv: (kv[1], -kv[0]))
+            effects = _change_literals(atoms, uniq[major])
+            if effects:
+                rules.append(_Rule(tuple(vars_), [(specs[f], v) for f, v in path], effects,
+                                   len(members), n / len(members)))
+        return rules
+
+    def _object_rules(self, leaf_index, n_ops):
+        rows, objs = self._rows(leaf_index, 1)
+        return self._tree_rules((Z,), rows, objs, self.z_atoms, self.z_atoms, leaf_index, n_ops)
+
+    def _pair_rules(self, leaf_index, n_ops):
+        rows, objs = self._rows(leaf_index, 2)
+        specs = (pair_literals(self.H) + object_literals(self.B, self.H, Z)
+                 + object_literals(self.B, self.H, W))
+        return self._tree_rules((Z, W), rows, objs, self.pair_atoms, specs, leaf_index, n_ops)
+
+
+def _attach(rule: _Rule, k: int, preconditions: Sequence) -> ForallEffect | None:
+    """The rule as a conditional effect of operator ``k``, simplified against its
+    preconditions; None where the rule cannot fire for this operator."""
+    pre = set(preconditions)
+    cond = []
+    for spec, v in rule.path:
+        if isinstance(spec, _InLeaf):
+            if (spec.k == k) != v:
+                return None
+            continue
+        lit = spec if v else ~spec
+        if lit.variables <= set(BOUND_VARS):
+            if lit in pre:
+                continue
+            if ~lit in pre:
+                return None
+        cond.append(lit)
+    cond_set = set(cond)
+    for c in preconditions:  # "no ?z with <body>" makes a rule on such a ?z vacuous
+        if isinstance(c, ExistsLiteral) and not c.positive:
+            for v in rule.vars:
+                if {b.substitute({c.var: v}) for b in c.body} <= cond_set:
+                    return None
+    return ForallEffect(rule.vars, sort_literals(cond_set), rule.effects, rule.support,
+                        rule.probability)
+
+
+def bound_feature_specs(B: int, H: int, cfg: LearnConfig) -> tuple[list, list[int]]:
+    """Operator-tree features and their stages (see ``_staged_leaves``): bound literals, then
+    plain existentials, then existentials with a bit of ?z."""
+    specs: list = bound_literals(B, H)
+    stages = [len(specs)]
+    if cfg.exists_features:
+        specs += exists_features(B, H, False)
+        stages.append(len(specs))
+        if cfg.exists_bit_features:
+            specs = specs + exists_features(B, H, True)[len(specs) - stages[0]:]
+            stages.append(len(specs))
+    return specs, stages
+
+
+def _group_model(ds, F, specs, stages, kinds, cfg, others) -> list[Operator]:
+    ops = _GroupLearner(ds, F, specs, stages, cfg, others).learn()
+    return [replace(op, offsets=tuple(kinds)) for op in ops]
+
+
+def _representative(kinds: Sequence[Kind], counts: Mapping[Kind, int]) -> Kind:
+    return min(kinds, key=lambda k: (abs(k[0]) + abs(k[1]), -counts.get(k, 0), k))
+
+
+def learn_operators(ds: SymbolicDataset, config: LearnConfig = LearnConfig(),
+                    progress: bool = False) -> OperatorSet:
+    """Learn an OperatorSet from a symbolic dataset (transitions with ?x == ?y are skipped)."""
+    cfg = config
+    keep = np.flatnonzero(ds.action[:, 0] != ds.action[:, 2])
+    skipped = ds.n_samples - len(keep)
+    if len(keep) == 0:
+        raise ValueError(f"{ds.source}: no transition with ?x != ?y to learn from")
+    ds = ds.subset(keep)
+    B, H = ds.n_bits, ds.n_heads
+    specs, stages = bound_feature_specs(B, H, cfg)
+    rows = np.arange(ds.n_samples)
+    F = _columns(specs, ds.pre_bits, ds.pre_rel, rows,
+                 {X: ds.action[:, 0], Y: ds.action[:, 2]}, ds.mask)
+    others = _others_changed(ds)
+    kind_arr = ds.action[:, [1, 3]]
+    counts = Counter(map(tuple, kind_arr.tolist()))
+    kinds = sorted(counts)
+    idx = {k: np.flatnonzero((kind_arr == k).all(1)) for k in kinds}
+
+    bar = _progress(progress, desc="operator trees (kinds fitted)")
+
+    def model(kset):
+        sel = np.concatenate([idx[k] for k in kset])
+        sel.sort()
+        sub = ds.subset(sel)
+        ops = _group_model(sub, F[sel], specs, stages, kset, cfg, others[sel])
+        bar.update(len(kset))
+        return ops
+
+    stats: dict = {"samples": int(ds.n_samples), "skipped_same_object": int(skipped),
+                   "kind_counts": {f"{g},{r}": int(c) for (g, r), c in counts.items()}}
+    group_models: list[list[Operator]] = []
+    groups: list[list[Kind]] = []
+    if cfg.merge_kinds and len(kinds) > 1:
+        # Greedy merging: a kind joins a group when the model learned on the pooled data
+        # predicts every member kind (nearly) as well as that kind's own model does.
+        single = {k: model((k,)) for k in kinds}
+        own = {k: exact_match(single[k], ds.subset(idx[k]), ignore_offsets=True) for k in kinds}
+        for k in sorted(kinds, key=lambda k: (-counts[k], k)):
+            for gi, grp in enumerate(groups):
+                pooled = model(tuple(grp) + (k,))
+                if all(exact_match(pooled, ds.subset(idx[m]), ignore_offsets=True)
+                       >= own[m] - cfg.merge_tolerance for m in grp + [k]):
+                    grp.append(k)
+                    group_models[gi] = pooled
+                    break
+            else:
+                groups.append([k])
+                group_models.append(single[k])
+        stats["single_kind_exact_match"] = {f"{g},{r}": float(own[(g, r)]) for g, r in kinds}
+    else:
+        groups = [[k] for k in kinds]
+        group_models = [model((k,)) for k in kinds]
+
+    operators = []
+    group_tuples = []
+    for gi, (grp, ops) in enumerate(zip(groups, group_models)):
+        grp = sorted(grp, key=lambda k: (k != _representative(grp, counts), k))
+        group_tuples.append(tuple(grp))
+        for op in ops:
+            operators.append(replace(op, name=operator_name(grp[0], op.leaf), offsets=tuple(grp),
+                                     group=gi))
+    bar.close()
+    names = [op.name for op in operators]
+    assert len(set(names)) == len(names), "duplicate operator names"
+    result = OperatorSet(B, H, tuple(operators), tuple(group_tuples), _jsonable(asdict(cfg)), {})
+    per_kind = {f"{g},{r}": float(exact_match(result, ds.subset(idx[(g, r)]))) for g, r in kinds}
+    stats["train_exact_match"] = float(exact_match(result, ds))
+    stats["train_exact_match_per_kind"] = per_kind
+    return OperatorSet(B, H, result.operators, result.groups, result.config, stats)
+
+
+class _NoBar:
+    def update(self, n=1):
+        pass
+
+    def close(self):
+        pass
+
+
+def _progress(enabled: bool, **kw):
+    if not enabled:
+        return _NoBar()
+    from tqdm import tqdm
+    return tqdm(**kw)
+
+
+# ------------------------------------------------------------------------------------------
+# Symbolic successor function
+# ------------------------------------------------------------------------------------------
+def _ops(ops) -> Sequence[Operator]:
+    return ops.operators if isinstance(ops, OperatorSet) else tuple(ops)
+
+
+def predict(ops, pre_bits: np.ndarray, pre_rel: np.ndarray, action: np.ndarray,
+            mask: np.ndarray | None = None, ignore_offsets: bool = False):
+    """Batch successor function. Returns (post_bits, post_rel, fired) where ``fired[s]`` is the
+    index of the operator applied to sample s, or -1 where none applies (the state is then
+    unchanged). The first applicable operator (in ``ops`` order) is used."""
+    ops = _ops(ops)
+    pre_bits = np.asarray(pre_bits, dtype=bool)
+    pre_rel = np.asarray(pre_rel, dtype=bool)
+    action = np.asarray(action, dtype=np.int64)
+    S, N, _ = pre_bits.shape
+    if mask is None:
+        mask = np.ones((S, N), dtype=bool)
+    mask = np.asarray(mask, dtype=bool)
+    xs, g, ys, r = action.T
+    fired = np.full(S, -1)
+    for k, op in enumerate(ops):
+        cand = (fired < 0) & (xs != ys)
+        if not ignore_offsets:
+            cand &= np.isin(g * 3 + r, [a * 3 + b for a, b in op.offsets])
+        rows = np.flatnonzero(cand)
+        if rows.size:
+            ok = evaluate_all(op.preconditions, pre_bits, pre_rel, rows, {X: xs[rows], Y: ys[rows]}, mask)
+            fired[rows[ok]] = k
+    writes = []  # (value, kind, rows, a, b, index)
+    for k, op in enumerate(ops):
+        rows = np.flatnonzero(fired == k)
+        if not rows.size:
+            continue
+        binding = {X: xs[rows], Y: ys[rows]}
+        for e in op.effects:
+            writes.append((e, rows, binding))
+        for le in op.lifted_effects:
+            for objs in _assignments(len(le.vars), N):
+                b = dict(binding)
+                ok = np.ones(len(rows), dtype=bool)
+                for v, n in zip(le.vars, objs):
+                    ok &= mask[rows, n] & (b[X] != n) & (b[Y] != n)
+                    b[v] = np.full(len(rows), n)
+                if not ok.any():
+                    continue
+                sel = np.flatnonzero(ok)
+                sub_rows = rows[sel]
+                sub_b = {v: a[sel] for v, a in b.items()}
+                ok2 = evaluate_all(le.condition, pre_bits, pre_rel, sub_rows, sub_b, mask)
+                if ok2.any():
+                    fin = {v: a[ok2] for v, a in sub_b.items()}
+                    for e in le.effects:
+                        writes.append((e, sub_rows[ok2], fin))
+    post_bits, post_rel = pre_bits.copy(), pre_rel.copy()
+    for positive in (False, True):  # deletes first, then adds
+        for e, rows, b in writes:
+            if e.positive != positive:
+                continue
+            p = e.predicate
+            if p.kind == "bit":
+                post_bits[rows, b[e.args[0]], p.index] = positive
+            else:
+                post_rel[rows, p.index, b[e.args[0]], b[e.args[1]]] = positive
+    return post_bits, post_rel, fired
+
+
+def _assignments(n_vars: int, N: int):
+    if n_vars == 1:
+        return [(n,) for n in range(N)]
+    return [(a, b) for a in range(N) for b in range(N) if a != b]
+
+
+def apply_operators(ops, bits: np.ndarray, rel_: np.ndarray, action, mask=None):
+    """Symbolic successor of one state: ``bits`` (N, B), ``rel`` (H, N, N), ``action``
+    [x, g, y, r]. Returns (bits, rel) after the action (unchanged if no operator applies)."""
+    b, r, _ = predict(ops, np.asarray(bits)[None], np.asarray(rel_)[None],
+                      np.asarray(action)[None], None if mask is None else np.asarray(mask)[None])
+    return b[0], r[0]
+
+
+def exact_match(ops, ds: SymbolicDataset, ignore_offsets: bool = False) -> float:
+    """Share of transitions whose predicted post-state equals the observed one exactly."""
+    if ds.n_samples == 0:
+        return float("nan")
+    b, r, _ = predict(ops, ds.pre_bits, ds.pre_rel, ds.action, ds.mask, ignore_offsets)
+    ok = (b == ds.post_bits).all(axis=(1, 2)) & (r == ds.post_rel).all(axis=(1, 2, 3))
+    return float(ok.mean())

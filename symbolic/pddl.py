@@ -1,0 +1,347 @@
+"""Learned operators as PDDL, through unified-planning; problems and planners.
+
+- ``domain_problem(ops)``: the domain as a unified-planning ``Problem`` (no objects): one user
+  type ``block``, a boolean fluent per predicate (``b<i>(?a)``, ``r<h>(?a, ?b)``), one
+  ``InstantaneousAction(?x, ?y)`` per operator with ``?x != ?y``, the operator's preconditions
+  (negated literals and ``exists`` allowed), its effects, and its lifted effects as
+  ``forall``-quantified conditional effects (``add_effect(..., condition=..., forall=[z])``).
+- ``write_domain(ops, path)`` writes it with ``unified_planning.io.PDDLWriter`` and inserts
+  ``;`` comments (the writer has no comment API): what each predicate means, and each
+  action's offsets, support and probability. ``read_domain(path)`` is the mirror
+  (``PDDLReader``); ``write_domain`` of the same operators always gives the same text.
+- ``write_prob_domain(ops, path)``: PPDDL variant with ``(probabilistic p (and ...) ...)``
+  effects over every outcome seen in the operator's leaf (text; unified-planning has no PPDDL).
+- ``make_problem(domain, objects, init_bits, init_rel, goal_literals)`` and
+  ``solve(problem, planner, timeout)``.
+"""
+from __future__ import annotations
+
+import re
+import time
+import warnings
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Iterable, Sequence
+
+import numpy as np
+
+from .operators import Operator, OperatorSet, write_text_atomic
+from .symbols import W, X, Y, Z, ExistsLiteral, Literal, make_predicates
+
+TYPE = "block"
+DOMAIN_NAME = "learned"
+
+
+def _up():
+    import unified_planning.shortcuts as ups
+    return ups
+
+
+def _offsets_text(op: Operator) -> str:
+    return " ".join(f"(g={g},r={r})" for g, r in op.offsets)
+
+
+# ------------------------------------------------------------------------------------------
+# Domain as unified-planning objects
+# ------------------------------------------------------------------------------------------
+def domain_problem(ops: OperatorSet, name: str = DOMAIN_NAME):
+    """The learned domain as a unified-planning Problem without objects, init or goals."""
+    ups = _up()
+    env = ups.get_environment()
+    env.credits_stream = None
+    block = ups.UserType(TYPE)
+    problem = ups.Problem(name)
+    fluents = {}
+    for p in make_predicates(ops.n_bits, ops.n_heads):
+        params = {"a": block} if p.arity == 1 else {"a": block, "b": block}
+        f = ups.Fluent(p.name, ups.BoolType(), **params)
+        problem.add_fluent(f, default_initial_value=False)
+        fluents[p.name] = f
+    z, w = ups.Variable("z", block), ups.Variable("w", block)
+    for op in ops.operators:
+        act = ups.InstantaneousAction(op.name, x=block, y=block)
+        x, y = act.parameters
+        terms = {X: x, Y: y, Z: z, W: w}
+        lit = lambda l, t=terms: _literal(ups, fluents, l, t)
+        act.add_precondition(ups.Not(ups.Equals(x, y)))
+        for c in op.preconditions:
+            if isinstance(c, ExistsLiteral):
+                v = terms[c.var]
+                body = [ups.Not(ups.Equals(v, terms[d])) for d in c.distinct_from]
+                body += [lit(b) for b in c.body]
+                e = ups.Exists(ups.And(*body), v)
+                act.add_precondition(e if c.positive else ups.Not(e))
+            else:
+                act.add_precondition(lit(c))
+        for e in op.effects:
+            act.add_effect(lit(e.atom), e.positive)
+        for le in op.lifted_effects:
+            vs = [terms[v] for v in le.vars]
+            cond = []
+            for i, v in enumerate(le.vars):
+                cond += [ups.Not(ups.Equals(terms[v], terms[o])) for o in (X, Y) + le.vars[:i]]
+            cond += [lit(c) for c in le.condition]
+            for e in le.effects:
+                act.add_effect(lit(e.atom), e.positive, condition=ups.And(*cond), forall=vs)
+        problem.add_action(act)
+    return problem
+
+
+def _literal(ups, fluents, lit: Literal, terms):
+    args = [terms[a] if a.startswith("?") else a for a in lit.args]
+    atom = fluents[lit.predicate.name](*args)
+    return atom if lit.positive else ups.Not(atom)
+
+
+# ------------------------------------------------------------------------------------------
+# Writing and reading
+# ------------------------------------------------------------------------------------------
+def _header(ops: OperatorSet, what: str) -> list[str]:
+    lines = [f"; {what} learned by symbolic.operators from binarised Relational DeepSym symbols.",
+             f"; {ops.n_bits} object-symbol bits, {ops.n_heads} relation heads, {len(ops)} operators.",
+             "; Predicates: (b<i> ?a) = object-symbol bit i of ?a is on;",
+             ";             (r<h> ?a ?b) = relation head h holds from ?a to ?b.",
+             "; Actions: pick ?x at grasp offset g, release on ?y at release offset r; the name",
+             ";   carries the offsets to execute (gm1 = -1); other offsets it stands for are listed.",
+             ";   support = training transitions in the tree leaf, p = share with exactly these effects."]
+    return lines
+
+
+def _action_comment(op: Operator) -> list[str]:
+    g, r = op.offset
+    lines = [f" ; {op.name}: execute with g={g} r={r}; stands for offsets {_offsets_text(op)}",
+             f" ;   support={op.support} p={op.probability:.4f} lifted effects={len(op.lifted_effects)}"]
+    if len(op.outcomes) > 1:
+        other = ", ".join(f"{o.probability:.3f}:{{{' '.join(e.pddl() for e in o.effects) or '-'}}}"
+                          for o in op.outcomes[1:4])
+        lines.append(f" ;   other outcomes: {other}" + (" ..." if len(op.outcomes) > 4 else ""))
+    return lines
+
+
+def _annotate(text: str, ops: OperatorSet, what: str) -> str:
+    docs = {p.name: p.doc for p in make_predicates(ops.n_bits, ops.n_heads)}
+    comments = {op.name: _action_comment(op) for op in ops.operators}
+    out = _header(ops, what)
+    in_predicates = False
+    for line in text.splitlines():
+        s = line.strip()
+        if s.startswith("(:predicates"):
+            in_predicates = True
+        elif in_predicates:
+            m = re.match(r"\((\S+)\s", s)
+            if m and m.group(1) in docs:
+                line = f"{line}  ; {docs[m.group(1)]}"
+            elif s == ")":
+                in_predicates = False
+        m = re.match(r"\s*\(:action\s+(\S+)", line)
+        if m and m.group(1) in comments:
+            out += comments[m.group(1)]
+        out.append(line)
+    return "\n".join(out) + "\n"
+
+
+def domain_text(ops: OperatorSet, name: str = DOMAIN_NAME) -> str:
+    from unified_planning.io import PDDLWriter
+    text = PDDLWriter(domain_problem(ops, name)).get_domain()
+    return _annotate(text, ops, "Domain")
+
+
+def write_domain(ops: OperatorSet, path, name: str = DOMAIN_NAME) -> Path:
+    """Write domain.pddl (deterministic: each operator's majority outcome)."""
+    return write_text_atomic(path, domain_text(ops, name))
+
+
+def read_domain(path):
+    """Read a domain file back into a unified-planning Problem (no objects)."""
+    from unified_planning.io import PDDLReader
+    _up().get_environment().credits_stream = None
+    return PDDLReader().parse_problem(str(path))
+
+
+def read_problem(domain_path, problem_path):
+    from unified_planning.io import PDDLReader
+    _up().get_environment().credits_stream = None
+    return PDDLReader().parse_problem(str(domain_path), str(problem_path))
+
+
+def write_problem(problem, path) -> Path:
+    """Write the problem file of a unified-planning Problem (its domain: ``write_domain``)."""
+    from unified_planning.io import PDDLWriter
+    return write_text_atomic(path, PDDLWriter(problem).get_problem())
+
+
+def prob_domain_text(ops: OperatorSet, name: str = DOMAIN_NAME) -> str:
+    """PPDDL: every outcome of an operator's leaf with its empirical probability; the mass of
+    the "nothing changes" outcome (and of rounding) is left implicit, as PPDDL allows."""
+    preds = make_predicates(ops.n_bits, ops.n_heads)
+    lines = _header(ops, "Probabilistic domain (PPDDL)")
+    lines += [f"(define (domain {name}-prob)",
+              " (:requirements :typing :negative-preconditions :equality :conditional-effects"
+              " :existential-preconditions :universal-preconditions :probabilistic-effects)",
+              f" (:types {TYPE})", " (:predicates"]
+    lines += [f"  {p.pddl(TYPE)}  ; {p.doc}" for p in preds]
+    lines.append(" )")
+    for op in ops.operators:
+        lines += _action_comment(op)
+        pre = ["(not (= ?x ?y))"] + [c.pddl(TYPE) for c in op.preconditions]
+        lines += [f" (:action {op.name}", f"  :parameters (?x - {TYPE} ?y - {TYPE})",
+                  f"  :precondition (and {' '.join(pre)})"]
+        lifted = [le.pddl(TYPE) for le in op.lifted_effects]
+        branches = []
+        for o in op.outcomes:
+            effs = [e.pddl() for e in o.effects] + (lifted if o.lifted else [])
+            if effs:
+                p = np.floor(o.probability * 1e6) / 1e6
+                branches.append(f"   {p:.6f} (and {' '.join(effs)})")
+        lines.append("  :effect (probabilistic")
+        lines += branches
+        lines.append("  ))")
+    lines.append(")")
+    return "\n".join(lines) + "\n"
+
+
+def write_prob_domain(ops: OperatorSet, path, name: str = DOMAIN_NAME) -> Path:
+    return write_text_atomic(path, prob_domain_text(ops, name))
+
+
+# ------------------------------------------------------------------------------------------
+# Problems
+# ------------------------------------------------------------------------------------------
+def make_problem(domain, objects: Sequence[str], init_bits, init_rel,
+                 goal_literals: Iterable, name: str = "problem"):
+    """A planning problem over the learned predicates.
+
+    ``domain``: an OperatorSet, or a unified-planning Problem from ``domain_problem`` /
+    ``read_domain``. ``objects``: N object names. ``init_bits`` (N, B), ``init_rel`` (H, N, N)
+    bool: the initial symbols (closed world). ``goal_literals``: Literals (or their PDDL text,
+    e.g. ``"(r0 o1 o2)"``, ``"(not (b0 o3))"``) over the object names.
+    """
+    ups = _up()
+    if isinstance(domain, OperatorSet):
+        problem = domain_problem(domain)
+    else:
+        problem = domain.clone()
+    problem.name = name
+    objects = list(objects)
+    if len(set(objects)) != len(objects):
+        raise ValueError("make_problem: object names must be unique")
+    bad = [o for o in objects if not re.fullmatch(r"[A-Za-z][\w-]*", o)]
+    if bad:
+        raise ValueError(f"make_problem: object names must be PDDL names, got {bad}")
+    block = problem.user_type(TYPE)
+    objs = {o: ups.Object(o, block) for o in objects}
+    problem.add_objects(objs.values())
+    bits = np.asarray(init_bits, dtype=bool)
+    rel = np.asarray(init_rel, dtype=bool)
+    N = len(objects)
+    n_bits = sum(1 for f in problem.fluents if f.arity == 1)
+    n_heads = sum(1 for f in problem.fluents if f.arity == 2)
+    if bits.shape != (N, n_bits):
+        raise ValueError(f"make_problem: init_bits must be ({N}, {n_bits}), got {bits.shape}")
+    if rel.shape != (n_heads, N, N):
+        raise ValueError(f"make_problem: init_rel must be ({n_heads}, {N}, {N}), got {rel.shape}")
+    for i, b in np.argwhere(bits):
+        problem.set_initial_value(problem.fluent(f"b{b}")(objs[objects[i]]), True)
+    for h, i, j in np.argwhere(rel):
+        problem.set_initial_value(problem.fluent(f"r{h}")(objs[objects[i]], objs[objects[j]]), True)
+    for g in goal_literals:
+        lit = Literal.from_pddl(g) if isinstance(g, str) else g
+        missing = [a for a in lit.args if a not in objs]
+        if missing:
+            raise ValueError(f"make_problem: goal {lit.pddl()} names unknown objects {missing}")
+        atom = problem.fluent(lit.predicate.name)(*(objs[a] for a in lit.args))
+        problem.add_goal(atom if lit.positive else ups.Not(atom))
+    return problem
+
+
+# ------------------------------------------------------------------------------------------
+# Planning
+# ------------------------------------------------------------------------------------------
+@dataclass
+class PlanResult:
+    status: str  # "solved" | "unsolvable" | "timeout" | "error"
+    actions: list[tuple[str, tuple[str, ...]]] = field(default_factory=list)
+    planner: str = ""
+    time_s: float = 0.0
+    message: str = ""
+
+    @property
+    def solved(self) -> bool:
+        return self.status == "solved"
+
+    def __str__(self):
+        return "\n".join(f"({a} {' '.join(args)})" for a, args in self.actions)
+
+
+def _compile_for(engine, problem):
+    """Compile ``problem`` down to what ``engine`` supports: ground it, then remove
+    quantifiers, conditional effects, disjunctions and negative conditions as needed."""
+    from unified_planning.engines import CompilationKind
+    ups = _up()
+    steps = [(CompilationKind.GROUNDING, lambda k: True),
+             (CompilationKind.QUANTIFIERS_REMOVING,
+              lambda k: k.has_existential_conditions() or k.has_universal_conditions()
+              or k.has_forall_effects()),
+             (CompilationKind.CONDITIONAL_EFFECTS_REMOVING, lambda k: k.has_conditional_effects()),
+             (CompilationKind.DISJUNCTIVE_CONDITIONS_REMOVING, lambda k: k.has_disjunctive_conditions()),
+             (CompilationKind.NEGATIVE_CONDITIONS_REMOVING, lambda k: k.has_negative_conditions())]
+    results = []
+    for ck, needed in steps:
+        if engine.supports(problem.kind):
+            break
+        if not needed(problem.kind):
+            continue
+        with ups.Compiler(problem_kind=problem.kind, compilation_kind=ck) as c:
+            res = c.compile(problem, ck)
+        results.append(res)
+        problem = res.problem
+    return problem, results
+
+
+_STATUS = {"SOLVED_SATISFICING": "solved", "SOLVED_OPTIMALLY": "solved",
+           "UNSOLVABLE_PROVEN": "unsolvable", "UNSOLVABLE_INCOMPLETELY": "unsolvable",
+           "TIMEOUT": "timeout"}
+
+
+def solve(problem, planner: str = "fast-downward", timeout: float | None = None) -> PlanResult:
+    """Solve with a unified-planning one-shot planner ("fast-downward" or "pyperplan", or any
+    installed engine name). Problems the engine cannot take (pyperplan: no quantifiers or
+    conditional effects) are grounded and compiled first; the plan is mapped back to the
+    lifted actions. Never raises for planner trouble: see ``PlanResult.status``."""
+    ups = _up()
+    problem.environment.credits_stream = None
+    t0 = time.perf_counter()
+    try:
+        with ups.OneshotPlanner(name=planner) as engine:
+            compiled, steps = problem, []
+            if not engine.supports(problem.kind):
+                compiled, steps = _compile_for(engine, problem)
+                if not engine.supports(compiled.kind):
+                    return PlanResult("error", planner=planner, time_s=time.perf_counter() - t0,
+                                      message=f"{planner} does not support this problem kind")
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore")
+                res = engine.solve(compiled, timeout=timeout)
+    except Exception as e:  # engine missing or crashed
+        return PlanResult("error", planner=planner, time_s=time.perf_counter() - t0,
+                          message=f"{type(e).__name__}: {e}".splitlines()[0])
+    status = _STATUS.get(res.status.name, "error")
+    out = PlanResult(status, planner=planner, time_s=time.perf_counter() - t0,
+                     message=res.status.name)
+    if status == "solved":
+        plan = res.plan
+        for step in reversed(steps):
+            plan = plan.replace_action_instances(step.map_back_action_instance)
+        out.actions = [(ai.action.name, tuple(str(p) for p in ai.actual_parameters))
+                       for ai in plan.actions]
+    return out
+
+
+def plan_to_actions(ops: OperatorSet, plan: PlanResult, objects: Sequence[str]) -> list[tuple[int, int, int, int]]:
+    """Planned steps as robot actions [x index, g, y index, r] (offsets: the operator's first)."""
+    index = {o: i for i, o in enumerate(objects)}
+    out = []
+    for name, (x, y) in plan.actions:
+        g, r = ops.by_name(name).offset
+        out.append((index[x], g, index[y], r))
+    return out
