@@ -87,11 +87,30 @@ def _read_plain(path: str):
     return SimpleNamespace(**arrays, meta=meta)
 
 
+_CACHE: dict = {}  # (abs path, meta.json mtime) -> data; the last few folders read
+
+
 def read(path) -> object:
-    """One folder -> a TransitionData-like object (perception's loader first)."""
+    """One folder -> a TransitionData-like object (perception's loader first).
+
+    Folders read again in the same process (e.g. by a benchmark) come from a small cache
+    while their meta.json is unchanged."""
     path = os.fspath(path)
     if not os.path.isdir(path):
         raise DataError(f"{path}: no such data folder")
+    meta_path = os.path.join(path, "meta.json")
+    key = (os.path.abspath(path), os.path.getmtime(meta_path) if os.path.isfile(meta_path) else None)
+    if key[1] is not None and key in _CACHE:
+        return _CACHE[key]
+    d = _read_uncached(path)
+    if key[1] is not None:
+        while len(_CACHE) >= 4:
+            _CACHE.pop(next(iter(_CACHE)))
+        _CACHE[key] = d
+    return d
+
+
+def _read_uncached(path: str):
     try:
         from perception.dataset import load as perception_load
     except ImportError:
@@ -101,7 +120,8 @@ def read(path) -> object:
             return perception_load(path)
         except (Exception, SystemExit) as e:  # noqa: BLE001 - turned into a one-line error
             if not glob.glob(os.path.join(path, "*.npz")):
-                raise DataError(f"{path}: {str(e).strip() or type(e).__name__}") from None
+                msg = (str(e).strip().splitlines() or [type(e).__name__])[0]
+                raise DataError(msg if path in msg else f"{path}: {msg}") from None
     return _read_plain(path)
 
 
@@ -171,15 +191,39 @@ def _ground(meta: dict):
     return None
 
 
-def from_transitions(items, sources=None) -> Data:
-    """One or several TransitionData-like objects -> Data (checked, padded, split)."""
+def _select(c: dict, split: dict, objects, path: str):
+    """Keep the samples whose object count is in `objects`; trim padding to their largest count."""
+    counts = c["mask"].sum(1)
+    keep = np.isin(counts, list(objects))
+    if not keep.any():
+        raise DataError(f"{path}: no samples with {sorted(objects)} objects "
+                        f"(it has {sorted(set(counts.tolist()))})")
+    n = int(counts[keep].max())
+    if c["mask"][keep][:, n:].any():
+        raise DataError(f"{path}: real objects after padded slots; cannot trim to {n} objects")
+    new_index = np.cumsum(keep) - 1
+    out = {k: (v[keep][:, :n] if k in ("obj_pre", "obj_post", "effect", "mask") else v[keep])
+           for k, v in c.items() if k != "meta"}
+    out["meta"] = c["meta"]
+    return out, {k: new_index[v[keep[v]]] for k, v in split.items()}
+
+
+def from_transitions(items, sources=None, objects=None) -> Data:
+    """One or several TransitionData-like objects -> Data (checked, padded, split).
+
+    objects: keep only samples with these object counts (split first, so the test episodes
+    of a subset are the subset of the test episodes)."""
     sources = sources or [f"<data {i}>" for i in range(len(items))]
     checked = [check(d, s) for d, s in zip(items, sources)]
+    splits = [split_episodes(c["episode"], _seed_of(c["meta"])) for c in checked]
+    if objects:
+        pairs = [_select(c, sp, objects, s) for c, sp, s in zip(checked, splits, sources)]
+        checked, splits = [p[0] for p in pairs], [p[1] for p in pairs]
     N = max(c["mask"].shape[1] for c in checked)
     cols = {k: [] for k in FIELDS}
     split = {k: [] for k in SPLITS}
     offset_s, offset_ep = 0, 0
-    for c in checked:
+    for c, parts in zip(checked, splits):
         pad = N - c["mask"].shape[1]
         for k in FIELDS:
             v = c[k]
@@ -188,7 +232,7 @@ def from_transitions(items, sources=None) -> Data:
             if k == "episode":
                 v = v - v.min() + offset_ep
             cols[k].append(v)
-        for name, idx in split_episodes(c["episode"], _seed_of(c["meta"])).items():
+        for name, idx in parts.items():
             split[name].append(idx + offset_s)
         offset_s += len(c["mask"])
         offset_ep = int(cols["episode"][-1].max()) + 1
@@ -199,12 +243,12 @@ def from_transitions(items, sources=None) -> Data:
                 ground_z=grounds.pop() if len(grounds) == 1 else None)
 
 
-def load(paths) -> Data:
-    """Folders -> Data. Raises DataError with a one-line message on bad input."""
+def load(paths, objects=None) -> Data:
+    """Folders -> Data (only `objects` counts, if given). Raises DataError on bad input."""
     if isinstance(paths, (str, os.PathLike)):
         paths = [paths]
     paths = [os.fspath(p) for p in paths]
-    return from_transitions([read(p) for p in paths], paths)
+    return from_transitions([read(p) for p in paths], paths, objects)
 
 
 def normaliser(data: Data, frame: str, ground_z=None, idx=None) -> dict:

@@ -2,7 +2,7 @@
 
     python -m learning.evaluate --run RUN [--data DIR ...] [--model KIND] [--max-actions 5]
 
---data defaults to the folders the run was trained on (recorded in the checkpoint); the
+--data (and --objects) default to what the run was trained on (recorded in the checkpoint); the
 split is recomputed from the data, so the test episodes are those training never saw.
 --model, when given, must match the checkpoint's model kind.
 
@@ -40,6 +40,7 @@ SYMBOL_SAMPLES = 20000  # test samples used for the symbol statistics and figure
 class Config:
     run: str = ""                   # run folder (holds model.pt)
     data: list = field(default_factory=list)  # data folders; empty = the run's own
+    objects: Optional[list] = None  # object counts to keep; default: the run's own
     model: Optional[str] = None     # expected model kind (error if the checkpoint differs)
     checkpoint: str = "model.pt"    # file inside the run folder
     max_actions: int = 5            # longest action sequence to roll out
@@ -51,6 +52,7 @@ def parse(argv=None) -> Config:
     p = Parser(prog=PROG, description="Evaluate a run on its test split (see module docstring).")
     p.add_argument("--run", required=True)
     p.add_argument("--data", nargs="+", default=[])
+    p.add_argument("--objects", type=int, nargs="+")
     p.add_argument("--model", choices=KINDS)
     p.add_argument("--checkpoint", default="model.pt")
     p.add_argument("--max-actions", type=int, default=5)
@@ -128,7 +130,8 @@ def run(cfg: Config) -> dict:
     sources = cfg.data or meta.get("data_sources") or []
     if not sources:
         raise dataio.DataError(f"{ckpt_path}: no data folders recorded; pass --data")
-    data = dataio.load(sources)
+    objects = cfg.objects or meta.get("data_objects")
+    data = dataio.load(sources, objects)
     if model.config.kind == "deepsym" and data.n_max > model.config.n_max:
         raise dataio.DataError(f"data has {data.n_max} object slots; this DeepSym takes {model.config.n_max}")
     test = data.split["test"]
@@ -139,7 +142,8 @@ def run(cfg: Config) -> dict:
     t0 = time.perf_counter()
     lift = float(meta.get("lift_height") or dataio.lift_height(data))
     res = {"run": cfg.run, "checkpoint": ckpt_path, "model_kind": model.config.kind,
-           "frame": model.config.frame, "epoch": meta.get("epoch"), "data": sources, "split": "test",
+           "frame": model.config.frame, "epoch": meta.get("epoch"), "data": sources,
+           "objects": objects, "split": "test",
            "effect": {**effect_errors(model, data, test), "names": list(EFFECT_NAMES)},
            "sequence": sequence_errors(model, data, test, lift, cfg.max_actions),
            "lift_fraction": LIFT_FRACTION, "config": asdict(cfg)}

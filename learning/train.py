@@ -3,7 +3,8 @@
     python -m learning.train --data DIR [DIR ...] --model relational --seed 0 --out runs/rel0 \
         [--epochs E | --time-budget SECONDS] [--frame state|paper] [--bits 4] [--resume]
 
-Several --data folders are trained on as their union (e.g. the 2, 3 and 4 object sets).
+Several --data folders are trained on as their union (e.g. the 2, 3 and 4 object sets);
+--objects 2 keeps only the 2-object scenes of a folder that holds several counts.
 The whole dataset sits in memory as tensors; batches are padded to the dataset's n_max
 with a mask. Split: 80/10/10 by episode, fixed by the data (see learning.data).
 
@@ -46,6 +47,7 @@ DEFAULT_BUDGET_S = 600.0
 @dataclass
 class Config:
     data: list = field(default_factory=list)  # data folders; several = their union
+    objects: Optional[list] = None  # only samples with these object counts (default: all)
     out: str = "runs/run"          # run folder
     model: Optional[str] = None    # relational | deepsym | attentive (default relational)
     seed: int = 0                  # weights, batch order, Gumbel noise
@@ -71,6 +73,7 @@ class Config:
 def parse(argv=None) -> Config:
     p = Parser(prog=PROG, description="Train an effect predictor (see module docstring).")
     p.add_argument("--data", nargs="+", required=True, help="data folder(s)")
+    p.add_argument("--objects", type=int, nargs="+", help="only samples with these object counts")
     p.add_argument("--out", required=True, help="run folder")
     p.add_argument("--model", choices=KINDS)
     p.add_argument("--seed", type=int, default=0)
@@ -125,7 +128,7 @@ def _restore(cfg: Config, path: str):
     if cfg.model is not None and cfg.model != kind:
         raise checkpoint.CheckpointError(f"{path}: run holds a {kind!r} model, not {cfg.model!r}")
     # the run's settings win, except how long to train and how to show it
-    for k in ("epochs", "time_budget", "threads", "progress", "data", "resume", "stop_after"):
+    for k in ("epochs", "time_budget", "threads", "progress", "data", "objects", "resume", "stop_after"):
         setattr(saved, k, getattr(cfg, k))
     return saved, ckpt
 
@@ -158,7 +161,7 @@ def run(cfg: Config) -> dict:
     torch.use_deterministic_algorithms(True)
     gen = torch.Generator().manual_seed(cfg.seed)
 
-    data = dataio.load(cfg.data)
+    data = dataio.load(cfg.data, cfg.objects)
     train_idx, val_idx = data.split["train"], data.split["val"]
     if len(train_idx) == 0 or len(val_idx) == 0:
         raise dataio.DataError(f"{', '.join(cfg.data)}: too few episodes for a train/val split")
@@ -234,7 +237,7 @@ def run(cfg: Config) -> dict:
         if val < state["best_val"]:
             state["best_val"], state["best_epoch"] = val, state["epoch"]
         extra = dict(train_config=asdict(cfg), lift_height=lift, frame=model.config.frame,
-                     data_sources=data.sources, state=dict(state))
+                     data_sources=data.sources, data_objects=cfg.objects, state=dict(state))
         if state["best_epoch"] == state["epoch"]:
             checkpoint.save(best_path, model, epoch=state["epoch"], **extra)
         checkpoint.save(last_path, model, optimizer=opt.state_dict(), generator=gen.get_state(),

@@ -189,6 +189,12 @@ def test_split_by_episode():
     assert union.n_max == 4 and len(union) == len(d) + 90
     assert torch.equal(union.split["test"][: len(d.split["test"])], d.split["test"])
     assert len(set(union.episode.tolist())) == 80
+    two = dataio.from_transitions([raw], objects=[2])  # a subset keeps its part of each split
+    assert two.n_max == 2 and (two.mask.sum(1) == 2).all()
+    full_test = d.obj_pre[d.split["test"]][(d.mask[d.split["test"]].sum(1) == 2)][:, :2]
+    assert torch.equal(two.obj_pre[two.split["test"]], full_test)
+    with pytest.raises(dataio.DataError, match="no samples"):
+        dataio.from_transitions([raw], objects=[5])
 
 
 def test_check_rejects_bad_data():
