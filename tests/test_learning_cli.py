@@ -127,3 +127,21 @@ def test_exit_code_and_no_traceback_from_the_shell(tmp_path):
                        capture_output=True, text=True, env=env, timeout=120)
     assert p.returncode == 1
     assert p.stderr.strip().count("\n") == 0 and "Traceback" not in p.stderr
+
+
+def test_benchmark_runs_and_resumes(data_dir, tmp_path):
+    from benchmarks import effect_prediction as bench
+    argv = ["--data-2", str(data_dir), "--datasets", "2", "--models", "relational", "deepsym",
+            "--seeds", "0", "1", "--epochs", "1", "--results", str(tmp_path), "--threads", "1",
+            "--train-args=--hidden=32"]
+    res = bench.main(argv)
+    row = res["table"]["2"]
+    assert set(row) == {"relational", "deepsym"} and len(row["relational"]["errors"]) == 2
+    assert "p_vs_relational" in row["deepsym"]
+    md = open(tmp_path / "effect_prediction.md").read()
+    assert "0.50 ± 0.03" in md and (tmp_path / "effect_prediction_curves.png").is_file()
+    done = tmp_path / "raw" / "effect_prediction" / "2" / "relational" / "seed0" / "done.json"
+    stamp = os.path.getmtime(done)
+    again = bench.main(argv)  # finished runs are reused, not retrained
+    assert os.path.getmtime(done) == stamp
+    assert again["table"]["2"]["relational"]["errors"] == row["relational"]["errors"]

@@ -1,0 +1,251 @@
+"""Effect-prediction benchmark: the paper's Table I (and Fig. 3) on our data.
+
+    python -m benchmarks.effect_prediction --data DIR            # one folder with 2, 3, 4 objects
+    python -m benchmarks.effect_prediction --data-2 D2 --data-3 D3 --data-4 D4 [--data-2-4 D ...]
+        [--seeds 0 1 2] [--models relational deepsym attentive] [--time-budget 600] [--quick]
+
+Datasets: "2", "3", "4" objects and "2-4" (their union, as in the paper). With --data, a
+perception folder holding several object counts, they are its 2-, 3- and 4-object scenes
+and all of them; --data-K / --data-2-4 name folders explicitly (--data-2-4 defaults to
+the union of the three others). Every model is trained with `learning.train` (defaults:
+its schedule, --time-budget seconds per run) and scored with `learning.evaluate` on the
+test split of its dataset. Welch's t-test (scipy.stats.ttest_ind, equal_var=False)
+compares Relational DeepSym with each baseline over the seeds.
+
+Every run lives in RESULTS/raw/effect_prediction[_quick]/<dataset>/<model>/seed<k>/ and is
+kept: a finished run (done.json) is skipped, an interrupted one resumes from its last.pt,
+so re-running the command continues where it stopped. Outputs in RESULTS/:
+effect_prediction[_quick].json and .md (mean ± std over seeds, p-values, the paper's
+Table I beside it, training time per run), _curves.png (validation error vs training
+time) and _sequence.png (position error vs number of actions).
+
+--quick: 3 seeds, 15 s per run (about 12 minutes in all on 2 cores): a rough table.
+"""
+from __future__ import annotations
+
+import json
+import os
+import sys
+import time
+from dataclasses import asdict, dataclass, field
+from typing import Optional
+
+import numpy as np
+
+from learning import evaluate as lev, train as ltrain
+from learning.cli import Parser, fail, note, write_json, write_text
+
+PROG = "benchmarks.effect_prediction"
+MODELS = ("deepsym", "attentive", "relational")
+LABELS = {"deepsym": "DeepSym", "attentive": "Attentive", "relational": "Relational"}
+DATASETS = ("2", "3", "4", "2-4")
+PAPER = {  # Table I of the paper: mean, std over 5 seeds (cm)
+    "2": {"deepsym": (2.22, 0.56), "attentive": (0.89, 0.10), "relational": (0.50, 0.03)},
+    "3": {"deepsym": (3.06, 0.16), "attentive": (2.55, 0.09), "relational": (1.67, 0.02)},
+    "4": {"deepsym": (4.26, 0.68), "attentive": (2.75, 0.12), "relational": (2.00, 0.04)},
+    "2-4": {"deepsym": (2.38, 0.25), "attentive": (1.86, 0.12), "relational": (1.35, 0.04)},
+}
+
+
+@dataclass
+class Config:
+    data: Optional[str] = None          # one folder with all object counts
+    data_2: list = field(default_factory=list)
+    data_3: list = field(default_factory=list)
+    data_4: list = field(default_factory=list)
+    data_2_4: list = field(default_factory=list)
+    datasets: list = field(default_factory=lambda: list(DATASETS))
+    models: list = field(default_factory=lambda: list(MODELS))
+    seeds: list = field(default_factory=lambda: [0, 1, 2])
+    time_budget: float = 600.0          # seconds of training per run
+    epochs: Optional[int] = None        # fixed epochs instead of a budget (reproducible runs)
+    quick: bool = False
+    results: str = "benchmarks/results"
+    threads: int = 2
+    train_args: list = field(default_factory=list)  # extra learning.train flags
+
+
+def parse(argv=None) -> Config:
+    p = Parser(prog=PROG, description="Effect-prediction benchmark (see module docstring).")
+    p.add_argument("--data")
+    for k in ("2", "3", "4", "2-4"):
+        p.add_argument(f"--data-{k}", nargs="+", default=[])
+    p.add_argument("--datasets", nargs="+", choices=DATASETS, default=list(DATASETS))
+    p.add_argument("--models", nargs="+", choices=MODELS, default=list(MODELS))
+    p.add_argument("--seeds", nargs="+", type=int, default=[0, 1, 2])
+    p.add_argument("--time-budget", type=float, default=600.0)
+    p.add_argument("--epochs", type=int)
+    p.add_argument("--quick", action="store_true")
+    p.add_argument("--results", default="benchmarks/results")
+    p.add_argument("--threads", type=int, default=2)
+    p.add_argument("--train-args", nargs="+", default=[], help="extra learning.train flags, e.g. --train-args=--lr=1e-3")
+    cfg = Config(**vars(p.parse_args(argv)))
+    if cfg.quick:
+        cfg.time_budget, cfg.epochs = min(cfg.time_budget, 15.0), None
+    if not cfg.data and not (cfg.data_2 or cfg.data_3 or cfg.data_4 or cfg.data_2_4):
+        p.error("give --data DIR or --data-2/--data-3/--data-4 [--data-2-4]")
+    if len(cfg.seeds) < 2:
+        p.error("need at least 2 seeds for a t-test")
+    return cfg
+
+
+def dataset_args(cfg: Config, name: str) -> Optional[list]:
+    """learning.train data flags for one dataset, or None when not given."""
+    if cfg.data:
+        return ["--data", cfg.data] + ([] if name == "2-4" else ["--objects", name])
+    explicit = {"2": cfg.data_2, "3": cfg.data_3, "4": cfg.data_4, "2-4": cfg.data_2_4}[name]
+    if name == "2-4" and not explicit:
+        explicit = cfg.data_2 + cfg.data_3 + cfg.data_4
+    return ["--data", *explicit] if explicit else None
+
+
+def one_run(cfg: Config, data_args: list, model: str, seed: int, run_dir: str) -> dict:
+    done_path = os.path.join(run_dir, "done.json")
+    if os.path.isfile(done_path):
+        with open(done_path) as f:
+            return json.load(f)
+    length = ["--epochs", str(cfg.epochs)] if cfg.epochs else ["--time-budget", str(cfg.time_budget)]
+    summary = ltrain.main([*data_args, "--model", model, "--seed", str(seed), "--out", run_dir,
+                           *length, "--threads", str(cfg.threads), "--resume", "--no-progress",
+                           *cfg.train_args])
+    res = lev.main(["--run", run_dir, "--no-plots", "--threads", str(cfg.threads)])
+    curve = [json.loads(l) for l in open(os.path.join(run_dir, "metrics.jsonl")) if l.strip()]
+    out = {"model": model, "seed": seed, "test_error_cm": res["effect"]["sum_cm"],
+           "test_error_padded_cm": res["effect"]["sum_cm_padded"],
+           "per_dim_cm": res["effect"]["per_dim_cm"], "train_s": summary["wall_s"],
+           "epochs": summary["epochs"], "best_epoch": summary["best_epoch"],
+           "samples_per_s": float(np.median([r["samples_per_s"] for r in curve])),
+           "curve": [[r["wall_s"], r["val_error_cm"]] for r in curve],
+           "sequence": {k: res["sequence"][k] for k in ("k", "model", "true_effects", "no_motion")}}
+    write_json(done_path, out)
+    return out
+
+
+def welch(a, b) -> Optional[float]:
+    from scipy.stats import ttest_ind
+    if len(a) < 2 or len(b) < 2:
+        return None
+    p = ttest_ind(a, b, equal_var=False).pvalue
+    return None if not np.isfinite(p) else float(p)
+
+
+def summarise(runs: dict) -> dict:
+    table = {}
+    for ds, by_model in runs.items():
+        row = {}
+        for m, rs in by_model.items():
+            err = [r["test_error_cm"] for r in rs]
+            row[m] = {"mean": float(np.mean(err)), "std": float(np.std(err, ddof=1)) if len(err) > 1 else 0.0,
+                      "errors": err, "padded_mean": float(np.mean([r["test_error_padded_cm"] for r in rs])),
+                      "train_s": float(np.mean([r["train_s"] for r in rs])),
+                      "epochs": float(np.mean([r["epochs"] for r in rs])),
+                      "samples_per_s": float(np.mean([r["samples_per_s"] for r in rs]))}
+        rel = row.get("relational")
+        if rel:
+            for m in ("deepsym", "attentive"):
+                if m in row:
+                    row[m]["p_vs_relational"] = welch(rel["errors"], row[m]["errors"])
+        table[ds] = row
+    return table
+
+
+def markdown(cfg: Config, table: dict, elapsed: float) -> str:
+    fmt = lambda c: f"{c['mean']:.2f} ± {c['std']:.2f}" if c else "-"
+    pfmt = lambda p: "-" if p is None else (f"{p:.1e}" if p < 1e-3 else f"{p:.3f}")
+    budget = f"{cfg.epochs} epochs" if cfg.epochs else f"{cfg.time_budget:g} s"
+    lines = ["# Effect prediction (test split; cm, absolute error summed over the 6 effect dims)", "",
+             f"{len(cfg.seeds)} seeds ({', '.join(map(str, cfg.seeds))}), {budget} of training per run on "
+             f"{cfg.threads} CPU threads{' (--quick: rough)' if cfg.quick else ''}; mean ± std over seeds. "
+             "p: Welch's t-test of Relational against that baseline. Paper: Table I (5 seeds, 4000 epochs, GPU).", "",
+             "| dataset | DeepSym | Attentive | Relational | p DeepSym | p Attentive | paper DeepSym | paper Attentive | paper Relational |",
+             "|---|---|---|---|---|---|---|---|---|"]
+    for ds, row in table.items():
+        paper = PAPER[ds]
+        cells = [fmt(row.get(m)) for m in MODELS]
+        ps = [pfmt(row.get(m, {}).get("p_vs_relational")) for m in ("deepsym", "attentive")]
+        pcells = [f"{paper[m][0]:.2f} ± {paper[m][1]:.2f}" for m in MODELS]
+        lines.append(f"| {ds} objects | " + " | ".join(cells + ps + pcells) + " |")
+    lines += ["", "Padded slots counted in the average (the authors' code's measure):", "",
+              "| dataset | DeepSym | Attentive | Relational |", "|---|---|---|---|"]
+    for ds, row in table.items():
+        lines.append(f"| {ds} objects | " + " | ".join(
+            f"{row[m]['padded_mean']:.2f}" if m in row else "-" for m in MODELS) + " |")
+    lines += ["", "Training per run (mean over seeds): seconds, epochs, training samples/s:", "",
+              "| dataset | DeepSym | Attentive | Relational |", "|---|---|---|---|"]
+    for ds, row in table.items():
+        lines.append(f"| {ds} objects | " + " | ".join(
+            f"{row[m]['train_s']:.0f} s, {row[m]['epochs']:.0f} ep, {row[m]['samples_per_s']:.0f}/s"
+            if m in row else "-" for m in MODELS) + " |")
+    lines += ["", f"Total wall time of this invocation: {elapsed:.0f} s (finished runs are reused)."]
+    return "\n".join(lines) + "\n"
+
+
+def plots(runs: dict, prefix: str) -> list:
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    colours = {"deepsym": "tab:blue", "attentive": "tab:orange", "relational": "tab:green"}
+    out = []
+    for what in ("curves", "sequence"):
+        fig, axes = plt.subplots(1, len(runs), figsize=(4 * len(runs), 3.4), squeeze=False, layout="constrained")
+        for ax, (ds, by_model) in zip(axes[0], runs.items()):
+            for m, rs in by_model.items():
+                for i, r in enumerate(rs):
+                    label = LABELS[m] if i == 0 else None
+                    if what == "curves":
+                        c = np.asarray(r["curve"])
+                        ax.plot(c[:, 0], c[:, 1], color=colours[m], alpha=0.7, lw=1, label=label)
+                    else:
+                        ax.plot(r["sequence"]["k"], r["sequence"]["model"], "o-", color=colours[m],
+                                alpha=0.7, lw=1, label=label)
+            if what == "curves":
+                ax.set_xlabel("training time (s)")
+                ax.set_ylabel("validation error (cm)")
+                ax.set_yscale("log")
+            else:
+                ax.set_xlabel("number of actions")
+                ax.set_ylabel("position error (cm)")
+            ax.set_title(f"{ds} objects")
+            ax.grid(alpha=0.3)
+            ax.legend(fontsize=8)
+        path = f"{prefix}_{what}.png"
+        fig.savefig(path, dpi=100)
+        plt.close(fig)
+        out.append(os.path.basename(path))
+    return out
+
+
+def main(argv=None) -> dict:
+    cfg = parse(argv)
+    t0 = time.perf_counter()
+    name = "effect_prediction_quick" if cfg.quick else "effect_prediction"
+    raw = os.path.join(cfg.results, "raw", name)
+    os.makedirs(raw, exist_ok=True)
+    runs: dict = {}
+    todo = [(ds, m, s) for ds in cfg.datasets for m in cfg.models for s in cfg.seeds]
+    for i, (ds, m, s) in enumerate(todo):
+        data_args = dataset_args(cfg, ds)
+        if data_args is None:
+            continue
+        note(f"{PROG}: [{i + 1}/{len(todo)}] {ds} objects, {m}, seed {s}")
+        try:
+            r = one_run(cfg, data_args, m, s, os.path.join(raw, ds, m, f"seed{s}"))
+        except SystemExit as e:
+            raise fail(PROG, f"{ds} objects, {m}, seed {s}: {e.code}") from None
+        runs.setdefault(ds, {}).setdefault(m, []).append(r)
+    if not runs:
+        raise fail(PROG, "no dataset to run")
+    table = summarise(runs)
+    prefix = os.path.join(cfg.results, name)
+    figures = plots(runs, prefix)
+    elapsed = time.perf_counter() - t0
+    result = {"config": asdict(cfg), "table": table, "paper": PAPER, "figures": figures,
+              "runs": runs, "wall_s": elapsed}
+    write_json(prefix + ".json", result)
+    write_text(prefix + ".md", markdown(cfg, table, elapsed))
+    note(f"{PROG}: wrote {prefix}.json and .md")
+    return result
+
+
+if __name__ == "__main__":
+    main()
