@@ -7,17 +7,11 @@ Writes to OUT: symbols.npz (the symbolic dataset), operators.json, domain.pddl,
 domain_prob.pddl (PPDDL), report.md and config.json (the configuration it ran with).
 
 The model-dependent part is small and separate: ``load_encoder(run)`` turns the checkpoint
-into ``encode_fn(features, mask) -> (bits, rel)`` and ``binarise`` only ever sees that
-function. Expected interfaces of the other packages:
-
-- ``learning.checkpoint.load_model(path)`` returns the model; the model has a method
-  ``symbols(features, mask)`` (or ``encode``) taking float features (S, N, F) and a bool mask
-  (S, N) and returning deterministic binary object symbols (S, N, B) and relations
-  (S, H, N, N) (no Gumbel noise; a bit is on when its logit is positive).
-- ``perception.dataset.load(dir)`` returns a mapping or object with the per-object features
-  before and after the action (``obj_pre`` / ``obj_post``, also accepted: ``state`` /
-  ``post_state``), ``action`` ((S, 4) [x, g, y, r] or per-object rows (S, N, 4)
-  [is-grasped, grasp offset, is-target, release offset]) and ``mask`` (S, N).
+into ``encode_fn(features, mask, action) -> (bits, rel)`` (``learning.checkpoint.load_model``
+and ``learning.symbols.encode``: deterministic symbols, a bit is on when its logit is
+positive; the action is needed by models whose inputs are relative to the grasped object), and
+``binarise`` only ever sees that function. ``load_transitions(dir)`` reads the transitions with
+``perception.dataset.load`` (obj_pre, obj_post (S, N, F), action (S, 4), mask (S, N)).
 """
 from __future__ import annotations
 
@@ -26,7 +20,7 @@ import json
 import sys
 from dataclasses import asdict, dataclass
 from pathlib import Path
-from typing import Callable, Mapping
+from typing import Callable
 
 import numpy as np
 
@@ -44,7 +38,7 @@ class ExtractConfig:
     min_support: int = 5
     merge_kinds: bool = True
     merge_tolerance: float = 0.01
-    exists_bit_features: bool = True
+    exists_bit_features: bool = False
     holdout: float = 0.1      # share of transitions kept out of learning to measure exact match
     batch_size: int = 4096
     seed: int = 0
@@ -59,82 +53,42 @@ class ExtractError(Exception):
         self.code = code
 
 
-EncodeFn = Callable[[np.ndarray, np.ndarray], tuple]
+EncodeFn = Callable[[np.ndarray, np.ndarray, np.ndarray], tuple]
 
 
 # ------------------------------------------------------------------------------------------
 # Model- and data-dependent part
 # ------------------------------------------------------------------------------------------
 def load_encoder(run_dir: str | Path) -> EncodeFn:
-    """``encode_fn(features, mask) -> (bits, rel)`` from the checkpoint RUN/model.pt."""
+    """``encode_fn(features, mask, action) -> (bits, rel)`` from the checkpoint RUN/model.pt."""
     path = Path(run_dir) / "model.pt"
     if not path.is_file():
         raise ExtractError(f"{run_dir}: no checkpoint (expected {path})")
     try:
         from learning.checkpoint import load_model
+        from learning.symbols import encode
     except ImportError as e:
-        raise ExtractError(f"cannot import learning.checkpoint.load_model ({e})") from None
+        raise ExtractError(f"cannot import the model code ({e})") from None
     try:
-        model = load_model(path)
-    except Exception as e:
-        raise ExtractError(f"{path}: cannot load the model ({type(e).__name__}: {e})") from None
-    method = getattr(model, "symbols", None) or getattr(model, "encode", None)
-    if method is None:
-        raise ExtractError(f"{path}: the model has no symbols(features, mask) method")
-    import torch
-
-    if hasattr(model, "eval"):
-        model.eval()
-
-    def encode(features, mask):
-        with torch.no_grad():
-            f = torch.as_tensor(np.asarray(features), dtype=torch.float32)
-            m = torch.as_tensor(np.asarray(mask), dtype=torch.bool)
-            bits, rel = method(f, m)
-        return bits.detach().cpu().numpy(), rel.detach().cpu().numpy()
-
-    return encode
-
-
-def _field(data, names, what, source):
-    get = data.get if isinstance(data, Mapping) else lambda n: getattr(data, n, None)
-    for n in names:
-        v = get(n)
-        if v is not None:
-            return np.asarray(v)
-    have = sorted(data) if isinstance(data, Mapping) else [k for k in dir(data) if not k.startswith("_")]
-    raise ExtractError(f"{source}: the dataset has no {what} (looked for {', '.join(names)}; has {have})")
-
-
-def action_from_rows(rows: np.ndarray) -> np.ndarray:
-    """Per-object action rows (S, N, 4) [is-grasped, grasp offset, is-target, release offset]
-    -> (S, 4) [x, g, y, r]."""
-    rows = np.asarray(rows)
-    s = np.arange(rows.shape[0])
-    x = rows[:, :, 0].argmax(1)
-    y = rows[:, :, 2].argmax(1)
-    return np.stack([x, np.rint(rows[s, x, 1]), y, np.rint(rows[s, y, 3])], 1).astype(np.int64)
+        model, _meta = load_model(path)
+    except ValueError as e:  # CheckpointError: one line naming the file
+        raise ExtractError(str(e)) from None
+    return lambda features, mask, action: encode(model, features, mask, action)
 
 
 def load_transitions(data_dir: str | Path) -> dict:
-    """obj_pre, obj_post, action (S, 4), mask from ``perception.dataset.load``."""
-    if not Path(data_dir).exists():
+    """obj_pre, obj_post, action, mask of a dataset folder (``perception.dataset.load``)."""
+    if not Path(data_dir).is_dir():
         raise ExtractError(f"{data_dir}: no such data folder")
     try:
         from perception.dataset import load
     except ImportError as e:
-        raise ExtractError(f"cannot import perception.dataset.load ({e})") from None
+        raise ExtractError(f"cannot import perception.dataset ({e})") from None
     try:
         data = load(data_dir)
-    except Exception as e:
-        raise ExtractError(f"{data_dir}: cannot load the dataset ({type(e).__name__}: {e})") from None
-    out = {"obj_pre": _field(data, ("obj_pre", "state", "pre_state"), "pre-state features", data_dir),
-           "obj_post": _field(data, ("obj_post", "post_state", "next_state"), "post-state features", data_dir),
-           "action": _field(data, ("action", "actions"), "actions", data_dir),
-           "mask": _field(data, ("mask",), "object mask", data_dir)}
-    if out["action"].ndim == 3:
-        out["action"] = action_from_rows(out["action"])
-    return out
+    except ValueError as e:  # DatasetError: one line naming the file
+        raise ExtractError(str(e)) from None
+    return {k: getattr(data, k) for k in ("obj_pre", "obj_post", "action", "mask")}
 
 
 # ------------------------------------------------------------------------------------------
@@ -152,8 +106,10 @@ def _binary(a, name: str) -> np.ndarray:
 
 def binarise(encode_fn: EncodeFn, obj_pre, obj_post, action, mask, batch_size: int = 4096,
              progress: bool = False, source: str = "binarise") -> SymbolicDataset:
-    """Symbols of every pre- and post-state. ``encode_fn(features, mask)`` -> bits (S, N, B),
-    rel (S, H, N, N), binary. Padded objects' symbols and relations are cleared."""
+    """Symbols of every pre- and post-state. ``encode_fn(features, mask, action)`` -> bits
+    (S, N, B), rel (S, H, N, N), binary (bool or 0/1); it sees the transition's action with
+    both the pre- and the post-state features. Padded objects' symbols and relations are
+    cleared."""
     obj_pre, obj_post = np.asarray(obj_pre), np.asarray(obj_post)
     mask = np.asarray(mask, dtype=bool)
     action = np.asarray(action)
@@ -171,7 +127,7 @@ def binarise(encode_fn: EncodeFn, obj_pre, obj_post, action, mask, batch_size: i
     for a in starts:
         m = mask[a:a + batch_size]
         for key, feats in (("pre", obj_pre), ("post", obj_post)):
-            bits, rel = encode_fn(feats[a:a + batch_size], m)
+            bits, rel = encode_fn(feats[a:a + batch_size], m, action[a:a + batch_size])
             bits, rel = _binary(bits, "bits"), _binary(rel, "relations")
             n = len(m)
             if bits.ndim != 3 or bits.shape[:2] != (n, N):
@@ -263,8 +219,8 @@ def parse_args(argv=None) -> ExtractConfig:
                    help="min transitions per leaf; smaller leaves yield no operator")
     p.add_argument("--no-merge-kinds", action="store_true", help="one model per (g, r) kind")
     p.add_argument("--merge-tolerance", type=float, default=d.merge_tolerance)
-    p.add_argument("--no-exists-bit-features", action="store_true",
-                   help="existential features without a bit of the other object")
+    p.add_argument("--exists-bit-features", action="store_true",
+                   help="also existential features with a bit of the other object")
     p.add_argument("--holdout", type=float, default=d.holdout)
     p.add_argument("--batch-size", type=int, default=d.batch_size)
     p.add_argument("--seed", type=int, default=d.seed)
@@ -276,7 +232,7 @@ def parse_args(argv=None) -> ExtractConfig:
                          max_depth=None if a.max_depth == 0 else a.max_depth,
                          min_support=a.min_support, merge_kinds=not a.no_merge_kinds,
                          merge_tolerance=a.merge_tolerance,
-                         exists_bit_features=not a.no_exists_bit_features, holdout=a.holdout,
+                         exists_bit_features=a.exists_bit_features, holdout=a.holdout,
                          batch_size=a.batch_size, seed=a.seed, progress=not a.no_progress)
 
 

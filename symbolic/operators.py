@@ -43,7 +43,6 @@ from pathlib import Path
 from typing import Iterable, Mapping, Sequence
 
 import numpy as np
-from sklearn.tree import DecisionTreeClassifier
 
 from .dataset import OFFSETS, SymbolicDataset
 from .symbols import (BOUND_VARS, W, X, Y, Z, ExistsLiteral, ForallEffect, Literal, bit,
@@ -61,7 +60,10 @@ class LearnConfig:
     max_depth: int | None = 10          # of every tree
     min_support: int = 5                # min samples per leaf; leaves below it yield nothing
     exists_features: bool = True        # "exists ?z: r_h(?z, ?x)" etc.
-    exists_bit_features: bool = True    # "exists ?z: b_i(?z) and r_h(?z, ?x)" (and "not b_i")
+    # "exists ?z: b_i(?z) and r_h(?z, ?x)" (and "not b_i"): off by default, because in 2-3
+    # object scenes such a literal often stands in for two simple ones (e.g. "?x is not on
+    # the table and ?y is clear") and the operator then fails in larger scenes
+    exists_bit_features: bool = False
     merge_kinds: bool = True            # merge (g, r) kinds whose models predict each other
     merge_tolerance: float = 0.01       # allowed exact-match loss when merging kinds
     lifted_effects: bool = True         # learn the object and pair trees
@@ -293,50 +295,83 @@ def _others_changed(ds: SymbolicDataset) -> np.ndarray:
     return (bch & u).any(1) | (rch & (u[:, :, None] | u[:, None, :])).any(axis=(1, 2))
 
 
-def _paths(tree: DecisionTreeClassifier) -> dict[int, list[tuple[int, bool]]]:
-    t = tree.tree_
-    out, stack = {}, [(0, [])]
+def _best_split(F: np.ndarray, y: np.ndarray, rows: np.ndarray, min_leaf: int) -> int | None:
+    """Column of ``F`` whose split of ``rows`` lowers the Gini impurity most, with at least
+    ``min_leaf`` rows on each side; among (numerically) equal splits the first column wins."""
+    n = len(rows)
+    if n < 2 * min_leaf:
+        return None
+    classes, inv, counts = np.unique(y[rows], return_inverse=True, return_counts=True)
+    if len(classes) < 2:
+        return None
+    order = np.argsort(inv.reshape(-1), kind="stable")
+    starts = np.concatenate([[0], np.cumsum(counts)[:-1]])
+    right = np.add.reduceat(F[rows[order]], starts, axis=0, dtype=np.int64).T.astype(np.float64)
+    counts = counts.astype(np.float64)
+    n_right = right.sum(1)
+    n_left = n - n_right
+    left = counts[None, :] - right
+
+    def weighted_gini(c, tot):  # tot * gini(c / tot)
+        return np.where(tot > 0, tot - (c ** 2).sum(1) / np.maximum(tot, 1), 0.0)
+
+    gain = (n - (counts ** 2).sum() / n) - weighted_gini(left, n_left) - weighted_gini(right, n_right)
+    gain[(n_left < min_leaf) | (n_right < min_leaf)] = -np.inf
+    best = gain.max()
+    tol = 1e-9 * n
+    if not best > tol:
+        return None
+    return int(np.flatnonzero(gain >= best - tol)[0])
+
+
+def _tree_leaves(F: np.ndarray, y: np.ndarray, max_depth: int | None, min_leaf: int):
+    """A CART decision tree (Gini) on boolean features; returns its leaves as
+    [(path, member rows)], path = [(column, value)].
+
+    The columns are ordered from simple to complex (a bound object's bits, then relations,
+    then facts about other objects). Where two splits are equally good, the simpler one is
+    taken; scikit-learn's DecisionTreeClassifier breaks such ties at random, which let
+    operators learned from 2-3-object scenes test a relation or an existential that
+    coincides with the right unary literal only in small scenes. Sibling leaves that
+    predict the same class are merged back (same predictions, shorter preconditions)."""
+    min_leaf = max(1, int(min_leaf))
+    out, stack = [], [(np.arange(len(y)), ())]
     while stack:
-        node, path = stack.pop()
-        if t.children_left[node] == -1:
-            out[node] = path
-            continue
-        f = int(t.feature[node])
-        stack.append((int(t.children_left[node]), path + [(f, False)]))   # feature <= 0.5
-        stack.append((int(t.children_right[node]), path + [(f, True)]))
-    return out
-
-
-def _staged_leaves(F: np.ndarray, y: np.ndarray, stages: Sequence[int], cfg: LearnConfig,
-                   min_leaf: int):
-    """Fit a decision tree in stages of growing feature sets: the first ``stages[0]`` columns
-    first; a leaf that is still impure is refined with the first ``stages[1]`` columns, and so
-    on. Simple features (a bound object's bits, another object's own pattern) thus win over
-    complex ones that separate the training data just as well (existentials, context), which
-    is what makes operators learned from small scenes hold in larger ones.
-    Returns [(path, member rows)], path = [(column, value)]."""
-    out = []
-
-    def grow(rows, path, stage):
-        depth = None if cfg.max_depth is None else cfg.max_depth - len(path)
-        if depth is not None and depth <= 0:
+        rows, path = stack.pop()
+        j = None if max_depth is not None and len(path) >= max_depth else _best_split(F, y, rows, min_leaf)
+        if j is None:
             out.append((path, rows))
-            return
-        tree = DecisionTreeClassifier(max_depth=depth, min_samples_leaf=max(1, min_leaf),
-                                      random_state=cfg.seed)
-        sub = F[rows][:, : stages[stage]]
-        tree.fit(sub, y[rows])
-        leaf_of = tree.apply(sub)
-        for node, p in sorted(_paths(tree).items()):
-            members = rows[leaf_of == node]
-            if (stage + 1 < len(stages) and len(members) >= 2 * min_leaf
-                    and len(np.unique(y[members])) > 1):
-                grow(members, path + p, stage + 1)
-            else:
-                out.append((path + p, members))
+            continue
+        f = F[rows, j]
+        stack.append((rows[~f], path + ((j, False),)))
+        stack.append((rows[f], path + ((j, True),)))
+    return _merge_siblings(out, y)
 
-    grow(np.arange(len(y)), [], 0)
-    return out
+
+def _majority(labels: np.ndarray) -> int:
+    vals, counts = np.unique(labels, return_counts=True)
+    return int(vals[np.argmax(counts)])
+
+
+def _merge_siblings(leaves, y):
+    """Bottom-up pruning: two sibling leaves with the same majority class become their parent
+    (same predictions, shorter preconditions, support pooled; splits that only isolate noise
+    disappear)."""
+    leaves = [(tuple(p), m) for p, m in leaves]
+    changed = True
+    while changed:
+        changed = False
+        by_path = {p: m for p, m in leaves}
+        for p, m in leaves:
+            if not p:
+                continue
+            sib = p[:-1] + ((p[-1][0], not p[-1][1]),)
+            if sib in by_path and _majority(y[m]) == _majority(y[by_path[sib]]):
+                merged = np.sort(np.concatenate([m, by_path[sib]]))
+                leaves = [(q, n) for q, n in leaves if q not in (p, sib)] + [(p[:-1], merged)]
+                changed = True
+                break
+    return [(list(p), m) for p, m in sorted(leaves, key=lambda t: t[0])]
 
 
 # ------------------------------------------------------------------------------------------
@@ -354,9 +389,9 @@ class _Rule:
 class _GroupLearner:
     """Fits the three trees for one group of action kinds."""
 
-    def __init__(self, ds: SymbolicDataset, F: np.ndarray, specs: list, stages: list[int],
-                 cfg: LearnConfig, others: np.ndarray):
-        self.ds, self.F, self.specs, self.stages, self.cfg, self.others = ds, F, specs, stages, cfg, others
+    def __init__(self, ds: SymbolicDataset, F: np.ndarray, specs: list, cfg: LearnConfig,
+                 others: np.ndarray):
+        self.ds, self.F, self.specs, self.cfg, self.others = ds, F, specs, cfg, others
         B, H = ds.n_bits, ds.n_heads
         self.B, self.H = B, H
         self.bound_atoms = bound_literals(B, H)
@@ -376,7 +411,7 @@ class _GroupLearner:
         nothing = np.flatnonzero(~uniq.any(1))
         nothing = int(nothing[0]) if nothing.size else -1
         leaves = []  # (path, members, label counts, majority)
-        for path, members in _staged_leaves(self.F, y, self.stages, cfg, cfg.min_support):
+        for path, members in _tree_leaves(self.F, y, cfg.max_depth, cfg.min_support):
             if len(members) < cfg.min_support:
                 continue
             counts = Counter(y[members].tolist())
@@ -448,9 +483,8 @@ class _GroupLearner:
         specs = lits + [_InLeaf(k) for k in range(n_ops)]
         F = np.concatenate([_columns(lits, ds.pre_bits, ds.pre_rel, rows, binding, ds.mask),
                             leaf_index[rows][:, None] == np.arange(n_ops)[None]], axis=1)
-        stages = [len(pattern), F.shape[1]]
         rules = []
-        for path, members in _staged_leaves(F, y, stages, cfg, cfg.lifted_min_leaf):
+        for path, members in _tree_leaves(F, y, cfg.max_depth, cfg.lifted_min_leaf):
             if len(members) < cfg.min_support:
                 continue
             counts = Counter(y[members].tolist())
@@ -500,21 +534,16 @@ def _attach(rule: _Rule, k: int, preconditions: Sequence) -> ForallEffect | None
 
 
 def bound_feature_specs(B: int, H: int, cfg: LearnConfig) -> tuple[list, list[int]]:
-    """Operator-tree features and their stages (see ``_staged_leaves``): bound literals, then
-    plain existentials, then existentials with a bit of ?z."""
+    """Operator-tree features, simplest first (ties go to the earlier column): the bits of
+    ?x and ?y, the relations among them, plain existentials, existentials with a bit of ?z."""
     specs: list = bound_literals(B, H)
-    stages = [len(specs)]
     if cfg.exists_features:
-        specs += exists_features(B, H, False)
-        stages.append(len(specs))
-        if cfg.exists_bit_features:
-            specs = specs + exists_features(B, H, True)[len(specs) - stages[0]:]
-            stages.append(len(specs))
-    return specs, stages
+        specs += exists_features(B, H, cfg.exists_bit_features)
+    return specs
 
 
-def _group_model(ds, F, specs, stages, kinds, cfg, others) -> list[Operator]:
-    ops = _GroupLearner(ds, F, specs, stages, cfg, others).learn()
+def _group_model(ds, F, specs, kinds, cfg, others) -> list[Operator]:
+    ops = _GroupLearner(ds, F, specs, cfg, others).learn()
     return [replace(op, offsets=tuple(kinds)) for op in ops]
 
 
@@ -532,7 +561,7 @@ def learn_operators(ds: SymbolicDataset, config: LearnConfig = LearnConfig(),
         raise ValueError(f"{ds.source}: no transition with ?x != ?y to learn from")
     ds = ds.subset(keep)
     B, H = ds.n_bits, ds.n_heads
-    specs, stages = bound_feature_specs(B, H, cfg)
+    specs = bound_feature_specs(B, H, cfg)
     rows = np.arange(ds.n_samples)
     F = _columns(specs, ds.pre_bits, ds.pre_rel, rows,
                  {X: ds.action[:, 0], Y: ds.action[:, 2]}, ds.mask)
@@ -548,7 +577,7 @@ def learn_operators(ds: SymbolicDataset, config: LearnConfig = LearnConfig(),
         sel = np.concatenate([idx[k] for k in kset])
         sel.sort()
         sub = ds.subset(sel)
-        ops = _group_model(sub, F[sel], specs, stages, kset, cfg, others[sel])
+        ops = _group_model(sub, F[sel], specs, kset, cfg, others[sel])
         bar.update(len(kset))
         return ops
 

@@ -291,7 +291,10 @@ def _compile_for(engine, problem):
             break
         if not needed(problem.kind):
             continue
-        with ups.Compiler(problem_kind=problem.kind, compilation_kind=ck) as c:
+        # unified-planning's own grounder: up-fast-downward's may list a ground action twice
+        how = {"name": "up_grounder"} if ck == CompilationKind.GROUNDING else \
+            {"problem_kind": problem.kind, "compilation_kind": ck}
+        with ups.Compiler(**how) as c:
             res = c.compile(problem, ck)
         results.append(res)
         problem = res.problem

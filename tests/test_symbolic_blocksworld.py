@@ -112,3 +112,239 @@ def make_dataset(n_samples, n_objects, n_heads, seed, lift_subtower=True):
         parts.append(SymbolicDataset(np.array(pb), np.array(pr), np.array(act), np.array(qb),
                                      np.array(qr), np.ones((len(act), n), dtype=bool)))
     return SymbolicDataset.concatenate(parts)
+
+
+def features(state: Blocks) -> np.ndarray:
+    """(n, 3) continuous features: x (its tower's bottom block index / 10), z (level * 0.05), long."""
+    f = np.zeros((state.n, 3), dtype=np.float32)
+    for t in state.towers:
+        for level, o in enumerate(t):
+            f[o] = (t[0] / 10, level * 0.05, float(state.long[o]))
+    return f
+
+
+def encode_blocks(feats, mask, action=None):
+    """Hand-made encoder from positions: bits (clear, on-table, long), heads (on, above)."""
+    feats = np.asarray(feats)
+    x, z, long_ = feats[..., 0], feats[..., 1], feats[..., 2]
+    same = np.isclose(x[:, :, None], x[:, None, :]) & mask[:, :, None] & mask[:, None, :]
+    dz = z[:, :, None] - z[:, None, :]  # z_i - z_j
+    on = same & np.isclose(dz, 0.05)
+    above = same & (dz > 0.01)
+    clear = ~on.any(axis=1)  # nobody on i
+    bits = np.stack([clear, np.isclose(z, 0), long_ > 0.5], axis=-1)
+    return bits.astype(np.int64), np.stack([on, above], axis=1)
+
+
+def make_features(n_samples, n_objects, seed, lift_subtower=True):
+    """Raw transitions (obj_pre, obj_post, action, mask) padded to max(n_objects)."""
+    rng = np.random.default_rng(seed)
+    N = max(n_objects)
+    pre = np.zeros((n_samples, N, 3), np.float32)
+    post = np.zeros_like(pre)
+    act = np.zeros((n_samples, 4), np.int64)
+    mask = np.zeros((n_samples, N), bool)
+    for s in range(n_samples):
+        n = int(rng.choice(n_objects))
+        st = Blocks.random(n, rng, lift_subtower)
+        a = random_action(st, rng)
+        pre[s, :n], post[s, :n], act[s], mask[s, :n] = features(st), features(st.step(*a)), a, True
+    return pre, post, act, mask
+
+
+# ------------------------------------------------------------------------------------------
+# Learned operators = true semantics
+# ------------------------------------------------------------------------------------------
+@pytest.fixture(scope="module")
+def above_world():
+    """Lifting sub-towers, heads on + above; 2-5 objects."""
+    train = make_dataset(6000, [2, 3, 4, 5], 2, seed=0)
+    test = make_dataset(1500, [2, 3, 4, 5], 2, seed=1)
+    return train, test, learn_operators(train, LearnConfig())
+
+
+@pytest.fixture(scope="module")
+def classic_world():
+    """Classic blocksworld (only clear blocks move), head on; learned from 2-3 objects."""
+    train = make_dataset(3000, [2, 3], 1, seed=2, lift_subtower=False)
+    return train, learn_operators(train, LearnConfig())
+
+
+def test_hand_made_encoder_matches_simulator():
+    rng = np.random.default_rng(3)
+    for _ in range(50):
+        st = Blocks.random(int(rng.integers(2, 6)), rng)
+        bits, rel = encode_blocks(features(st)[None], np.ones((1, st.n), bool))
+        tb, tr = st.symbols(2)
+        assert (bits[0].astype(bool) == tb).all() and (rel[0] == tr).all()
+
+
+def test_learned_operators_reproduce_held_out_transitions(above_world):
+    train, test, ops = above_world
+    assert ops.stats["train_exact_match"] >= 0.99
+    hits = 0
+    for s in range(test.n_samples):
+        m = test.mask[s]
+        b, r = apply_operators(ops, test.pre_bits[s][m], test.pre_rel[s][:, m][:, :, m], test.action[s])
+        hits += (b == test.post_bits[s][m]).all() and (r == test.post_rel[s][:, m][:, :, m]).all()
+    rate = hits / test.n_samples
+    assert rate >= 0.99, rate
+    assert rate == pytest.approx(exact_match(ops, test))  # batch and single successor agree
+
+
+def test_lifted_effect_moves_the_riding_blocks(above_world):
+    _, _, ops = above_world
+    # 2 rides on 1 which stands on 0; 3 and 4 stand alone; all long. Move 1 (carrying 2) onto 4,
+    # and also with 5 riding two levels up.
+    for towers, x, y in (([[0, 1, 2], [3, 4]], 1, 4), ([[0, 1, 2, 5], [3], [4]], 1, 3)):
+        st = Blocks(towers, [True] * sum(map(len, towers)))
+        bits, rel = st.symbols(2)
+        nxt = st.step(x, 0, y, 0)
+        want_bits, want_rel = nxt.symbols(2)
+        got_bits, got_rel = apply_operators(ops, bits, rel, [x, 0, y, 0])
+        assert (got_bits == want_bits).all() and (got_rel == want_rel).all(), nxt.towers
+        op = ops.operators[predict(ops, bits[None], rel[None], np.array([[x, 0, y, 0]]))[2][0]]
+        assert any(len(le.vars) == 1 for le in op.lifted_effects)  # forall ?z effects
+        assert any(len(le.vars) == 2 for le in op.lifted_effects)  # forall ?z ?w effects
+
+
+def test_action_kinds_merge_where_they_behave_alike(above_world):
+    _, _, ops = above_world
+    assert len(ops.groups) < 9
+    for grp in ops.groups:
+        # the release offset matters (falling off short blocks), the grasp offset does not
+        assert len({r == 0 for _, r in grp}) == 1
+    r0 = [grp for grp in ops.groups if grp[0][1] == 0]
+    assert len(r0) == 1 and len(r0[0]) == 3
+    for op in ops.operators:
+        assert op.name.startswith(f"pick-place-g{op.offset[0]}".replace("g-1", "gm1"))
+
+
+def test_operators_json_round_trip(above_world, tmp_path):
+    _, test, ops = above_world
+    path = ops.save(tmp_path / "operators.json")
+    back = OperatorSet.load(path)
+    assert back == ops
+    assert exact_match(back, test) == exact_match(ops, test)
+    text = path.read_text()
+    assert '"(r1 ?z ?y)"' in text or "forall" in text  # readable PDDL strings inside
+
+
+def test_noisy_effects_give_probabilistic_outcomes(tmp_path):
+    ds = make_dataset(3000, [2, 3], 1, seed=4, lift_subtower=False)
+    rng = np.random.default_rng(0)
+    flip = rng.random(ds.n_samples) < 0.1  # 10% of transitions: nothing happened
+    post_bits = np.where(flip[:, None, None], ds.pre_bits, ds.post_bits)
+    post_rel = np.where(flip[:, None, None, None], ds.pre_rel, ds.post_rel)
+    noisy = SymbolicDataset(ds.pre_bits, ds.pre_rel, ds.action, post_bits, post_rel, ds.mask)
+    ops = learn_operators(noisy, LearnConfig())
+    assert len(ops) > 0
+    for op in ops.operators:
+        assert 0.5 < op.probability <= 1.0
+        if op.support >= 100:
+            assert 0.8 < op.probability < 1.0  # about 0.9
+        assert sum(o.probability for o in op.outcomes) == pytest.approx(1.0)
+        assert sum(o.count for o in op.outcomes) == op.support
+    assert any(len(op.outcomes) > 1 for op in ops.operators)
+    from symbolic.pddl import prob_domain_text
+    text = prob_domain_text(ops)
+    assert text.count("(probabilistic") == len(ops)
+    assert text.count("(") == text.count(")")
+
+
+# ------------------------------------------------------------------------------------------
+# PDDL and planners
+# ------------------------------------------------------------------------------------------
+def test_domain_is_written_with_comments_and_reads_back(above_world, tmp_path):
+    from unified_planning.io import PDDLWriter
+
+    from symbolic.pddl import domain_problem, read_domain, write_domain, write_prob_domain
+    _, _, ops = above_world
+    path = write_domain(ops, tmp_path / "domain.pddl")
+    text = path.read_text()
+    assert "(r1 ?a - block ?b - block)  ; relation head 1 holds (?a, ?b)" in text
+    assert "(b0 ?a - block)  ; object-symbol bit 0 is on (?a)" in text
+    for op in ops.operators:
+        assert f" ; {op.name}: execute with g={op.offset[0]} r={op.offset[1]}" in text
+        assert f"support={op.support} p={op.probability:.4f}" in text
+    assert "(forall (?z - block) (when" in text and "(forall (?z - block ?w - block) (when" in text
+    back = read_domain(path)
+    assert sorted(a.name for a in back.actions) == sorted(op.name for op in ops.operators)
+    assert {f.name for f in back.fluents} == {p.name for p in ops.predicates}
+    # the reader mirrors the writer: writing what was read gives the same domain
+    again = PDDLWriter(back).get_domain().replace("learned-domain-domain", "learned-domain")
+    assert again == PDDLWriter(domain_problem(ops)).get_domain()
+    prob = write_prob_domain(ops, tmp_path / "domain_prob.pddl").read_text()
+    assert prob.count("(probabilistic") == len(ops) and prob.count("(") == prob.count(")")
+
+
+def _goal_literals(goal_state, names):
+    _, rel = goal_state.symbols(1)
+    return [f"(r0 {names[a]} {names[b]})" for a, b in np.argwhere(rel[0])]
+
+
+def _execute(ops, start, plan_actions, names):
+    """Run the plan in the true simulator; also predict it with the learned operators."""
+    from symbolic.pddl import plan_to_actions
+    state = start
+    bits, rel = start.symbols(1)
+    for a in plan_actions:
+        state = state.step(*a)
+        bits, rel = apply_operators(ops, bits, rel, a)
+    return state, bits, rel
+
+
+def _check_plan(ops, start, goal, res, names):
+    from symbolic.pddl import plan_to_actions
+    assert res.status == "solved", res.message
+    actions = plan_to_actions(ops, res, names)
+    final, bits, rel = _execute(ops, start, actions, names)
+    want_bits, want_rel = final.symbols(1)
+    assert (bits == want_bits).all() and (rel == want_rel).all()  # model predicted the run
+    _, goal_rel = goal.symbols(1)
+    assert (want_rel[0] >= goal_rel[0]).all(), final.towers  # goal towers stand
+    return actions
+
+
+def test_fast_downward_solves_six_blocks_with_operators_from_three_block_data(classic_world):
+    from symbolic.pddl import make_problem, solve
+    _, ops = classic_world
+    long_ = [True, False, True, True, False, True]
+    start = Blocks([[0, 1, 2], [3], [4, 5]], long_, lift_subtower=False)
+    goal = Blocks([[5, 4, 3], [2, 1, 0]], long_, lift_subtower=False)
+    names = [f"o{i}" for i in range(6)]
+    bits, rel = start.symbols(1)
+    problem = make_problem(ops, names, bits, rel, _goal_literals(goal, names))
+    res = solve(problem, "fast-downward", timeout=60)
+    actions = _check_plan(ops, start, goal, res, names)
+    assert len(actions) >= 5
+
+
+def test_pyperplan_solves_a_small_problem(classic_world, tmp_path):
+    pytest.importorskip("up_pyperplan")
+    from symbolic.pddl import make_problem, read_domain, solve, write_domain
+    _, ops = classic_world
+    long_ = [True, False, True, True]
+    start = Blocks([[0, 1], [2, 3]], long_, lift_subtower=False)
+    goal = Blocks([[3, 2, 1, 0]], long_, lift_subtower=False)
+    names = ["a", "b", "c", "d"]
+    bits, rel = start.symbols(1)
+    # from the written file this time: domain.pddl -> PDDLReader -> problem
+    domain = read_domain(write_domain(ops, tmp_path / "domain.pddl"))
+    problem = make_problem(domain, names, bits, rel, _goal_literals(goal, names))
+    res = solve(problem, "pyperplan", timeout=60)
+    _check_plan(ops, start, goal, res, names)
+    fd = solve(problem, "fast-downward", timeout=60)
+    assert fd.status == "solved"
+
+
+def test_unreachable_goal_is_reported_unsolvable(classic_world):
+    from symbolic.pddl import make_problem, solve
+    _, ops = classic_world
+    start = Blocks([[0, 1], [2]], [True] * 3, lift_subtower=False)
+    bits, rel = start.symbols(1)
+    # 0 on itself can never hold
+    res = solve(make_problem(ops, ["a", "b", "c"], bits, rel, ["(r0 a a)"]), "fast-downward", 60)
+    assert res.status == "unsolvable"
+    bad = solve(make_problem(ops, ["a", "b", "c"], bits, rel, ["(r0 a b)"]), "no-such-planner")
+    assert bad.status == "error"
