@@ -144,14 +144,14 @@ class SymbolicDataset:
             raise ValueError(f"{path}: no such file")
         try:
             with np.load(path, allow_pickle=False) as f:
-                missing = [k for k in KEYS if k not in f.files]
-                if missing:
-                    raise ValueError(f"{path}: missing arrays {missing} (has {sorted(f.files)})")
-                arrays = {k: f[k] for k in KEYS}
-        except ValueError:
-            raise
-        except Exception as e:  # corrupt zip, not an npz, ...
-            raise ValueError(f"{path}: cannot read as .npz ({type(e).__name__}: {e})") from None
+                files = list(f.files)
+                arrays = {k: f[k] for k in KEYS if k in files}
+        except Exception as e:  # not a zip, corrupt, pickled objects, ...
+            msg = str(e).splitlines()[0] if str(e) else ""
+            raise ValueError(f"{path}: cannot read as .npz ({type(e).__name__}: {msg})") from None
+        missing = [k for k in KEYS if k not in arrays]
+        if missing:
+            raise ValueError(f"{path}: missing arrays {missing} (has {sorted(files)})")
         return SymbolicDataset(**arrays, source=str(path))
 
     # -- composition ----------------------------------------------------------------------------

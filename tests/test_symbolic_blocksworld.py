@@ -12,6 +12,8 @@ sub-tower fall onto the table next to y. The grasp offset has no effect.
 """
 from __future__ import annotations
 
+import json
+
 import numpy as np
 import pytest
 
@@ -348,3 +350,99 @@ def test_unreachable_goal_is_reported_unsolvable(classic_world):
     assert res.status == "unsolvable"
     bad = solve(make_problem(ops, ["a", "b", "c"], bits, rel, ["(r0 a b)"]), "no-such-planner")
     assert bad.status == "error"
+
+
+# ------------------------------------------------------------------------------------------
+# binarise() and the extract entry point, with the hand-made encoder standing in for a model
+# ------------------------------------------------------------------------------------------
+def test_binarise_with_a_hand_made_encoder():
+    from symbolic.extract import binarise
+    pre, post, act, mask = make_features(300, [2, 3, 4], seed=5)
+    ds = binarise(encode_blocks, pre, post, act, mask, batch_size=64)
+    assert (ds.n_samples, ds.n_objects, ds.n_bits, ds.n_heads) == (300, 4, 3, 2)
+    rng = np.random.default_rng(5)
+    for s in range(300):  # the same scenes, regenerated, give the simulator's own symbols
+        n = int(rng.choice([2, 3, 4]))
+        st = Blocks.random(n, rng)
+        a = random_action(st, rng)
+        tb, tr = st.symbols(2)
+        nb, nr = st.step(*a).symbols(2)
+        assert (ds.pre_bits[s, :n] == tb).all() and (ds.pre_rel[s, :, :n, :n] == tr).all()
+        assert (ds.post_bits[s, :n] == nb).all() and (ds.post_rel[s, :, :n, :n] == nr).all()
+        assert not ds.pre_bits[s, n:].any() and not ds.pre_rel[s][:, n:].any()
+
+    def sloppy(f, m, a):  # an encoder that leaves garbage on padded objects
+        bits, rel = encode_blocks(f, m, a)
+        return np.ones_like(bits), rel | True
+    ds2 = binarise(sloppy, pre, post, act, mask)
+    assert not (ds2.pre_bits & ~mask[:, :, None]).any()  # cleared, so the dataset validates
+
+    def soft(f, m, a):
+        bits, rel = encode_blocks(f, m, a)
+        return bits * 0.7, rel
+    with pytest.raises(ValueError, match="non-binary bits"):
+        binarise(soft, pre, post, act, mask)
+
+
+@pytest.fixture
+def fake_run(monkeypatch, tmp_path):
+    """symbolic.extract with the hand-made encoder as 'model' and simulated features as data."""
+    import symbolic.extract as ex
+    run, data = tmp_path / "run", tmp_path / "data"
+    run.mkdir(), data.mkdir()
+    (run / "model.pt").write_bytes(b"")
+    pre, post, act, mask = make_features(3000, [2, 3, 4], seed=6)
+    monkeypatch.setattr(ex, "load_encoder", lambda r: encode_blocks)
+    monkeypatch.setattr(ex, "load_transitions", lambda d: {"obj_pre": pre, "obj_post": post,
+                                                           "action": act, "mask": mask})
+    return ex, run, data, tmp_path / "out"
+
+
+def test_extract_writes_the_domain_folder(fake_run, capsys):
+    from symbolic.pddl import read_domain
+    ex, run, data, out = fake_run
+    rc = ex.main(["--run", str(run), "--data", str(data), "--out", str(out), "--no-progress"])
+    assert rc == 0, capsys.readouterr().err
+    for name in ("symbols.npz", "operators.json", "domain.pddl", "domain_prob.pddl", "report.md",
+                 "config.json"):
+        assert (out / name).is_file(), name
+    ds = SymbolicDataset.load(out / "symbols.npz")
+    assert ds.n_samples == 3000 and ds.n_heads == 2
+    ops = OperatorSet.load(out / "operators.json")
+    assert len(ops) > 0 and ops.stats["heldout_exact_match"] >= 0.97
+    assert {a.name for a in read_domain(out / "domain.pddl").actions} == {o.name for o in ops}
+    report = (out / "report.md").read_text()
+    assert "held-out" in report and "stability of untouched objects" in report
+    cfg = json.loads((out / "config.json").read_text())
+    assert cfg["min_support"] == 5 and cfg["run"] == str(run)
+
+
+def test_extract_without_a_checkpoint_is_a_one_line_error(tmp_path, capsys):
+    from symbolic.extract import main
+    (tmp_path / "run").mkdir()
+    rc = main(["--run", str(tmp_path / "run"), "--data", str(tmp_path), "--out", str(tmp_path / "out")])
+    assert rc == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and err[0].startswith("error: ") and "no checkpoint" in err[0]
+    assert not (tmp_path / "out").exists()
+
+
+def test_extract_rejects_data_that_does_not_match_the_model(fake_run, monkeypatch, capsys):
+    ex, run, data, out = fake_run
+
+    def wrong(f, m, a):
+        raise ValueError(f"obj must be (B, N, 9) matching mask, got {tuple(np.shape(f))}")
+    monkeypatch.setattr(ex, "load_encoder", lambda r: wrong)
+    assert ex.main(["--run", str(run), "--data", str(data), "--out", str(out), "--no-progress"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "obj must be" in err[0]
+
+
+def test_extract_reports_when_no_operator_is_learned(fake_run, monkeypatch, capsys):
+    ex, run, data, out = fake_run
+    pre, post, act, mask = make_features(200, [2, 3], seed=7)
+    monkeypatch.setattr(ex, "load_transitions", lambda d: {"obj_pre": pre, "obj_post": pre,
+                                                           "action": act, "mask": mask})
+    assert ex.main(["--run", str(run), "--data", str(data), "--out", str(out), "--no-progress"]) == 3
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "no operator" in err[0]
