@@ -1,0 +1,145 @@
+"""Plan, execute in the simulator, monitor, replan.
+
+A *domain adapter* tells this loop how to talk about a scene in a domain's vocabulary:
+
+    problem(features) -> unified_planning Problem   (initial state observed, goal set)
+    atoms(features)   -> set of atom strings        (what the domain observes)
+    to_action(step, features) -> perception Action  (how a plan step runs on the robot)
+
+After each step the observed atoms are compared with the atoms the domain predicted for
+that step (unified-planning's SequentialSimulator applied to the plan); on a mismatch the
+loop replans from the observed scene, at most `max_replans` times. Success is physical:
+`planning.goals.towers_stand` on the final poses.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import asdict, dataclass, field
+
+import numpy as np
+
+from perception.world import OFFSET, Action, TabletopWorld
+from perception import predicates
+from planning.goals import towers_stand
+from planning.planner import plan, predicted_atoms
+
+
+@dataclass
+class StepRecord:
+    step: str
+    action: dict
+    grasp_ok: bool
+    predicted: list
+    observed: list
+    match: bool
+
+
+@dataclass
+class ExecutionReport:
+    status: str  # "reached", "no-plan", "planner-failed", "not-reached"
+    success: bool  # physical: the towers stand
+    symbolic_success: bool  # the observed atoms contain the goal atoms
+    plans: list = field(default_factory=list)  # every plan found, as strings
+    replans: int = 0
+    planning_seconds: list = field(default_factory=list)
+    execution_seconds: float = 0.0
+    steps: list = field(default_factory=list)
+    message: str = ""
+
+    def to_json(self) -> dict:
+        return asdict(self)
+
+
+def run(world: TabletopWorld, adapter, towers, planner: str = "fast-downward", timeout: float = 30.0,
+        max_replans: int = 3, max_steps: int = 40, on_step=None) -> ExecutionReport:
+    """Plan from the world's current scene to the goal, execute, monitor and replan."""
+    report = ExecutionReport(status="not-reached", success=False, symbolic_success=False)
+    features = world.observe()
+    executed = 0
+    exec_start = None
+    for attempt in range(max_replans + 1):
+        problem = adapter.problem(features)
+        result = plan(problem, planner, timeout)
+        report.planning_seconds.append(result.seconds)
+        if result.status != "solved":
+            report.status = "no-plan" if result.status == "unsolvable" else "planner-failed"
+            report.message = result.message
+            break
+        report.plans.append(result.pretty())
+        if not result.actions:  # the goal holds symbolically already
+            break
+        exec_start = exec_start or time.perf_counter()
+        mismatch = False
+        for k, step in enumerate(result.actions):
+            if executed >= max_steps:
+                report.message = f"stopped after {max_steps} executed actions"
+                break
+            predicted = predicted_atoms(problem, result.actions[: k + 1])
+            action = adapter.to_action(step, features)
+            outcome = world.execute(action)
+            executed += 1
+            features = world.observe()
+            observed = adapter.atoms(features)
+            match = observed == predicted
+            report.steps.append(StepRecord(result.pretty()[k], asdict(action), outcome.grasp_ok,
+                                           sorted(predicted), sorted(observed), match))
+            if on_step is not None:
+                on_step(world)
+            if not match:
+                mismatch = True
+                break
+        if not mismatch or executed >= max_steps or attempt == max_replans:
+            break
+        report.replans += 1
+    if exec_start is not None:
+        report.execution_seconds = time.perf_counter() - exec_start
+    report.symbolic_success = adapter.goal_atoms <= adapter.atoms(features)
+    report.success = towers_stand(features, towers)
+    if report.status == "not-reached" and report.success:
+        report.status = "reached"
+    return report
+
+
+def free_side(features: np.ndarray, held: int, target: int) -> int:
+    """+1 or -1: the side of `target` (along y, one OFFSET away) where `held` can land on
+    the table without touching another object; +1 if both are taken."""
+    lo, hi = predicates.aabbs(features)
+    half_held = (hi[held] - lo[held])[:2] / 2
+    for side in (1, -1):
+        centre = features[target, 2:4] + (0.0, side * OFFSET)
+        spot_lo, spot_hi = centre - half_held - 0.01, centre + half_held + 0.01
+        blocked = any(
+            j not in (held,) and np.all(lo[j, :2] < spot_hi) and np.all(hi[j, :2] > spot_lo)
+            for j in range(len(features)) if j != target
+        )
+        if not blocked:
+            return side
+    return 1
+
+
+class ReferenceAdapter:
+    """The hand-written domain over true predicates (planning.reference)."""
+
+    def __init__(self, towers):
+        from planning import reference
+
+        self._reference = reference
+        self.towers = towers
+        self.goal_atoms = set()
+        for tower in towers:
+            self.goal_atoms.add(f"on-table(o{tower[0]})")
+            for below, above in zip(tower[:-1], tower[1:]):
+                self.goal_atoms.add(f"on(o{above}, o{below})")
+
+    def problem(self, features):
+        return self._reference.reference_problem(features, self.towers)
+
+    def atoms(self, features):
+        return self._reference.observed_atoms(features)
+
+    def to_action(self, step, features):
+        x, y = (int(str(p)[1:]) for p in step.actual_parameters)
+        if step.action.name == "stack":
+            return Action(x, 0, y, 0)
+        return Action(x, 0, y, free_side(features, x, y))
