@@ -123,11 +123,11 @@ def shard_stats(arrays: dict, lift_height: float) -> dict:
 
 def collect_shard(task: ShardTask, progress=None) -> dict:
     """Run one shard in a fresh world, write it atomically; -> its meta.json entry."""
-    start = time.perf_counter()
+    start, cpu_start = time.perf_counter(), time.thread_time()
     rng = np.random.default_rng(np.random.SeedSequence([task.seed, task.objects, task.index]))
     config = WorldConfig(fidelity=task.fidelity)
     world = TabletopWorld(config)
-    build_seconds = time.perf_counter() - start
+    build_seconds, build_cpu = time.perf_counter() - start, time.thread_time() - cpu_start
     n, K = task.objects, task.episode_length
     cols = {k: [] for k in ("obj_pre", "obj_post", "action", "effect", "carry", "grasp_ok", "episode", "step")}
     interactions = dropped = local_episode = kept = reported = sim_steps = 0
@@ -184,10 +184,11 @@ def collect_shard(task: ShardTask, progress=None) -> dict:
     sha = ds.write_shard(os.path.join(task.out, *task.file.split("/")), arrays)
     if progress is not None and kept > reported:
         progress(kept - reported)
-    seconds = time.perf_counter() - start
+    seconds, cpu_seconds = time.perf_counter() - start, time.thread_time() - cpu_start
     return {
         "file": task.file, "objects": n, "index": task.index, "samples": kept, "sha256": sha,
-        "done": True, "seconds": round(seconds, 4), "build_seconds": round(build_seconds, 4),
+        "done": True, "seconds": round(seconds, 4), "cpu_seconds": round(cpu_seconds, 4),
+        "build_seconds": round(build_seconds, 4), "build_cpu_seconds": round(build_cpu, 4),
         "sim_steps": int(sim_steps), "stats": shard_stats(arrays, config.lift_height),
     }
 
@@ -363,7 +364,7 @@ def _resumable_entries(config: CollectConfig, stored: dict, tasks: list[ShardTas
         if entry is None:  # written, but the run stopped before meta.json recorded it
             data = ds.shard_bytes(arrays)
             entry = {"file": t.file, "objects": t.objects, "index": t.index, "samples": t.samples,
-                     "sha256": hashlib.sha256(data).hexdigest(), "done": True, "seconds": None,
+                     "sha256": hashlib.sha256(data).hexdigest(), "done": True, "seconds": None, "cpu_seconds": None,
                      "build_seconds": None, "sim_steps": None, "stats": shard_stats(arrays, lift)}
         finished[t.file] = entry
     return finished
