@@ -4,7 +4,7 @@ The robot's one action is lifted over the grasped object ``?x``, the object rele
 and the discrete offsets (g, r). For every group of action kinds (g, r) (each kind alone, or
 kinds merged because they behave alike, see ``LearnConfig.merge_kinds``) three trees are fit:
 
-1. **Operator tree** on features of the bound objects: bits of ``?x`` and ``?y``, relations
+1. **Operator tree** on features of the bound objects (transitions with ?x == ?y are skipped): bits of ``?x`` and ``?y``, relations
    ``r_h(?x,?y)``, ``r_h(?y,?x)``, ``r_h(?x,?x)``, ``r_h(?y,?y)``, and existential features
    about the other objects, ``exists ?z: r_h(?z,?x)`` (and ``r_h(?x,?z)``, ``r_h(?z,?y)``,
    ``r_h(?y,?z)``), optionally with a bit of ``?z`` on or off in the body. Its class is the set
@@ -28,6 +28,17 @@ kinds merged because they behave alike, see ``LearnConfig.merge_kinds``) three t
    of other objects, features both objects' patterns plus ``r_h(?z,?w)``, ``r_h(?w,?z)``;
    class: the changes of ``r_h(?z,?w)``. Leaves become ``(forall (?z ?w) (when ...))`` effects.
 
+The trees are CART trees (Gini impurity, ``max_depth``, ``min_support`` rows per leaf) grown by
+``_tree_leaves`` rather than scikit-learn's DecisionTreeClassifier: the features are ordered
+from simple to complex (a bound object's bits, relations among ?x and ?y, then facts about
+other objects) and equally good splits go to the simpler feature, where scikit-learn picks one
+at random; sibling leaves with the same majority class are merged.
+
+Kinds are merged greedily (``merge_kinds``): a kind joins a group when the model learned on
+the pooled transitions predicts each member kind's transitions (nearly, ``merge_tolerance``)
+as exactly as that kind's own model. A merged operator lists every kind it stands for in
+``offsets``; its name carries the one to execute (the most central offsets).
+
 All effects are evaluated on the pre-state (PDDL semantics: deletes first, then adds). The
 semantics is implemented once, in ``predict`` / ``apply_operators``, and the PDDL written by
 ``symbolic.pddl`` says the same thing.
@@ -40,11 +51,11 @@ import tempfile
 from collections import Counter
 from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
-from typing import Iterable, Mapping, Sequence
+from typing import Mapping, Sequence
 
 import numpy as np
 
-from .dataset import OFFSETS, SymbolicDataset
+from .dataset import SymbolicDataset
 from .symbols import (BOUND_VARS, W, X, Y, Z, ExistsLiteral, ForallEffect, Literal, bit,
                       condition_from_json, evaluate_all, make_predicates, rel, sort_literals)
 
@@ -284,6 +295,17 @@ def _changes(atoms: Sequence[Literal], ds: SymbolicDataset, rows, binding) -> np
     return C
 
 
+def _row_classes(C: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Distinct rows of a change matrix (values -1/0/1) and each row's index among them
+    (like ``np.unique(C, axis=0, return_inverse=True)``, faster: rows as base-3 numbers)."""
+    if C.shape[1] <= 39:
+        keys = (C.astype(np.int64) + 1) @ (3 ** np.arange(C.shape[1], dtype=np.int64))
+        _, first, inv = np.unique(keys, return_index=True, return_inverse=True)
+        return C[first], inv.reshape(-1)
+    uniq, inv = np.unique(C, axis=0, return_inverse=True)
+    return uniq, inv.reshape(-1)
+
+
 def _change_literals(atoms: Sequence[Literal], row: np.ndarray) -> tuple[Literal, ...]:
     return sort_literals(a if d > 0 else ~a for a, d in zip(atoms, row) if d)
 
@@ -301,12 +323,14 @@ def _best_split(F: np.ndarray, y: np.ndarray, rows: np.ndarray, min_leaf: int) -
     n = len(rows)
     if n < 2 * min_leaf:
         return None
-    classes, inv, counts = np.unique(y[rows], return_inverse=True, return_counts=True)
+    yr = y[rows]
+    counts = np.bincount(yr)
+    classes = np.flatnonzero(counts)
     if len(classes) < 2:
         return None
-    order = np.argsort(inv.reshape(-1), kind="stable")
-    starts = np.concatenate([[0], np.cumsum(counts)[:-1]])
-    right = np.add.reduceat(F[rows[order]], starts, axis=0, dtype=np.int64).T.astype(np.float64)
+    Fr = F[rows]
+    right = np.stack([Fr[yr == c].sum(0) for c in classes], axis=1).astype(np.float64)  # (F, C)
+    counts = counts[classes]
     counts = counts.astype(np.float64)
     n_right = right.sum(1)
     n_left = n - n_right
@@ -349,8 +373,7 @@ def _tree_leaves(F: np.ndarray, y: np.ndarray, max_depth: int | None, min_leaf: 
 
 
 def _majority(labels: np.ndarray) -> int:
-    vals, counts = np.unique(labels, return_counts=True)
-    return int(vals[np.argmax(counts)])
+    return int(np.argmax(np.bincount(labels)))
 
 
 def _merge_siblings(leaves, y):
@@ -406,8 +429,7 @@ class _GroupLearner:
         C = _changes(self.bound_atoms, ds, rows, {X: xs, Y: ys})
         only_others = (~C.any(1)) & self.others
         label_rows = np.concatenate([C, only_others[:, None].astype(np.int8)], axis=1)
-        uniq, y = np.unique(label_rows, axis=0, return_inverse=True)
-        y = y.reshape(-1)
+        uniq, y = _row_classes(label_rows)
         nothing = np.flatnonzero(~uniq.any(1))
         nothing = int(nothing[0]) if nothing.size else -1
         leaves = []  # (path, members, label counts, majority)
@@ -477,8 +499,7 @@ class _GroupLearner:
         C = _changes(atoms, ds, rows, binding)
         if not C.any():
             return []
-        uniq, y = np.unique(C, axis=0, return_inverse=True)
-        y = y.reshape(-1)
+        uniq, y = _row_classes(C)
         lits = list(pattern) + self.bound_atoms
         specs = lits + [_InLeaf(k) for k in range(n_ops)]
         F = np.concatenate([_columns(lits, ds.pre_bits, ds.pre_rel, rows, binding, ds.mask),

@@ -17,7 +17,7 @@ PDDL text (``Literal.from_pddl``) or a small dict (``to_json`` / ``from_json``).
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Iterable, Mapping, Sequence
 
 import numpy as np
