@@ -197,10 +197,15 @@ def _worker_main(tasks, results) -> None:
     """A worker process: run shards from `tasks` until the None sentinel."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # the main process handles Ctrl-C...
     signal.signal(signal.SIGTERM, signal.SIG_DFL)  # ...and ends the workers with SIGTERM
-    pid = os.getpid()
+    pid, parent = os.getpid(), os.getppid()
     while True:
-        task = tasks.get()
-        if task is None:
+        try:
+            task = tasks.get(timeout=1.0)
+        except queue.Empty:
+            if os.getppid() != parent:  # the main process is gone: do not linger as an orphan
+                return
+            continue
+        if task is None or os.getppid() != parent:
             return
         results.put(("start", pid, task.file))
         try:

@@ -185,6 +185,7 @@ def test_ctrl_c_keeps_finished_shards_and_resume_completes(reference, tmp_path):
 
 
 @pytest.mark.sim
+@pytest.mark.skipif("fork" not in __import__("multiprocessing").get_all_start_methods(), reason="needs fork")
 def test_killed_worker_loses_no_finished_shard(reference, tmp_path, monkeypatch):
     out = tmp_path / "data"
     real = col.collect_shard
