@@ -285,30 +285,26 @@ def _goal_literals(goal_state, names):
     return [f"(r0 {names[a]} {names[b]})" for a, b in np.argwhere(rel[0])]
 
 
-def _execute(ops, start, plan_actions, names):
-    """Run the plan in the true simulator; also predict it with the learned operators."""
-    from symbolic.pddl import plan_to_actions
-    state = start
-    bits, rel = start.symbols(1)
-    for a in plan_actions:
-        state = state.step(*a)
-        bits, rel = apply_operators(ops, bits, rel, a)
-    return state, bits, rel
-
-
-def _check_plan(ops, start, goal, res, names):
+def _check_plan(ops, start, goal, res, names, n_heads=1):
+    """Run the plan in the true simulator, predicting every step with the learned operators;
+    the goal towers must stand at the end."""
     from symbolic.pddl import plan_to_actions
     assert res.status == "solved", res.message
     actions = plan_to_actions(ops, res, names)
-    final, bits, rel = _execute(ops, start, actions, names)
-    want_bits, want_rel = final.symbols(1)
-    assert (bits == want_bits).all() and (rel == want_rel).all()  # model predicted the run
+    state = start
+    bits, rel = start.symbols(n_heads)
+    for a in actions:
+        state = state.step(*a)
+        bits, rel = apply_operators(ops, bits, rel, a)
+        want_bits, want_rel = state.symbols(n_heads)
+        assert (bits == want_bits).all() and (rel == want_rel).all()  # model predicted the step
     _, goal_rel = goal.symbols(1)
-    assert (want_rel[0] >= goal_rel[0]).all(), final.towers  # goal towers stand
+    assert (rel[0] >= goal_rel[0]).all(), state.towers  # goal towers stand
     return actions
 
 
 def test_fast_downward_solves_six_blocks_with_operators_from_three_block_data(classic_world):
+    pytest.importorskip("up_fast_downward")
     from symbolic.pddl import make_problem, solve
     _, ops = classic_world
     long_ = [True, False, True, True, False, True]
@@ -340,7 +336,25 @@ def test_pyperplan_solves_a_small_problem(classic_world, tmp_path):
     assert fd.status == "solved"
 
 
+def test_fast_downward_plans_with_lifted_sub_tower_effects(above_world):
+    """The learned domain with forall ?z and forall ?z ?w effects passes Fast Downward's
+    translator, and its plan (moving sub-towers) works in the simulator."""
+    pytest.importorskip("up_fast_downward")
+    from symbolic.pddl import make_problem, solve
+    _, _, ops = above_world
+    long_ = [True, True, False, True, True]
+    start = Blocks([[0, 1, 2], [3], [4]], long_)
+    goal = Blocks([[4, 0, 1, 2], [3]], long_)
+    names = ["a", "b", "c", "d", "e"]
+    bits, rel = start.symbols(2)
+    goals = _goal_literals(goal, names) + ["(b1 e)"]
+    res = solve(make_problem(ops, names, bits, rel, goals), "fast-downward", timeout=60)
+    actions = _check_plan(ops, start, goal, res, names, n_heads=2)
+    assert len(actions) == 1  # the whole tower moves at once
+
+
 def test_unreachable_goal_is_reported_unsolvable(classic_world):
+    pytest.importorskip("up_fast_downward")
     from symbolic.pddl import make_problem, solve
     _, ops = classic_world
     start = Blocks([[0, 1], [2]], [True] * 3, lift_subtower=False)

@@ -164,3 +164,49 @@ def test_load_encoder_and_binarise_with_a_real_checkpoint(tmp_path):
     ds = binarise(encode, obj, obj + 0.01, action, mask, batch_size=16)
     assert (ds.n_samples, ds.n_objects, ds.n_bits, ds.n_heads) == (S, N, 3, 2)
     assert not ds.pre_bits[::2, 3].any()
+
+
+# ------------------------------------------------------------------------------------------
+# a hand-written operator file (tests/fixtures): existential preconditions, forall effects
+# ------------------------------------------------------------------------------------------
+FIXTURE = __import__("pathlib").Path(__file__).parent / "fixtures" / "symbolic_blocks_operators.json"
+
+
+def test_hand_written_operators_load_predict_and_plan(tmp_path):
+    from symbolic.operators import OperatorSet, apply_operators
+    from symbolic.pddl import make_problem, plan_to_actions, prob_domain_text, read_domain, solve, write_domain
+    ops = OperatorSet.load(FIXTURE)
+    assert OperatorSet.from_json(ops.to_json()) == ops
+    # tower c on b on a; d on the table. b0 = on the table.
+    names = ["a", "b", "c", "d"]
+    bits = np.array([[1], [0], [0], [1]], bool)
+    rels = np.zeros((1, 4, 4), bool)
+    rels[0, 1, 0] = rels[0, 2, 1] = True
+    b2, r2 = apply_operators(ops, bits, rels, [2, 0, 3, 0])  # c onto d
+    assert r2[0, 2, 3] and not r2[0, 2, 1] and not b2[2, 0]
+    b3, r3 = apply_operators(ops, bits, rels, [1, 0, 3, 0])  # b is not clear: not applicable
+    assert (b3 == bits).all() and (r3 == rels).all()
+    assert "(probabilistic\n   0.900000 (and" in prob_domain_text(ops)
+    domain = read_domain(write_domain(ops, tmp_path / "domain.pddl"))
+    goal = ["(r0 a b)", "(r0 b c)", "(r0 c d)"]  # invert the tower onto d
+    for planner in ("fast-downward", "pyperplan"):
+        pytest.importorskip({"fast-downward": "up_fast_downward", "pyperplan": "up_pyperplan"}[planner])
+        res = solve(make_problem(domain, names, bits, rels, goal), planner, timeout=60)
+        assert res.status == "solved", (planner, res.message)
+        b, r = bits, rels
+        for a in plan_to_actions(ops, res, names):
+            b, r = apply_operators(ops, b, r, a)
+        assert r[0, 0, 1] and r[0, 1, 2] and r[0, 2, 3]
+
+
+def test_make_problem_rejects_bad_input():
+    from symbolic.operators import OperatorSet
+    from symbolic.pddl import make_problem
+    ops = OperatorSet.load(FIXTURE)
+    bits, rels = np.zeros((2, 1), bool), np.zeros((1, 2, 2), bool)
+    with pytest.raises(ValueError, match="unknown objects"):
+        make_problem(ops, ["a", "b"], bits, rels, ["(r0 a q)"])
+    with pytest.raises(ValueError, match="init_rel must be"):
+        make_problem(ops, ["a", "b"], bits, rels[:, :1], ["(r0 a b)"])
+    with pytest.raises(ValueError, match="PDDL names"):
+        make_problem(ops, ["a", "b c"], bits, rels, [])
