@@ -496,7 +496,11 @@ def collect(config: CollectConfig) -> dict:
     try:
         if config.workers == 1 or len(pending) <= 1:
             for t in pending:
-                on_done(collect_shard(t, progress=on_progress))
+                try:
+                    entry = collect_shard(t, progress=on_progress)
+                except (OSError, RuntimeError, ValueError) as e:
+                    raise CollectError(f"collecting {t.file} failed: {type(e).__name__}: {e}") from None
+                on_done(entry)
         else:
             _run_pool(pending, config.workers, on_progress, on_done)
     except KeyboardInterrupt:
@@ -504,9 +508,10 @@ def collect(config: CollectConfig) -> dict:
         done = sum(1 for e in entries.values() if e.get("done"))
         raise CollectError(f"interrupted: {done} of {len(tasks)} shards finished and kept in {config.out}; "
                            "continue with --resume") from None
-    except CollectError as e:
+    except (CollectError, OSError) as e:
         _stop(run, started, "failed", save, config.out)
-        raise CollectError(f"{e}; finished shards are kept, continue with --resume") from None
+        what = str(e) if isinstance(e, CollectError) else f"cannot write to {config.out}: {e.strerror or e}"
+        raise CollectError(f"{what}; finished shards are kept, continue with --resume") from None
     finally:
         if old_term is not None:
             signal.signal(signal.SIGTERM, old_term)
