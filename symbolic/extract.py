@@ -18,7 +18,7 @@ from __future__ import annotations
 import argparse
 import json
 import sys
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, replace
 from pathlib import Path
 from typing import Callable
 
@@ -198,8 +198,8 @@ def run(cfg: ExtractConfig) -> dict:
                            f"transitions)", code=3)
     heldout = None if test is None else exact_match(ops, test)
     if heldout is not None:
-        ops = OperatorSet(ops.n_bits, ops.n_heads, ops.operators, ops.groups, ops.config,
-                          {**ops.stats, "heldout_exact_match": heldout, "heldout_samples": test.n_samples})
+        ops = replace(ops, stats={**ops.stats, "heldout_exact_match": heldout,
+                                  "heldout_samples": test.n_samples})
     paths["operators"] = ops.save(out / "operators.json")
     paths["domain"] = write_domain(ops, out / "domain.pddl")
     paths["domain_prob"] = write_prob_domain(ops, out / "domain_prob.pddl")

@@ -410,7 +410,7 @@ class _Rule:
 
 
 class _GroupLearner:
-    """Fits the three trees for one group of action kinds."""
+    """Fits the operator, object and pair trees for one group of action kinds."""
 
     def __init__(self, ds: SymbolicDataset, F: np.ndarray, specs: list, cfg: LearnConfig,
                  others: np.ndarray):
@@ -437,7 +437,7 @@ class _GroupLearner:
             if len(members) < cfg.min_support:
                 continue
             counts = Counter(y[members].tolist())
-            major, n_major = max(counts.items(), key=lambda kv: (kv[1], kv[0] != nothing, -kv[0]))
+            major = max(counts.items(), key=lambda kv: (kv[1], kv[0] != nothing, -kv[0]))[0]
             if major == nothing:
                 continue
             leaves.append((path, members, counts, major))
@@ -554,7 +554,7 @@ def _attach(rule: _Rule, k: int, preconditions: Sequence) -> ForallEffect | None
                         rule.probability)
 
 
-def bound_feature_specs(B: int, H: int, cfg: LearnConfig) -> tuple[list, list[int]]:
+def bound_feature_specs(B: int, H: int, cfg: LearnConfig) -> list:
     """Operator-tree features, simplest first (ties go to the earlier column): the bits of
     ?x and ?y, the relations among them, plain existentials, existentials with a bit of ?z."""
     specs: list = bound_literals(B, H)
@@ -591,6 +591,7 @@ def learn_operators(ds: SymbolicDataset, config: LearnConfig = LearnConfig(),
     counts = Counter(map(tuple, kind_arr.tolist()))
     kinds = sorted(counts)
     idx = {k: np.flatnonzero((kind_arr == k).all(1)) for k in kinds}
+    part = {k: ds.subset(idx[k]) for k in kinds}
 
     bar = _progress(progress, desc="operator trees (kinds fitted)")
 
@@ -610,11 +611,11 @@ def learn_operators(ds: SymbolicDataset, config: LearnConfig = LearnConfig(),
         # Greedy merging: a kind joins a group when the model learned on the pooled data
         # predicts every member kind (nearly) as well as that kind's own model does.
         single = {k: model((k,)) for k in kinds}
-        own = {k: exact_match(single[k], ds.subset(idx[k]), ignore_offsets=True) for k in kinds}
+        own = {k: exact_match(single[k], part[k], ignore_offsets=True) for k in kinds}
         for k in sorted(kinds, key=lambda k: (-counts[k], k)):
             for gi, grp in enumerate(groups):
                 pooled = model(tuple(grp) + (k,))
-                if all(exact_match(pooled, ds.subset(idx[m]), ignore_offsets=True)
+                if all(exact_match(pooled, part[m], ignore_offsets=True)
                        >= own[m] - cfg.merge_tolerance for m in grp + [k]):
                     grp.append(k)
                     group_models[gi] = pooled
@@ -639,7 +640,7 @@ def learn_operators(ds: SymbolicDataset, config: LearnConfig = LearnConfig(),
     names = [op.name for op in operators]
     assert len(set(names)) == len(names), "duplicate operator names"
     result = OperatorSet(B, H, tuple(operators), tuple(group_tuples), _jsonable(asdict(cfg)), {})
-    per_kind = {f"{g},{r}": float(exact_match(result, ds.subset(idx[(g, r)]))) for g, r in kinds}
+    per_kind = {f"{g},{r}": float(exact_match(result, part[(g, r)])) for g, r in kinds}
     stats["train_exact_match"] = float(exact_match(result, ds))
     stats["train_exact_match_per_kind"] = per_kind
     return OperatorSet(B, H, result.operators, result.groups, result.config, stats)
@@ -690,7 +691,7 @@ def predict(ops, pre_bits: np.ndarray, pre_rel: np.ndarray, action: np.ndarray,
         if rows.size:
             ok = evaluate_all(op.preconditions, pre_bits, pre_rel, rows, {X: xs[rows], Y: ys[rows]}, mask)
             fired[rows[ok]] = k
-    writes = []  # (value, kind, rows, a, b, index)
+    writes = []  # (effect literal, rows, binding of its arguments)
     for k, op in enumerate(ops):
         rows = np.flatnonzero(fired == k)
         if not rows.size:
