@@ -22,7 +22,7 @@ import numpy as np
 from perception.world import OFFSET, Action, TabletopWorld
 from perception import predicates
 from planning.goals import towers_stand
-from planning.planner import plan, predicted_atoms
+from planning.planner import plan, predicted_atoms, pretty
 
 
 @dataclass
@@ -61,12 +61,13 @@ def run(world: TabletopWorld, adapter, towers, planner: str = "fast-downward", t
     for attempt in range(max_replans + 1):
         problem = adapter.problem(features)
         result = plan(problem, planner, timeout)
-        report.planning_seconds.append(result.seconds)
+        report.planning_seconds.append(result.time_s)
         if result.status != "solved":
             report.status = "no-plan" if result.status == "unsolvable" else "planner-failed"
             report.message = result.message
             break
-        report.plans.append(result.pretty())
+        steps_text = pretty(result)
+        report.plans.append(steps_text)
         if not result.actions:  # the goal holds symbolically already
             break
         exec_start = exec_start or time.perf_counter()
@@ -82,7 +83,7 @@ def run(world: TabletopWorld, adapter, towers, planner: str = "fast-downward", t
             features = world.observe()
             observed = adapter.atoms(features)
             match = observed == predicted
-            report.steps.append(StepRecord(result.pretty()[k], asdict(action), outcome.grasp_ok,
+            report.steps.append(StepRecord(steps_text[k], asdict(action), outcome.grasp_ok,
                                            sorted(predicted), sorted(observed), match))
             if on_step is not None:
                 on_step(world)
@@ -139,7 +140,8 @@ class ReferenceAdapter:
         return self._reference.observed_atoms(features)
 
     def to_action(self, step, features):
-        x, y = (int(str(p)[1:]) for p in step.actual_parameters)
-        if step.action.name == "stack":
+        name, args = step
+        x, y = (int(a[1:]) for a in args)
+        if name == "stack":
             return Action(x, 0, y, 0)
         return Action(x, 0, y, free_side(features, x, y))
