@@ -4,6 +4,7 @@ A *domain adapter* tells this loop how to talk about a scene in a domain's vocab
 
     problem(features) -> unified_planning Problem   (initial state observed, goal set)
     atoms(features)   -> set of atom strings        (what the domain observes)
+    goal_holds(atoms) -> bool                       (the goal, read symbolically)
     to_action(step, features) -> perception Action  (how a plan step runs on the robot)
 
 After each step the observed atoms are compared with the atoms the domain predicted for
@@ -95,7 +96,7 @@ def run(world: TabletopWorld, adapter, towers, planner: str = "fast-downward", t
         report.replans += 1
     if exec_start is not None:
         report.execution_seconds = time.perf_counter() - exec_start
-    report.symbolic_success = adapter.goal_atoms <= adapter.atoms(features)
+    report.symbolic_success = adapter.goal_holds(adapter.atoms(features))
     report.success = towers_stand(features, towers)
     if report.status == "not-reached" and report.success:
         report.status = "reached"
@@ -132,6 +133,9 @@ class ReferenceAdapter:
             self.goal_atoms.add(f"on-table(o{tower[0]})")
             for below, above in zip(tower[:-1], tower[1:]):
                 self.goal_atoms.add(f"on(o{above}, o{below})")
+
+    def goal_holds(self, atoms: set[str]) -> bool:
+        return self.goal_atoms <= atoms
 
     def problem(self, features):
         return self._reference.reference_problem(features, self.towers)

@@ -1,0 +1,176 @@
+"""Solve a stacking goal with the learned domain (or the reference one) and execute it.
+
+    python -m planning.solve --run runs/rel --domain domains/rel --objects 4 --seed 0 \
+        --goal "o2 o0 o3" --execute --render --out plans/demo
+
+Writes to --out: config.json, problem.pddl, plan.txt, report.json and, with --render,
+initial.png, goal.png, final.png and execution.gif.
+
+Exit codes: 0 goal reached (or, without --execute, a plan was found), 2 bad input,
+3 no plan in the domain, 4 planner failure or timeout, 5 executed but goal not reached.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import pathlib
+import sys
+import time
+from dataclasses import asdict, dataclass, field
+
+import numpy as np
+
+EXIT_REACHED, EXIT_BAD_INPUT, EXIT_NO_PLAN, EXIT_PLANNER, EXIT_NOT_REACHED = 0, 2, 3, 4, 5
+
+
+@dataclass
+class SolveConfig:
+    run: str | None = None  # trained model folder (holds model.pt); not needed with --reference
+    domain: str | None = None  # extracted domain folder (holds operators.json)
+    reference: bool = False  # plan with the hand-written domain over true predicates instead
+    objects: int = 4  # blocks in a random scene (ignored with --scene)
+    scene: str | None = None  # JSON scene file: {"types": [...], "positions": [[x, y, z], ...]}
+    goal: list = field(default_factory=list)  # towers, bottom first, e.g. "o2 o0 o3"; repeatable
+    seed: int = 0  # seed of the random scene and of the goal towers' spots
+    planner: str = "fast-downward"  # or "pyperplan"
+    timeout: float = 30.0  # planner time limit per call (s)
+    goal_mode: str = "relations"  # which goal-scene literals become the goal (planning.learned)
+    execute: bool = False  # run the plan in the simulator, monitor and replan
+    max_replans: int = 3
+    render: bool = False  # write PNGs of the initial, goal and final scenes and a GIF
+    out: str = "plans/latest"
+
+
+def parse_args(argv=None) -> SolveConfig:
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    d = SolveConfig()
+    p.add_argument("--run", default=d.run, help="trained model folder (model.pt)")
+    p.add_argument("--domain", default=d.domain, help="extracted domain folder (operators.json)")
+    p.add_argument("--reference", action="store_true", help="use the reference domain over true predicates")
+    p.add_argument("--objects", type=int, default=d.objects)
+    p.add_argument("--scene", default=d.scene, help="JSON scene file instead of a random scene")
+    p.add_argument("--goal", action="append", default=[], help='a tower, bottom first: "o2 o0 o3" (repeatable)')
+    p.add_argument("--seed", type=int, default=d.seed)
+    p.add_argument("--planner", choices=("fast-downward", "pyperplan"), default=d.planner)
+    p.add_argument("--timeout", type=float, default=d.timeout)
+    p.add_argument("--goal-mode", choices=("relations", "relations+bits"), default=d.goal_mode)
+    p.add_argument("--execute", action="store_true")
+    p.add_argument("--max-replans", type=int, default=d.max_replans)
+    p.add_argument("--render", action="store_true")
+    p.add_argument("--out", default=d.out)
+    a = p.parse_args(argv)
+    return SolveConfig(**{k: getattr(a, k) for k in SolveConfig.__dataclass_fields__})
+
+
+def _write_json(path: pathlib.Path, data) -> None:
+    tmp = path.with_name(path.name + ".tmp")
+    tmp.write_text(json.dumps(data, indent=1, default=str))
+    os.replace(tmp, path)
+
+
+def _load_learned(cfg: SolveConfig):
+    from learning.checkpoint import load_model
+    from symbolic.operators import OperatorSet
+
+    if not cfg.run or not cfg.domain:
+        raise ValueError("give --run and --domain (a trained model and its extracted domain), or --reference")
+    model_path = pathlib.Path(cfg.run) / "model.pt"
+    ops_path = pathlib.Path(cfg.domain) / "operators.json"
+    for path in (model_path, ops_path):
+        if not path.is_file():
+            raise ValueError(f"{path} does not exist")
+    model, _ = load_model(model_path)
+    return model, OperatorSet.load(ops_path)
+
+
+def solve(cfg: SolveConfig) -> int:
+    from perception.render import render, save_png
+    from perception.world import TabletopWorld
+    from planning import execute, goals
+    from planning.planner import PLANNERS, plan, pretty
+
+    out = pathlib.Path(cfg.out)
+    try:
+        if cfg.planner not in PLANNERS:
+            raise ValueError(f"unknown planner {cfg.planner!r}")
+        scene = goals.load_scene(cfg.scene) if cfg.scene else goals.random_scene(cfg.objects, cfg.seed)
+        towers = goals.parse_goal(cfg.goal, len(scene.types))
+        learned = None if cfg.reference else _load_learned(cfg)
+        out.mkdir(parents=True, exist_ok=True)
+    except (ValueError, OSError) as err:
+        print(f"error: {err}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    _write_json(out / "config.json", asdict(cfg))
+
+    with TabletopWorld() as goal_world:
+        try:
+            goal_features = goals.build_goal_scene(goal_world, scene, towers, seed=cfg.seed)
+        except goals.GoalError as err:
+            print(f"error: {err}", file=sys.stderr)
+            return EXIT_BAD_INPUT
+        goal_image = render(goal_world) if cfg.render else None
+
+    with TabletopWorld() as world:
+        world.place(scene.types, scene.positions, scene.orientations)
+        world.settle()
+        initial = world.observe()
+        try:
+            if learned is None:
+                adapter = execute.ReferenceAdapter(towers)
+            else:
+                from planning.learned import LearnedAdapter
+
+                adapter = LearnedAdapter(learned[0], learned[1], goal_features, towers, cfg.goal_mode)
+        except ValueError as err:
+            print(f"error: {err}", file=sys.stderr)
+            return EXIT_BAD_INPUT
+        frames = [render(world)] if cfg.render else []
+        problem = adapter.problem(initial)
+        from symbolic.pddl import write_problem
+
+        write_problem(problem, out / "problem.pddl")
+        if not cfg.execute:
+            result = plan(problem, cfg.planner, cfg.timeout)
+            report = {"status": result.status, "plan": pretty(result), "planning_seconds": result.time_s,
+                      "message": result.message}
+            code = {"solved": EXIT_REACHED, "unsolvable": EXIT_NO_PLAN}.get(result.status, EXIT_PLANNER)
+        else:
+            start = time.perf_counter()
+            rep = execute.run(world, adapter, towers, cfg.planner, cfg.timeout, cfg.max_replans,
+                              on_step=(lambda w: frames.append(render(w))) if cfg.render else None)
+            report = rep.to_json()
+            report["wall_seconds"] = time.perf_counter() - start
+            report["min_moves"] = goals.min_moves(initial, towers)
+            code = {"reached": EXIT_REACHED, "no-plan": EXIT_NO_PLAN, "planner-failed": EXIT_PLANNER}.get(
+                rep.status, EXIT_NOT_REACHED)
+        report["towers"] = [[f"o{i}" for i in t] for t in towers]
+        report["scene"] = scene.to_json()
+        final = world.observe()
+        report["final_positions"] = np.round(final[:, 2:5], 4).tolist()
+        if cfg.render:
+            import imageio.v3 as iio
+
+            save_png(frames[0], out / "initial.png")
+            save_png(goal_image, out / "goal.png")
+            save_png(render(world), out / "final.png")
+            iio.imwrite(out / "execution.gif", np.stack(frames + [frames[-1]]), duration=800, loop=0)
+
+    plan_lines = report.get("plan") or (report.get("plans") or [[]])[-1]
+    (out / "plan.txt").write_text("\n".join(plan_lines) + "\n")
+    _write_json(out / "report.json", report)
+    print("plan:", " ; ".join(plan_lines) if plan_lines else "(none)")
+    if cfg.execute:
+        print(f"outcome: {report['status']} (physical success {report['success']}, "
+              f"symbolic {report['symbolic_success']}, replans {report['replans']})")
+    print(f"wrote {out}")
+    return code
+
+
+def main(argv=None) -> int:
+    return solve(parse_args(argv))
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
