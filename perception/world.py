@@ -83,7 +83,7 @@ class WorldConfig:
     fidelity: str = "fast"  # "fast": kinematic arm, dragged gripper; "full": motor-controlled arm
     gui: bool = False
     time_step: float = 1.0 / 120.0
-    solver_iterations: int = 20
+    solver_iterations: int = 50  # fewer lets tall towers sag and topple within seconds
     lift_height: float = 0.15  # palm rise during the lift phase (m)
     hover_gap: float = 0.01  # held block's bottom above the surface below it at release (m)
     speed: float = 0.6  # palm speed on the guarded approach (m/s)

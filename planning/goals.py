@@ -123,7 +123,7 @@ def goal_positions(scene: Scene, towers: list[tuple[int, ...]], seed: int = 0) -
         for i in tower:
             half = BLOCK_HALF[scene.types[i]][2]
             positions[i] = (x, y, z + half)
-            z += 2 * half
+            z += 2 * half + 0.001  # a millimetre of air: the tower settles, no initial overlap
     return positions
 
 

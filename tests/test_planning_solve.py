@@ -1,0 +1,90 @@
+"""planning.solve's exit codes and outputs, and replanning after a perturbed step."""
+
+import json
+
+import pybullet as pb
+import pytest
+
+from perception.world import SHORT, TABLE_TOP_Z, TabletopWorld
+from planning import execute, goals, solve
+
+pytestmark = pytest.mark.sim
+Z = TABLE_TOP_Z
+
+
+def test_reference_solve_executes_and_writes_outputs(tmp_path):
+    out = tmp_path / "plan"
+    code = solve.main(["--reference", "--objects", "4", "--seed", "2", "--goal", "o2 o0 o3",
+                       "--execute", "--render", "--out", str(out)])
+    assert code == solve.EXIT_REACHED
+    report = json.loads((out / "report.json").read_text())
+    assert report["success"] and report["symbolic_success"]
+    assert report["plans"][-1] == ["stack(o0, o2)", "stack(o3, o0)"]
+    for name in ("problem.pddl", "plan.txt", "config.json", "initial.png", "goal.png", "final.png", "execution.gif"):
+        assert (out / name).stat().st_size > 0, name
+
+
+@pytest.mark.parametrize(
+    "argv, message",
+    [
+        (["--reference", "--objects", "3", "--goal", "o0 o5"], "unknown object 'o5'"),
+        (["--reference", "--objects", "3", "--goal", "o0 o1", "--goal", "o1 o2"], "twice"),
+        (["--reference", "--objects", "1", "--goal", "o0 o1"], "--objects"),
+        (["--objects", "3", "--goal", "o0 o1"], "--run and --domain"),
+        (["--run", "no/such/run", "--domain", "no/such/domain", "--objects", "3", "--goal", "o0 o1"], "does not exist"),
+    ],
+)
+def test_bad_input_exits_2_with_one_line(tmp_path, capsys, argv, message):
+    code = solve.main(argv + ["--out", str(tmp_path / "o")])
+    err = capsys.readouterr().err.strip()
+    assert code == solve.EXIT_BAD_INPUT
+    assert message in err and "\n" not in err
+
+
+def test_bad_scene_file_exits_2(tmp_path, capsys):
+    scene = tmp_path / "scene.json"
+    scene.write_text("{not json")
+    code = solve.main(["--reference", "--scene", str(scene), "--goal", "o0 o1", "--out", str(tmp_path / "o")])
+    assert code == solve.EXIT_BAD_INPUT
+    assert "not valid JSON" in capsys.readouterr().err
+
+
+def test_planner_timeout_exits_4(tmp_path):
+    code = solve.main(["--reference", "--objects", "6", "--goal", "o0 o1 o2 o3 o4 o5", "--timeout", "0.0001",
+                       "--out", str(tmp_path / "o")])
+    assert code == solve.EXIT_PLANNER
+
+
+class KnockOffOnce:
+    """A world whose first executed action is undone by a push: the placed block is put
+    back on the table, as if it had slipped off."""
+
+    def __init__(self, world):
+        self.world, self.done = world, False
+
+    def __getattr__(self, name):
+        return getattr(self.world, name)
+
+    def execute(self, action):
+        result = self.world.execute(action)
+        if not self.done:
+            self.done = True
+            body = self.world.bodies[action.grasp_obj]
+            pb.resetBasePositionAndOrientation(body, (0.9, -0.4, Z + 0.025), (0, 0, 0, 1),
+                                               physicsClientId=self.world.client)
+            self.world.settle()
+        return result
+
+
+@pytest.mark.parametrize("max_replans, reached", [(2, True), (0, False)])
+def test_mismatch_triggers_replanning(max_replans, reached):
+    scene = goals.Scene((SHORT,) * 3, ((0.6, -0.3, Z + 0.025), (0.75, 0.0, Z + 0.025), (0.6, 0.3, Z + 0.025)))
+    towers = [(1, 2, 0)]
+    with TabletopWorld() as world:
+        world.place(scene.types, scene.positions)
+        world.settle()
+        report = execute.run(KnockOffOnce(world), execute.ReferenceAdapter(towers), towers, max_replans=max_replans)
+    assert not report.steps[0].match  # the observed state differs from the prediction
+    assert report.success is reached
+    assert report.replans == (1 if reached else 0)
+    assert report.status == ("reached" if reached else "not-reached")
