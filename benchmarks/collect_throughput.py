@@ -93,6 +93,17 @@ def median_of(runs: list[dict]) -> dict:
     return out
 
 
+def write(result: dict, out: str) -> str:
+    os.makedirs(out, exist_ok=True)
+    with open(os.path.join(out, "collect_throughput.json"), "w") as f:
+        json.dump(result, f, indent=1, sort_keys=True)
+        f.write("\n")
+    md = markdown(result)
+    with open(os.path.join(out, "collect_throughput.md"), "w") as f:
+        f.write(md)
+    return md
+
+
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(prog="python -m benchmarks.collect_throughput", description=__doc__.split("\n\n")[0])
     p.add_argument("--quick", action="store_true", help="small runs, one repeat (about half a minute)")
@@ -172,6 +183,7 @@ def main(argv=None) -> int:
         "cpu_share_1w": mix1["cpu_share"], "cpu_share_2w": mix2["cpu_share"],
         "speedup_vs_authors_interactions_per_core": mix1["interactions_per_s_per_worker"] / AUTHORS["interactions_per_s_per_core"],
         "speedup_vs_authors_core_hours": AUTHORS["core_hours_540k"] / core_hours,
+        "speedup_vs_authors_cpu_hours": AUTHORS["core_hours_540k"] / cpu_hours,
         "target_interactions_per_s_per_core": 150, "target_scaling_2w": 1.8, "target_speedup": 300,
     }
     command = "python -m benchmarks.collect_throughput" + (" --quick" if args.quick else "") + (
@@ -185,14 +197,7 @@ def main(argv=None) -> int:
         "authors": AUTHORS, "paper_counts": PAPER_COUNTS,
         "fast": fast, "full": full, "summary": summary,
     }
-    os.makedirs(args.out, exist_ok=True)
-    with open(os.path.join(args.out, "collect_throughput.json"), "w") as f:
-        json.dump(result, f, indent=1, sort_keys=True)
-        f.write("\n")
-    md = markdown(result)
-    with open(os.path.join(args.out, "collect_throughput.md"), "w") as f:
-        f.write(md)
-    print(md)
+    print(write(result, args.out))
     return 0
 
 
@@ -236,7 +241,8 @@ def markdown(r: dict) -> str:
         f"| 540K samples: CPU-hours (time on a core) | {s['paper_540k_cpu_hours']:.2f} | |",
         f"| 540K samples: wall hours with 2 workers | {s['paper_540k_hours_2w']:.2f} "
         f"({s['paper_540k_hours_2w_production_shards']:.2f} with {r['settings']['production_shard_size']}-sample shards) | |",
-        f"| speed-up in core-hours | {s['speedup_vs_authors_core_hours']:.0f}x | 1x |",
+        f"| speed-up in core-hours (in CPU-hours) | {s['speedup_vs_authors_core_hours']:.0f}x "
+        f"({s['speedup_vs_authors_cpu_hours']:.0f}x) | 1x |",
         "",
         "Columns: accepted samples/s = kept samples / wall time of the whole run; interactions/s per worker = "
         "executed actions / wall time / workers; steady = the same over the time inside shards less world building; "
