@@ -14,8 +14,10 @@ Frames (`frame` in every model config):
     "paper"  x, y, z relative to the grasped object (the paper's choice): an object's
              symbol then depends on which object the action grasps.
     "state"  (default) action-independent, so symbols are a function of the state alone,
-             as the PDDL domain needs: x, y relative to the mean x, y of the scene's real
-             objects; z relative to the resting height of a block on the table, i.e.
+             as the PDDL domain needs: x, y relative to a fixed point (STATE_ORIGIN_XY,
+             the centre of the robot's workspace), so that an object's inputs change only
+             when that object moves (a scene mean would shift every object's symbol when
+             one block is moved); z relative to the resting height of a block on the table, i.e.
              z - (ground_z + 0.025) when the table-top height `ground_z` is known (from the
              dataset's meta), else z minus the lowest real object's z.
 
@@ -34,6 +36,7 @@ ACTION_FEATURES = 8
 EFFECT_DIM = 6
 FRAMES = ("paper", "state")
 HALF_BLOCK = 0.025  # a resting block's centre above the table top (5 cm cubes and bars)
+STATE_ORIGIN_XY = (0.725, 0.0)  # centre of perception's workspace; any fixed point would do
 
 
 def object_inputs(obj: torch.Tensor, mask: torch.Tensor, action: torch.Tensor, frame: str,
@@ -47,15 +50,14 @@ def object_inputs(obj: torch.Tensor, mask: torch.Tensor, action: torch.Tensor, f
         ref = pos[torch.arange(B, device=obj.device), grasped]  # (B, 3)
         rel = pos - ref[:, None, :]  # (B, N, 3)
     elif frame == "state":
-        count = m.sum(1).clamp_min(1.0)  # (B, 1)
-        mean_xy = (pos[..., :2] * m).sum(1) / count  # (B, 2)
+        origin_xy = torch.tensor(STATE_ORIGIN_XY, dtype=obj.dtype, device=obj.device)  # (2,)
         if ground_z is None:
             inf = torch.full_like(pos[..., 2], float("inf"))  # (B, N)
             z0 = torch.where(mask, pos[..., 2], inf).amin(1)  # (B,)
             z0 = torch.where(torch.isfinite(z0), z0, torch.zeros_like(z0))  # no real objects
         else:
             z0 = torch.full((B,), ground_z + HALF_BLOCK, dtype=obj.dtype, device=obj.device)
-        rel = torch.cat([pos[..., :2] - mean_xy[:, None, :],
+        rel = torch.cat([pos[..., :2] - origin_xy,
                          pos[..., 2:3] - z0[:, None, None]], dim=-1)  # (B, N, 3)
     else:
         raise ValueError(f"unknown frame {frame!r}; expected one of {FRAMES}")

@@ -4,7 +4,7 @@ import pytest
 import torch
 
 from learning import checkpoint, data as dataio
-from learning.features import action_rows, object_inputs
+from learning.features import STATE_ORIGIN_XY, action_rows, object_inputs
 from learning.metrics import chains, masked_mse, sequence_errors
 from learning.models import KINDS, build_model, gumbel_sigmoid, init_weights, make_config
 from learning.symbols import bits_to_codes, encode
@@ -130,7 +130,14 @@ def test_features_frames():
     obj[..., 8] = -obj[..., 8]  # negative qw: canonicalised
     st = object_inputs(obj, mask, action, "state")
     m = mask[..., None].float()
-    assert torch.allclose((st[..., 2:4] * m).sum(1), torch.zeros(4, 2), atol=1e-6)
+    origin = torch.tensor(STATE_ORIGIN_XY)
+    assert torch.allclose(st[..., 2:4][mask], obj[..., 2:4][mask] - origin, atol=1e-6)
+    # an object's state-frame inputs do not depend on the other objects
+    moved = obj.clone()
+    moved[:, 1, 2:5] += 0.3
+    st_moved = object_inputs(moved, mask, action, "state", ground_z=0.5)
+    st_ground = object_inputs(obj, mask, action, "state", ground_z=0.5)
+    assert torch.equal(st_moved[:, 0], st_ground[:, 0])
     z = torch.where(mask, st[..., 4], torch.tensor(9.0))
     assert torch.allclose(z.min(1).values, torch.zeros(4), atol=1e-6)
     assert (st[..., 8][mask] >= 0).all() and (st[~mask] == 0).all()
