@@ -1,0 +1,189 @@
+"""Planning benchmark: stacking problems solved and executed, learned vs reference domain.
+
+    python -m benchmarks.planning --run runs/rel --domain domains/rel [--problems 100] [--objects 2 3 4 5 6]
+    python -m benchmarks.planning --reference-only --problems 20
+
+For each object count, `--problems` problems: a random scene (seeded) and a goal of one
+tower of random height (2..N objects, random order), or for N >= 4 in every other problem
+two towers. Each problem is planned (Fast Downward, lama-first) and executed in the
+simulator with monitoring and replanning, in the learned domain and in the reference
+domain over true predicates. Reported per object count and domain: physical success rate,
+plan-found rate, plan length vs the minimum number of moves, replans, planning time
+(median, p95 of the first planner call). Problem seeds start at 10_000, away from the
+collection seeds. Writes benchmarks/results/planning.json and planning.md; finished
+problems are kept in benchmarks/results/raw/planning.jsonl, so a rerun resumes.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import pathlib
+import platform
+import sys
+import time
+
+import numpy as np
+
+RESULTS = pathlib.Path(__file__).resolve().parent / "results"
+SEED_BASE = 10_000
+
+
+def make_problem(n_objects: int, index: int):
+    from planning import goals
+
+    seed = SEED_BASE + 1000 * n_objects + index
+    scene = goals.random_scene(n_objects, seed)
+    rng = np.random.default_rng(seed)
+    order = [int(i) for i in rng.permutation(n_objects)]
+    if n_objects >= 4 and index % 2 == 1:
+        cut = int(rng.integers(2, n_objects - 1))
+        towers = [tuple(order[:cut]), tuple(order[cut:])]
+    else:
+        height = int(rng.integers(2, n_objects + 1))
+        towers = [tuple(order[:height])]
+    return seed, scene, towers
+
+
+def run_one(worlds, domain: str, n_objects: int, index: int, learned, planner: str, timeout: float) -> dict:
+    """One problem; `worlds` = (goal world, execution world), reused across problems."""
+    from planning import execute, goals
+
+    goal_world, world = worlds
+    seed, scene, towers = make_problem(n_objects, index)
+    goal_features = goals.build_goal_scene(goal_world, scene, towers, seed=seed)
+    world.place(scene.types, scene.positions)
+    world.settle()
+    initial = world.observe()
+    if domain == "reference":
+        adapter = execute.ReferenceAdapter(towers)
+    else:
+        from planning.learned import LearnedAdapter
+
+        adapter = LearnedAdapter(learned[0], learned[1], goal_features, towers)
+    start = time.perf_counter()
+    report = execute.run(world, adapter, towers, planner, timeout)
+    return {
+        "domain": domain, "objects": n_objects, "index": index, "seed": seed,
+        "towers": [list(t) for t in towers], "status": report.status, "success": report.success,
+        "symbolic_success": report.symbolic_success, "plan_found": bool(report.plans),
+        "plan_length": len(report.plans[0]) if report.plans else None,
+        "executed_steps": len(report.steps), "min_moves": goals.min_moves(initial, towers),
+        "replans": report.replans, "first_planning_s": report.planning_seconds[0] if report.planning_seconds else None,
+        "wall_s": time.perf_counter() - start,
+    }
+
+
+def summarise(rows: list[dict]) -> dict:
+    out = {}
+    for domain in sorted({r["domain"] for r in rows}):
+        for n in sorted({r["objects"] for r in rows}):
+            sel = [r for r in rows if r["domain"] == domain and r["objects"] == n]
+            if not sel:
+                continue
+            times = [r["first_planning_s"] for r in sel if r["first_planning_s"] is not None]
+            found = [r for r in sel if r["plan_found"]]
+            out[f"{domain}/{n}"] = {
+                "domain": domain, "objects": n, "problems": len(sel),
+                "success_rate": float(np.mean([r["success"] for r in sel])),
+                "symbolic_success_rate": float(np.mean([r["symbolic_success"] for r in sel])),
+                "plan_found_rate": len(found) / len(sel),
+                "plan_length_over_min": float(np.mean([r["plan_length"] / max(r["min_moves"], 1) for r in found])) if found else None,
+                "mean_replans": float(np.mean([r["replans"] for r in sel])),
+                "planning_s_median": float(np.median(times)) if times else None,
+                "planning_s_p95": float(np.percentile(times, 95)) if times else None,
+            }
+    return out
+
+
+def markdown(summary: dict, meta: dict) -> str:
+    lines = [
+        "# Planning: stacking goals planned and executed in the simulator",
+        "",
+        f"Command: `{meta['command']}`  ",
+        f"Machine: {meta['machine']}; planner {meta['planner']}.",
+        "",
+        "| domain | objects | problems | success (physical) | symbolic success | plan found | plan length / min moves | replans | planning s median | p95 |",
+        "|---|---|---|---|---|---|---|---|---|---|",
+    ]
+    fmt = lambda v, f="{:.2f}": "-" if v is None else f.format(v)  # noqa: E731
+    for row in summary.values():
+        lines.append(
+            f"| {row['domain']} | {row['objects']} | {row['problems']} | {fmt(row['success_rate'], '{:.0%}')} | "
+            f"{fmt(row['symbolic_success_rate'], '{:.0%}')} | {fmt(row['plan_found_rate'], '{:.0%}')} | "
+            f"{fmt(row['plan_length_over_min'])} | {fmt(row['mean_replans'])} | {fmt(row['planning_s_median'])} | "
+            f"{fmt(row['planning_s_p95'])} |"
+        )
+    return "\n".join(lines) + "\n"
+
+
+def main(argv=None) -> int:
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--run", help="trained model folder (model.pt)")
+    p.add_argument("--domain", help="extracted domain folder (operators.json)")
+    p.add_argument("--reference-only", action="store_true", help="only the reference domain")
+    p.add_argument("--objects", type=int, nargs="+", default=[2, 3, 4, 5, 6])
+    p.add_argument("--problems", type=int, default=100, help="problems per object count")
+    p.add_argument("--planner", default="fast-downward", choices=("fast-downward", "pyperplan"))
+    p.add_argument("--timeout", type=float, default=30.0)
+    p.add_argument("--out", default=str(RESULTS), help="results folder")
+    args = p.parse_args(argv)
+    if args.problems <= 0 or any(n < 2 or n > 8 for n in args.objects):
+        print("error: --problems must be positive and --objects in 2..8", file=sys.stderr)
+        return 2
+    learned = None
+    domains = ["reference"]
+    if not args.reference_only:
+        if not args.run or not args.domain:
+            print("error: give --run and --domain, or --reference-only", file=sys.stderr)
+            return 2
+        from planning.solve import SolveConfig, _load_learned
+
+        try:
+            learned = _load_learned(SolveConfig(run=args.run, domain=args.domain))
+        except ValueError as err:
+            print(f"error: {err}", file=sys.stderr)
+            return 2
+        domains = ["learned", "reference"]
+
+    out = pathlib.Path(args.out)
+    raw = out / "raw" / "planning.jsonl"
+    raw.parent.mkdir(parents=True, exist_ok=True)
+    key = lambda r: (r["domain"], r["objects"], r["index"], r.get("model", ""))  # noqa: E731
+    model_id = f"{args.run}|{args.domain}" if learned else ""
+    done = {}
+    if raw.exists():
+        for line in raw.read_text().splitlines():
+            row = json.loads(line)
+            done[key(row)] = row
+    from tqdm import tqdm
+
+    todo = [(d, n, i) for n in args.objects for i in range(args.problems) for d in domains]
+    from perception.world import TabletopWorld
+
+    with raw.open("a") as log, TabletopWorld() as goal_world, TabletopWorld() as world:
+        for d, n, i in tqdm(todo, desc="problems"):
+            k = (d, n, i, model_id if d == "learned" else "")
+            if k in done:
+                continue
+            row = run_one((goal_world, world), d, n, i, learned, args.planner, args.timeout)
+            row["model"] = k[3]
+            log.write(json.dumps(row) + "\n")
+            log.flush()
+            done[k] = row
+    rows = [done[(d, n, i, model_id if d == "learned" else "")] for d, n, i in todo]
+    summary = summarise(rows)
+    meta = {
+        "command": "python -m benchmarks.planning " + " ".join(argv if argv is not None else sys.argv[1:]),
+        "machine": f"{platform.processor() or platform.machine()}, {os.cpu_count()} cores",
+        "planner": args.planner, "run": args.run, "domain": args.domain,
+    }
+    (out / "planning.json").write_text(json.dumps({"meta": meta, "summary": summary}, indent=1))
+    (out / "planning.md").write_text(markdown(summary, meta))
+    print(markdown(summary, meta))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
