@@ -23,15 +23,18 @@ Writes benchmarks/results/collect_throughput.json and collect_throughput.md.
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import json
 import os
 import platform
 import statistics
+import subprocess
 import sys
 import tempfile
 import time
 
 from perception.collect import CollectConfig, collect
+from perception.world import WorldConfig
 
 RESULTS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "results")
 PAPER_COUNTS = {2: 120_000, 3: 180_000, 4: 240_000}
@@ -104,6 +107,20 @@ def write(result: dict, out: str) -> str:
     return md
 
 
+def git_head() -> str | None:
+    """The commit the measured code comes from (with '+dirty' for local changes), if known."""
+    root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    try:
+        head = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=root, capture_output=True, text=True, timeout=10)
+        dirty = subprocess.run(["git", "status", "--porcelain", "--", "perception"], cwd=root, capture_output=True,
+                               text=True, timeout=10)
+    except (OSError, subprocess.SubprocessError):
+        return None
+    if head.returncode != 0:
+        return None
+    return head.stdout.strip() + ("+dirty" if dirty.stdout.strip() else "")
+
+
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(prog="python -m benchmarks.collect_throughput", description=__doc__.split("\n\n")[0])
     p.add_argument("--quick", action="store_true", help="small runs, one repeat (about half a minute)")
@@ -112,9 +129,9 @@ def main(argv=None) -> int:
     p.add_argument("--out", default=RESULTS, help="results folder")
     args = p.parse_args(argv)
     repeats = args.repeats or (1 if args.quick else 3)
-    shard = 40 if args.quick else 80  # samples per shard in these runs (production: PRODUCTION_SHARD)
+    shard = 40 if args.quick else 60  # samples per shard in these runs (production: PRODUCTION_SHARD)
     per_worker_shards = 2
-    full_samples = 20 if args.quick else 30
+    full_samples = 15 if args.quick else 20
     env = machine()
     print(f"machine: {env['nproc']} cores, {env['cpu_model']}, load {env['loadavg_1_5_15']}", file=sys.stderr)
 
@@ -195,6 +212,7 @@ def main(argv=None) -> int:
                      "episode_length": CollectConfig().episode_length, "full_samples": full_samples, "seed": args.seed,
                      "production_shard_size": PRODUCTION_SHARD},
         "authors": AUTHORS, "paper_counts": PAPER_COUNTS,
+        "world_config": dataclasses.asdict(WorldConfig()), "git_head": git_head(),
         "fast": fast, "full": full, "summary": summary,
     }
     print(write(result, args.out))
@@ -210,7 +228,9 @@ def markdown(r: dict) -> str:
         f"load average (1/5/15 min) {m['loadavg_1_5_15']} at the start, {r['machine_after']} at the end "
         "(other jobs share these cores, so the figures are noisy). "
         f"Median of {r['settings']['repeats']} repeats; shards of {r['settings']['shard_size']} samples, "
-        f"{r['settings']['shards_per_worker']} per worker, episodes of {r['settings']['episode_length']} actions.",
+        f"{r['settings']['shards_per_worker']} per worker, episodes of {r['settings']['episode_length']} actions; "
+        f"world: {r['world_config']['solver_iterations']} solver iterations, time step {r['world_config']['time_step']:.4f} s "
+        f"(code {r['git_head']}).",
         "",
         "| mode | objects | workers | accepted samples/s | interactions/s per worker | steady interactions/s per worker "
         "| interactions per CPU-second (steady) | CPU share | dropped | 2-worker scaling |",

@@ -19,9 +19,11 @@ depend on the worker count. Writes benchmarks/results/fidelity_agreement.json an
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import json
 import multiprocessing as mp
 import os
+import subprocess
 import sys
 import time
 
@@ -71,7 +73,7 @@ def run_chunk(args) -> list[dict]:
                 "pair": k, "objects": n, "action": [action.grasp_obj, action.grasp_offset, action.target_obj, action.release_offset],
                 "stacked_before": bool(np.any(a["pre_on"])),
                 "grasp": a["grasp_ok"] == b["grasp_ok"], "moved": a["moved"] == b["moved"], "on": a["on"] == b["on"],
-                "valid_both": a["valid"] and b["valid"],
+                "valid_both": a["valid"] and b["valid"], "valid_fast": a["valid"], "valid_full": b["valid"],
                 "fast_grasp_ok": a["grasp_ok"], "full_grasp_ok": b["grasp_ok"],
                 "effect_abs_diff_cm": float(np.abs(np.array(a["effect"]) - np.array(b["effect"])).sum(axis=1).mean() * 100),
             })
@@ -90,9 +92,25 @@ def rates(rows: list[dict]) -> dict:
         out[key] = sum(r[key] for r in rows) / len(rows)
     out["fast_grasp_success"] = sum(r["fast_grasp_ok"] for r in rows) / len(rows)
     out["full_grasp_success"] = sum(r["full_grasp_ok"] for r in rows) / len(rows)
-    out["mean_effect_abs_diff_cm"] = float(np.mean([r["effect_abs_diff_cm"] for r in rows]))
-    out["median_effect_abs_diff_cm"] = float(np.median([r["effect_abs_diff_cm"] for r in rows]))
+    valid = [r["effect_abs_diff_cm"] for r in rows if r["valid_both"]]
+    out["invalid_pairs"] = len(rows) - len(valid)  # an object left the table in one mode or both
+    out["mean_effect_abs_diff_cm"] = float(np.mean(valid)) if valid else None
+    out["median_effect_abs_diff_cm"] = float(np.median(valid)) if valid else None
     return out
+
+
+def git_head() -> str | None:
+    """The commit the measured code comes from (with '+dirty' for local changes), if known."""
+    root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    try:
+        head = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=root, capture_output=True, text=True, timeout=10)
+        dirty = subprocess.run(["git", "status", "--porcelain", "--", "perception"], cwd=root, capture_output=True,
+                               text=True, timeout=10)
+    except (OSError, subprocess.SubprocessError):
+        return None
+    if head.returncode != 0:
+        return None
+    return head.stdout.strip() + ("+dirty" if dirty.stdout.strip() else "")
 
 
 def main(argv=None) -> int:
@@ -118,6 +136,7 @@ def main(argv=None) -> int:
         + (f" --pairs {args.pairs}" if args.pairs else "") + (f" --seed {args.seed}" if args.seed else ""),
         "machine": {"nproc": os.cpu_count()},
         "seconds": seconds, "seed": args.seed, "moved_tolerance_m": MOVED_TOL,
+        "world_config": dataclasses.asdict(WorldConfig()), "git_head": git_head(),
         "total": rates(rows),
         "per_objects": {str(n): rates([r for r in rows if r["objects"] == n]) for n in COUNTS},
         "stacked_before": rates([r for r in rows if r["stacked_before"]]),
@@ -142,10 +161,11 @@ def markdown(r: dict) -> str:
         f"Command: `{r['command']}`. Each pair: the same scene (2/3/4 objects, after 0-3 random fast-mode "
         "actions so that stacks occur) and the same action, executed once in the fast mode (kinematic arm) "
         "and once in the full mode (motor-controlled UR10). Agreement = same grasp_ok; same set of objects "
-        f"moved by more than {r['moved_tolerance_m'] * 100:.0f} cm; same `on` relation in the post-state; all three.",
+        f"moved by more than {r['moved_tolerance_m'] * 100:.0f} cm; same `on` relation in the post-state; all three. "
+        f"World: {r['world_config']['solver_iterations']} solver iterations (code {r['git_head']}).",
         "",
-        "| pairs | n | grasp | moved | on | all | grasp success fast / full | effect difference (cm, mean / median) |",
-        "|---|---|---|---|---|---|---|---|",
+        "| pairs | n | grasp | moved | on | all | grasp success fast / full | effect difference (cm, mean / median) | invalid pairs |",
+        "|---|---|---|---|---|---|---|---|---|",
     ]
     groups = [("all scenes", r["total"])] + [(f"{n} objects", v) for n, v in r["per_objects"].items()] + [
         ("stack in the scene", r["stacked_before"]), ("no stack in the scene", r["not_stacked_before"])]
@@ -154,9 +174,10 @@ def markdown(r: dict) -> str:
             continue
         lines.append(f"| {name} | {v['pairs']} | {v['grasp']:.1%} | {v['moved']:.1%} | {v['on']:.1%} | {v['all']:.1%} | "
                      f"{v['fast_grasp_success']:.0%} / {v['full_grasp_success']:.0%} | "
-                     f"{v['mean_effect_abs_diff_cm']:.2f} / {v['median_effect_abs_diff_cm']:.2f} |")
+                     f"{v['mean_effect_abs_diff_cm']:.2f} / {v['median_effect_abs_diff_cm']:.2f} | {v['invalid_pairs']} |")
     lines += ["", "Effect difference: |effect_fast - effect_full| summed over the 6 effect numbers, averaged over "
-              f"the objects, in cm (the paper's error measure). {r['seconds']:.0f} s.", ""]
+              f"the objects, in cm (the paper's error measure), over the pairs valid in both modes; invalid pairs: an object "
+              f"left the table in at least one mode (such samples are dropped by the collection). {r['seconds']:.0f} s.", ""]
     return "\n".join(lines)
 
 
