@@ -36,6 +36,8 @@ class ExtractConfig:
     out: str
     max_depth: int | None = 10
     min_support: int = 5
+    min_gain: float = 1e-3
+    min_probability: float = 0.0
     merge_kinds: bool = True
     merge_tolerance: float = 0.01
     exists_bit_features: bool = False
@@ -185,7 +187,8 @@ def run(cfg: ExtractConfig) -> dict:
     train, test = ds, None
     if 0 < cfg.holdout < 1 and ds.n_samples >= 20:
         test, train = ds.split([cfg.holdout, 1 - cfg.holdout], rng)
-    lc = LearnConfig(max_depth=cfg.max_depth, min_support=cfg.min_support,
+    lc = LearnConfig(max_depth=cfg.max_depth, min_support=cfg.min_support, min_gain=cfg.min_gain,
+                     min_probability=cfg.min_probability,
                      exists_bit_features=cfg.exists_bit_features, merge_kinds=cfg.merge_kinds,
                      merge_tolerance=cfg.merge_tolerance, seed=cfg.seed)
     try:
@@ -217,6 +220,10 @@ def parse_args(argv=None) -> ExtractConfig:
     p.add_argument("--max-depth", type=int, default=d.max_depth, help="max depth of every tree (0: unlimited)")
     p.add_argument("--min-support", type=int, default=d.min_support,
                    help="min transitions per leaf; smaller leaves yield no operator")
+    p.add_argument("--min-gain", type=float, default=d.min_gain,
+                   help="min impurity decrease of a split per transition (0: split while it helps)")
+    p.add_argument("--min-probability", type=float, default=d.min_probability,
+                   help="leaves whose most frequent effect has a lower share yield no operator")
     p.add_argument("--no-merge-kinds", action="store_true", help="one model per (g, r) kind")
     p.add_argument("--merge-tolerance", type=float, default=d.merge_tolerance)
     p.add_argument("--exists-bit-features", action="store_true",
@@ -230,7 +237,8 @@ def parse_args(argv=None) -> ExtractConfig:
         p.error("--min-support must be >= 1")
     return ExtractConfig(run=a.run, data=a.data, out=a.out,
                          max_depth=None if a.max_depth == 0 else a.max_depth,
-                         min_support=a.min_support, merge_kinds=not a.no_merge_kinds,
+                         min_support=a.min_support, min_gain=a.min_gain,
+                         min_probability=a.min_probability, merge_kinds=not a.no_merge_kinds,
                          merge_tolerance=a.merge_tolerance,
                          exists_bit_features=a.exists_bit_features, holdout=a.holdout,
                          batch_size=a.batch_size, seed=a.seed, progress=not a.no_progress)

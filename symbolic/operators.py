@@ -70,6 +70,11 @@ Kind = tuple[int, int]
 class LearnConfig:
     max_depth: int | None = 10          # of every tree
     min_support: int = 5                # min samples per leaf; leaves below it yield nothing
+    # min impurity decrease of a split, per row of the tree (scikit-learn's
+    # min_impurity_decrease): keeps noisy symbols from splitting the data into hundreds of
+    # tiny operators
+    min_gain: float = 1e-3
+    lifted_min_gain: float = 0.0        # the same for the object and pair trees (their changes are rare)
     exists_features: bool = True        # "exists ?z: r_h(?z, ?x)" etc.
     # "exists ?z: b_i(?z) and r_h(?z, ?x)" (and "not b_i"): off by default, because in 2-3
     # object scenes such a literal often stands in for two simple ones (e.g. "?x is not on
@@ -77,8 +82,9 @@ class LearnConfig:
     exists_bit_features: bool = False
     merge_kinds: bool = True            # merge (g, r) kinds whose models predict each other
     merge_tolerance: float = 0.01       # allowed exact-match loss when merging kinds
+    min_probability: float = 0.0        # leaves whose majority class is rarer yield no operator
     lifted_effects: bool = True         # learn the object and pair trees
-    lifted_min_leaf: int = 1            # min rows per leaf of those trees (rules still need min_support)
+    lifted_min_leaf: int | None = 1     # min rows per leaf of those trees (None: min_support)
     seed: int = 0
 
 
@@ -317,9 +323,11 @@ def _others_changed(ds: SymbolicDataset) -> np.ndarray:
     return (bch & u).any(1) | (rch & (u[:, :, None] | u[:, None, :])).any(axis=(1, 2))
 
 
-def _best_split(F: np.ndarray, y: np.ndarray, rows: np.ndarray, min_leaf: int) -> int | None:
+def _best_split(F: np.ndarray, y: np.ndarray, rows: np.ndarray, min_leaf: int,
+                min_gain: float = 0.0) -> int | None:
     """Column of ``F`` whose split of ``rows`` lowers the Gini impurity most, with at least
-    ``min_leaf`` rows on each side; among (numerically) equal splits the first column wins."""
+    ``min_leaf`` rows on each side and a decrease of the (row-weighted) impurity above
+    ``min_gain``; among (numerically) equal splits the first column wins."""
     n = len(rows)
     if n < 2 * min_leaf:
         return None
@@ -343,14 +351,17 @@ def _best_split(F: np.ndarray, y: np.ndarray, rows: np.ndarray, min_leaf: int) -
     gain[(n_left < min_leaf) | (n_right < min_leaf)] = -np.inf
     best = gain.max()
     tol = 1e-9 * n
-    if not best > tol:
+    if not best > max(tol, min_gain):
         return None
     return int(np.flatnonzero(gain >= best - tol)[0])
 
 
-def _tree_leaves(F: np.ndarray, y: np.ndarray, max_depth: int | None, min_leaf: int):
+def _tree_leaves(F: np.ndarray, y: np.ndarray, max_depth: int | None, min_leaf: int,
+                 min_gain: float = 0.0):
     """A CART decision tree (Gini) on boolean features; returns its leaves as
-    [(path, member rows)], path = [(column, value)].
+    [(path, member rows)], path = [(column, value)]. A split must lower the impurity summed
+    over all rows by more than ``min_gain`` times the number of rows (as scikit-learn's
+    ``min_impurity_decrease``).
 
     The columns are ordered from simple to complex (a bound object's bits, then relations,
     then facts about other objects). Where two splits are equally good, the simpler one is
@@ -362,7 +373,8 @@ def _tree_leaves(F: np.ndarray, y: np.ndarray, max_depth: int | None, min_leaf: 
     out, stack = [], [(np.arange(len(y)), ())]
     while stack:
         rows, path = stack.pop()
-        j = None if max_depth is not None and len(path) >= max_depth else _best_split(F, y, rows, min_leaf)
+        j = (None if max_depth is not None and len(path) >= max_depth
+             else _best_split(F, y, rows, min_leaf, min_gain * len(y)))
         if j is None:
             out.append((path, rows))
             continue
@@ -433,12 +445,12 @@ class _GroupLearner:
         nothing = np.flatnonzero(~uniq.any(1))
         nothing = int(nothing[0]) if nothing.size else -1
         leaves = []  # (path, members, label counts, majority)
-        for path, members in _tree_leaves(self.F, y, cfg.max_depth, cfg.min_support):
+        for path, members in _tree_leaves(self.F, y, cfg.max_depth, cfg.min_support, cfg.min_gain):
             if len(members) < cfg.min_support:
                 continue
             counts = Counter(y[members].tolist())
             major = max(counts.items(), key=lambda kv: (kv[1], kv[0] != nothing, -kv[0]))[0]
-            if major == nothing:
+            if major == nothing or counts[major] < cfg.min_probability * len(members):
                 continue
             leaves.append((path, members, counts, major))
         leaves.sort(key=lambda t: (-len(t[1]), t[0]))
@@ -505,7 +517,8 @@ class _GroupLearner:
         F = np.concatenate([_columns(lits, ds.pre_bits, ds.pre_rel, rows, binding, ds.mask),
                             leaf_index[rows][:, None] == np.arange(n_ops)[None]], axis=1)
         rules = []
-        for path, members in _tree_leaves(F, y, cfg.max_depth, cfg.lifted_min_leaf):
+        min_leaf = cfg.min_support if cfg.lifted_min_leaf is None else cfg.lifted_min_leaf
+        for path, members in _tree_leaves(F, y, cfg.max_depth, min_leaf, cfg.lifted_min_gain):
             if len(members) < cfg.min_support:
                 continue
             counts = Counter(y[members].tolist())

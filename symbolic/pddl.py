@@ -164,10 +164,13 @@ def read_problem(domain_path, problem_path):
     return PDDLReader().parse_problem(str(domain_path), str(problem_path))
 
 
-def write_problem(problem, path) -> Path:
-    """Write the problem file of a unified-planning Problem (its domain: ``write_domain``)."""
+def write_problem(problem, path, domain_name: str = f"{DOMAIN_NAME}-domain") -> Path:
+    """Write the problem file of a unified-planning Problem; its ``(:domain ...)`` names
+    ``domain_name``, the name ``write_domain`` gives the domain by default."""
     from unified_planning.io import PDDLWriter
-    return write_text_atomic(path, PDDLWriter(problem).get_problem())
+    text = PDDLWriter(problem).get_problem()
+    text = re.sub(r"\(:domain [^)]*\)", f"(:domain {domain_name})", text, count=1)
+    return write_text_atomic(path, text)
 
 
 def prob_domain_text(ops: OperatorSet, name: str = DOMAIN_NAME) -> str:
@@ -207,8 +210,7 @@ def write_prob_domain(ops: OperatorSet, path, name: str = DOMAIN_NAME) -> Path:
 # ------------------------------------------------------------------------------------------
 # Problems
 # ------------------------------------------------------------------------------------------
-def make_problem(domain, objects: Sequence[str], init_bits, init_rel,
-                 goal_literals: Iterable, name: str = "problem"):
+def make_problem(domain, objects: Sequence[str], init_bits, init_rel, goal_literals: Iterable):
     """A planning problem over the learned predicates.
 
     ``domain``: an OperatorSet, or a unified-planning Problem from ``domain_problem`` /
@@ -221,7 +223,6 @@ def make_problem(domain, objects: Sequence[str], init_bits, init_rel,
         problem = domain_problem(domain)
     else:
         problem = domain.clone()
-    problem.name = name
     objects = list(objects)
     if len(set(objects)) != len(objects):
         raise ValueError("make_problem: object names must be unique")
@@ -286,10 +287,11 @@ def _compile_for(engine, problem):
              (CompilationKind.DISJUNCTIVE_CONDITIONS_REMOVING, lambda k: k.has_disjunctive_conditions()),
              (CompilationKind.NEGATIVE_CONDITIONS_REMOVING, lambda k: k.has_negative_conditions())]
     results = []
+    kind = problem.kind
     for ck, needed in steps:
-        if engine.supports(problem.kind):
+        if engine.supports(kind):
             break
-        if not needed(problem.kind):
+        if not needed(kind):
             continue
         # unified-planning's own grounder: up-fast-downward's may list a ground action twice
         how = {"name": "up_grounder"} if ck == CompilationKind.GROUNDING else \
@@ -298,6 +300,7 @@ def _compile_for(engine, problem):
             res = c.compile(problem, ck)
         results.append(res)
         problem = res.problem
+        kind = problem.kind
     return problem, results
 
 
@@ -317,7 +320,7 @@ def solve(problem, planner: str = "fast-downward", timeout: float | None = None)
     try:
         with ups.OneshotPlanner(name=planner) as engine:
             compiled, steps = problem, []
-            if not engine.supports(problem.kind):
+            if not engine.supports(problem.kind):  # unified-planning computes kinds anew
                 compiled, steps = _compile_for(engine, problem)
                 if not engine.supports(compiled.kind):
                     return PlanResult("error", planner=planner, time_s=time.perf_counter() - t0,

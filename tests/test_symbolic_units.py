@@ -197,6 +197,12 @@ def test_hand_written_operators_load_predict_and_plan(tmp_path):
         for a in plan_to_actions(ops, res, names):
             b, r = apply_operators(ops, b, r, a)
         assert r[0, 0, 1] and r[0, 1, 2] and r[0, 2, 3]
+    # domain.pddl + problem.pddl files fit together and read back as one problem
+    from symbolic.pddl import read_problem, write_problem
+    pfile = write_problem(make_problem(ops, names, bits, rels, goal), tmp_path / "problem.pddl")
+    both = read_problem(tmp_path / "domain.pddl", pfile)
+    assert len(both.all_objects) == 4 and len(both.goals) == 1
+    assert solve(both, "fast-downward", timeout=60).status == "solved"
 
 
 def test_make_problem_rejects_bad_input():
