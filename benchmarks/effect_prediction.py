@@ -8,7 +8,8 @@ Datasets: "2", "3", "4" objects and "2-4" (their union, as in the paper). With -
 perception folder holding several object counts, they are its 2-, 3- and 4-object scenes
 and all of them; --data-K / --data-2-4 name folders explicitly (--data-2-4 defaults to
 the union of the three others). Every model is trained with `learning.train` (defaults:
-its schedule, --time-budget seconds per run) and scored with `learning.evaluate` on the
+its schedule, --time-budget seconds per run, the paper's frame: positions relative to the
+grasped object, as Table I; --frame state writes *_state files) and scored with `learning.evaluate` on the
 test split of its dataset. Welch's t-test (scipy.stats.ttest_ind, equal_var=False)
 compares Relational DeepSym with each baseline over the seeds.
 
@@ -57,6 +58,7 @@ class Config:
     datasets: list = field(default_factory=lambda: list(DATASETS))
     models: list = field(default_factory=lambda: list(MODELS))
     seeds: list = field(default_factory=lambda: [0, 1, 2])
+    frame: str = "paper"                # input frame; the paper's Table I used "paper"
     time_budget: float = 600.0          # seconds of training per run
     epochs: Optional[int] = None        # fixed epochs instead of a budget (reproducible runs)
     quick: bool = False
@@ -73,6 +75,7 @@ def parse(argv=None) -> Config:
     p.add_argument("--datasets", nargs="+", choices=DATASETS, default=list(DATASETS))
     p.add_argument("--models", nargs="+", choices=MODELS, default=list(MODELS))
     p.add_argument("--seeds", nargs="+", type=int, default=[0, 1, 2])
+    p.add_argument("--frame", choices=("paper", "state"), default="paper")
     p.add_argument("--time-budget", type=float, default=600.0)
     p.add_argument("--epochs", type=int)
     p.add_argument("--quick", action="store_true")
@@ -106,7 +109,7 @@ def one_run(cfg: Config, data_args: list, model: str, seed: int, run_dir: str) -
             return json.load(f)
     length = ["--epochs", str(cfg.epochs)] if cfg.epochs else ["--time-budget", str(cfg.time_budget)]
     summary = ltrain.main([*data_args, "--model", model, "--seed", str(seed), "--out", run_dir,
-                           *length, "--threads", str(cfg.threads), "--resume", "--no-progress",
+                           *length, "--frame", cfg.frame, "--threads", str(cfg.threads), "--resume", "--no-progress",
                            *cfg.train_args])
     res = lev.main(["--run", run_dir, "--no-plots", "--threads", str(cfg.threads)])
     curve = [json.loads(l) for l in open(os.path.join(run_dir, "metrics.jsonl")) if l.strip()]
@@ -155,7 +158,7 @@ def markdown(cfg: Config, table: dict, elapsed: float) -> str:
     budget = f"{cfg.epochs} epochs" if cfg.epochs else f"{cfg.time_budget:g} s"
     lines = ["# Effect prediction (test split; cm, absolute error summed over the 6 effect dims)", "",
              f"{len(cfg.seeds)} seeds ({', '.join(map(str, cfg.seeds))}), {budget} of training per run on "
-             f"{cfg.threads} CPU threads{' (--quick: rough)' if cfg.quick else ''}; mean ± std over seeds. "
+             f"{cfg.threads} CPU threads, {cfg.frame} frame{' (--quick: rough)' if cfg.quick else ''}; mean ± std over seeds. "
              "p: Welch's t-test of Relational against that baseline. Paper: Table I (5 seeds, 4000 epochs, GPU).", "",
              "| dataset | DeepSym | Attentive | Relational | p DeepSym | p Attentive | paper DeepSym | paper Attentive | paper Relational |",
              "|---|---|---|---|---|---|---|---|---|"]
@@ -219,6 +222,8 @@ def main(argv=None) -> dict:
     cfg = parse(argv)
     t0 = time.perf_counter()
     name = "effect_prediction_quick" if cfg.quick else "effect_prediction"
+    if cfg.frame != "paper":
+        name += f"_{cfg.frame}"
     raw = os.path.join(cfg.results, "raw", name)
     os.makedirs(raw, exist_ok=True)
     runs: dict = {}

@@ -15,11 +15,13 @@ given: epochs set the schedule and the budget stops early). Neither given: a 600
 The paper's schedule (Adam 1e-4, batch 128, 4000 epochs on a GPU) is --lr 1e-4
 --batch-size 128 --warmup 0 --min-lr-frac 1 --epochs 4000.
 
-Outputs in --out: model.pt (best validation error), last.pt (end of the latest epoch, for
---resume), config.json, metrics.jsonl (one line per epoch: epoch, wall_s, train_loss,
-val_error_cm, lr, samples_per_s). Same seed, same machine, same thread count -> same
-weights with --epochs (torch deterministic algorithms; one torch.Generator per run draws
-the initial weights, the batch order and the Gumbel noise).
+Outputs in --out: model.pt (best validation error: model config, weights with the
+normalisation statistics, optimizer state, epoch, frame), last.pt (the same at the end of
+the latest epoch plus the generator state, for --resume), config.json, metrics.jsonl
+(one line per epoch: epoch, wall_s, train_loss, val_error_cm, lr, samples_per_s).
+Same seed, same machine, same thread count -> same weights with --epochs (torch
+deterministic algorithms; one torch.Generator per run draws the initial weights, the
+batch order and the Gumbel noise).
 """
 from __future__ import annotations
 
@@ -239,7 +241,7 @@ def run(cfg: Config) -> dict:
         extra = dict(train_config=asdict(cfg), lift_height=lift, frame=model.config.frame,
                      data_sources=data.sources, data_objects=cfg.objects, state=dict(state))
         if state["best_epoch"] == state["epoch"]:
-            checkpoint.save(best_path, model, epoch=state["epoch"], **extra)
+            checkpoint.save(best_path, model, optimizer=opt.state_dict(), epoch=state["epoch"], **extra)
         checkpoint.save(last_path, model, optimizer=opt.state_dict(), generator=gen.get_state(),
                         epoch=state["epoch"], **extra)
         row = {"epoch": state["epoch"], "step": state["step"], "wall_s": round(state["elapsed"], 3),
