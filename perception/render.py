@@ -23,6 +23,7 @@ from perception.world import MAX_OBJECTS, TABLE_TOP_Z, Action, TabletopWorld, Wo
 def render(world: TabletopWorld, width: int = 640, height: int = 480, distance: float = 1.9,
            yaw: float = 55.0, pitch: float = -28.0, target=(0.5, 0.0, None)) -> np.ndarray:
     """(H, W, 3) uint8 image of the world's current state."""
+    world.arm.show_arm()
     cid = dict(physicsClientId=world.client)
     look_at = (target[0], target[1], TABLE_TOP_Z + 0.3 if target[2] is None else target[2])
     view = pb.computeViewMatrixFromYawPitchRoll(look_at, distance, yaw, pitch, 0.0, 2, **cid)

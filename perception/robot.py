@@ -21,6 +21,7 @@ held depends on the fidelity:
 from __future__ import annotations
 
 import functools
+import hashlib
 import pathlib
 import sysconfig
 import tempfile
@@ -64,7 +65,8 @@ def ur10_urdf_path() -> str:
     text = src.read_text().replace("package://", str(share) + "/")
     cache = pathlib.Path(tempfile.gettempdir()) / "reldeepsym-urdf"
     cache.mkdir(exist_ok=True)
-    dst = cache / f"ur10_robot_{abs(hash(str(share))) % 10**8}.urdf"
+    # A stable name per installation (str hashes change between processes).
+    dst = cache / f"ur10_robot_{hashlib.sha1(str(share).encode()).hexdigest()[:12]}.urdf"
     if not dst.exists() or dst.read_text() != text:
         tmp = dst.with_suffix(f".{np.random.default_rng().integers(1 << 30)}.tmp")
         tmp.write_text(text)
@@ -73,27 +75,31 @@ def ur10_urdf_path() -> str:
 
 
 class Arm:
-    """UR10 + gripper in one pybullet client. Every call passes physicsClientId."""
+    """UR10 + gripper. Every pybullet call passes physicsClientId."""
 
     def __init__(self, client: int, base_position, fidelity: str):
         self.client = client
         self.fidelity = fidelity
+        self.base_position = tuple(base_position)
         cid = dict(physicsClientId=client)
+        # Fast mode: the kinematic arm lives in a client of its own (IK and FK only), since
+        # a multibody in the physics client costs about 30 us per step even when nothing
+        # touches it. A visual copy joins the physics client only for rendering.
+        self.arm_client = pb.connect(pb.DIRECT) if fidelity == "fast" else client
         self.ur10 = pb.loadURDF(
-            ur10_urdf_path(), basePosition=base_position, useFixedBase=True, **cid
+            ur10_urdf_path(), basePosition=base_position, useFixedBase=True, physicsClientId=self.arm_client
         )
+        acid = dict(physicsClientId=self.arm_client)
         names = {
-            pb.getJointInfo(self.ur10, j, **cid)[1].decode(): j
-            for j in range(pb.getNumJoints(self.ur10, **cid))
+            pb.getJointInfo(self.ur10, j, **acid)[1].decode(): j
+            for j in range(pb.getNumJoints(self.ur10, **acid))
         }
         self.joints = [names[n] for n in ARM_JOINTS]
         self.tool = names["wrist_3_link-tool0_fixed_joint"]
-        self.max_forces = [pb.getJointInfo(self.ur10, j, **cid)[10] for j in self.joints]
+        self.max_forces = [pb.getJointInfo(self.ur10, j, **acid)[10] for j in self.joints]
         for j, q in zip(self.joints, HOME_JOINTS):
-            pb.resetJointState(self.ur10, j, q, **cid)
-        if fidelity == "fast":
-            for link in range(-1, pb.getNumJoints(self.ur10, **cid)):
-                pb.setCollisionFilterGroupMask(self.ur10, link, 0, 0, **cid)
+            pb.resetJointState(self.ur10, j, q, **acid)
+        self.visual_ur10 = None  # fast mode's visual copy in the physics client, once rendered
 
         palm_col = pb.createCollisionShape(pb.GEOM_BOX, halfExtents=PALM_HALF, **cid)
         palm_vis = pb.createVisualShape(
@@ -140,16 +146,16 @@ class Arm:
                 (0, 0, PALM_HALF[2]), (0, 0, 0), (0, 0, 0, 1), (0, 0, 0, 1), **cid
             )
             pb.changeConstraint(self.mount, maxForce=5000, **cid)
-        # The palm is bolted to the flange: the two never collide with each other.
-        for arm_link in range(-1, pb.getNumJoints(self.ur10, **cid)):
-            for gripper_link in (-1, 0, 1):
-                pb.setCollisionFilterPair(self.ur10, self.gripper, arm_link, gripper_link, 0, **cid)
+            # The palm is bolted to the flange: the two never collide with each other.
+            for arm_link in range(-1, pb.getNumJoints(self.ur10, **cid)):
+                for gripper_link in (-1, 0, 1):
+                    pb.setCollisionFilterPair(self.ur10, self.gripper, arm_link, gripper_link, 0, **cid)
         self.finger_target = FINGER_OPEN
         self.set_fingers(FINGER_OPEN)
 
     # --- kinematics -------------------------------------------------------------------
     def flange_pose(self):
-        state = pb.getLinkState(self.ur10, self.tool, computeForwardKinematics=True, physicsClientId=self.client)
+        state = pb.getLinkState(self.ur10, self.tool, computeForwardKinematics=True, physicsClientId=self.arm_client)
         return np.array(state[4]), np.array(state[5])
 
     def palm_position(self) -> np.ndarray:
@@ -161,13 +167,31 @@ class Arm:
         solution = pb.calculateInverseKinematics(
             self.ur10, self.tool, flange, DOWN,
             restPoses=list(HOME_JOINTS),
-            maxNumIterations=50, residualThreshold=1e-4, physicsClientId=self.client,
+            maxNumIterations=50, residualThreshold=1e-4, physicsClientId=self.arm_client,
         )
         return list(solution[:6])
 
     def set_arm_joints(self, q) -> None:
         for j, angle in zip(self.joints, q):
-            pb.resetJointState(self.ur10, j, angle, physicsClientId=self.client)
+            pb.resetJointState(self.ur10, j, angle, physicsClientId=self.arm_client)
+            if self.visual_ur10 is not None:
+                pb.resetJointState(self.visual_ur10, j, angle, physicsClientId=self.client)
+
+    def show_arm(self) -> None:
+        """Fast mode: put a non-colliding copy of the arm in the physics client, for pictures."""
+        if self.fidelity != "fast" or self.visual_ur10 is not None:
+            return
+        cid = dict(physicsClientId=self.client)
+        self.visual_ur10 = pb.loadURDF(ur10_urdf_path(), basePosition=self.base_position, useFixedBase=True, **cid)
+        for link in range(-1, pb.getNumJoints(self.visual_ur10, **cid)):
+            pb.setCollisionFilterGroupMask(self.visual_ur10, link, 0, 0, **cid)
+        for j in self.joints:
+            angle = pb.getJointState(self.ur10, j, physicsClientId=self.arm_client)[0]
+            pb.resetJointState(self.visual_ur10, j, angle, **cid)
+
+    def close(self) -> None:
+        if self.arm_client != self.client and pb.isConnected(self.arm_client):
+            pb.disconnect(self.arm_client)
 
     # --- commands (take effect at the next stepSimulation) ------------------------------
     def command_palm(self, palm_position, q=None) -> None:

@@ -217,7 +217,8 @@ class TabletopWorld:
 
     def _gripper_touches_any(self) -> bool:
         """Does the gripper touch a block or the table?"""
-        return any(c[2] != self.arm.ur10 for c in pb.getContactPoints(bodyA=self.arm.gripper, **self._cid))
+        arm = self.arm.ur10 if self.config.fidelity == "full" else None  # fast: not in this client
+        return any(c[2] != arm for c in pb.getContactPoints(bodyA=self.arm.gripper, **self._cid))
 
     def _move(self, start, goal, guarded: bool = False, speed: float | None = None, max_accel: float | None = None) -> bool:
         """Drive the palm along a straight line with a smooth (cosine) position profile.
@@ -297,12 +298,13 @@ class TabletopWorld:
         self.arm.set_fingers(0.0)
         self.step(self._steps(0.06))
         grasp_ok = self._touching(held, 0) and self._touching(held, 1)
+        # Read the contacts before attaching: changing collision filters clears them.
+        alone = grasp_ok and self._held_alone(held)
         grip = self._attach(held) if grasp_ok else None
 
         # 3. lift, then wait for what it set in motion.
         palm_now = self.arm.palm_position()
         palm_lift = palm_now + (0.0, 0.0, cfg.lift_height)
-        alone = grasp_ok and self._held_alone(held)
         if fast and (alone or not grasp_ok):
             self._teleport_holding(held if grasp_ok else None, palm_lift)
         else:
@@ -336,6 +338,8 @@ class TabletopWorld:
             pb.removeConstraint(grip, **cid)
         self.arm.set_fingers(FINGER_OPEN)
         self.step(self._steps(0.04))
+        if grip is not None:  # the fingers are clear of the block again
+            self._finger_contacts(held, enabled=True)
         palm_now = self.arm.palm_position()
         if not fast:
             self._move(palm_now, palm_now + (0.0, 0.0, 0.08), speed=1.0)
@@ -355,7 +359,17 @@ class TabletopWorld:
             self.arm.gripper, -1, held, -1, pb.JOINT_FIXED, (0, 0, 0), rel_pos, (0, 0, 0), rel_orn, **cid
         )
         pb.changeConstraint(grip, maxForce=200, **cid)
+        # The grip is rigid, so the fingers and the held block cannot move relative to each
+        # other: their contacts would only be extra work for the solver.
+        self._finger_contacts(held, enabled=False)
+        # Without those contacts the fingers would close into the block: hold them where they stopped.
+        stopped = [pb.getJointState(self.arm.gripper, f, **cid)[0] for f in (0, 1)]
+        self.arm.set_fingers(float(np.mean(stopped)))
         return grip
+
+    def _finger_contacts(self, body: int, enabled: bool) -> None:
+        for link in (-1, 0, 1):
+            pb.setCollisionFilterPair(self.arm.gripper, body, link, -1, int(enabled), **self._cid)
 
     def _relative_to_palm(self, body: int):
         palm_pos, palm_orn = pb.getBasePositionAndOrientation(self.arm.gripper, **self._cid)
@@ -438,6 +452,7 @@ class TabletopWorld:
 
     # --- lifetime ----------------------------------------------------------------------------
     def close(self) -> None:
+        self.arm.close()
         if self.client is not None and pb.isConnected(self.client):
             pb.disconnect(self.client)
         self.client = None
