@@ -1,0 +1,796 @@
+"""Symbolic benchmark: learned operators vs the encoded successor state, domain size, grounding.
+
+    python -m benchmarks.symbolic --run RUN --domain DOMAIN_DIR --data DATA_DIR
+        [--fresh-objects 5 6] [--fresh-samples 500] [--fresh-seed 9000] [--fresh-dir DIR]
+        [--workers 1] [--out benchmarks/results]
+
+e.g. ``python -m benchmarks.symbolic --run runs/main_rel --domain domains/main_rel --data data/main``.
+
+1. **Exact match.** The model in RUN/model.pt (``symbolic.extract.load_encoder``; state-frame
+   symbols need no action) encodes the pre- and post-state of every held-out transition; the
+   operators in DOMAIN_DIR/operators.json (``symbolic.operators.predict``) are applied to the
+   encoded pre-state and the result is compared with the encoded post-state. Reported per
+   object count: exact match of the whole symbolic state (every bit and every relation), of
+   the bits alone and of the relations alone, the share of transitions where an operator
+   fired, the exact match among those, and the "nothing changes" baseline (post == pre).
+
+   Held-out transitions: for 2-4 objects the *test split* of DATA_DIR as the learning package
+   draws it (``learning.data.load``: 80/10/10 of the episodes by a permutation seeded with
+   the data's meta seed): episodes the model never trained on. ``symbolic.extract`` fits the
+   operators on a random 90% of *all* transitions of its data, so most test-split transitions
+   were seen by the trees; the "strict" columns keep the test-split transitions that were also
+   in the extraction's own held-out share (reproduced from DOMAIN_DIR/config.json, checked
+   against DOMAIN_DIR/symbols.npz), held out from both. For 5 and 6 objects, transitions are
+   collected freshly (``perception.collect``, root seed ``--fresh-seed``, cached under
+   ``--fresh-dir``, default benchmarks/results/raw/symbolic_fresh/...): neither the model nor
+   the operators ever saw a scene of that size.
+
+2. **Domain size**: predicates (bits, relation heads), actions, precondition and effect
+   literals (plain, existential, quantified conditional effects) from the OperatorSet; PDDL
+   file sizes; extraction time where DOMAIN_DIR records it (else an estimate from file times).
+
+3. **Grounding**: every learned bit ``b<k>(x)``, self-relation ``r<h>(x, x)`` and relation head
+   ``r<h>(x, y)`` (x != y) against ground-truth predicates of the same pre-states computed from
+   the simulator's poses (``perception.predicates``): on_table(x), clear(x), long(x) (block
+   type), upright(x); on(x, y), on(y, x), same_stack(x, y), aligned_y(x, y). Per (symbol,
+   predicate): agreement = share of entries where they are equal, taken as the best of
+   agreement and 1 - agreement (``negated`` when the symbol encodes the predicate's negation),
+   Matthews correlation (MCC) and F1 of the (possibly negated) symbol. The best-matching
+   predicate of a symbol is the one with the largest MCC (agreement alone favours rare
+   predicates: a constant symbol agrees with a rare one most of the time). With unbalanced
+   rates the oriented MCC can be negative: the agreement then comes from the base rates.
+
+Writes OUT/symbolic.json, OUT/symbolic.md and OUT/symbolic_grounding.png.
+Bad input (missing run, domain or data folder, a mismatch between them): one line, exit 2.
+"""
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import json
+import os
+import platform
+import re
+import subprocess
+import sys
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parent.parent
+RESULTS = Path(__file__).resolve().parent / "results"
+
+
+# ------------------------------------------------------------------------------------------
+# Configuration
+# ------------------------------------------------------------------------------------------
+@dataclass
+class BenchConfig:
+    run: str
+    domain: str
+    data: str
+    fresh_objects: tuple[int, ...] = (5, 6)
+    fresh_samples: int = 500
+    fresh_seed: int = 9000
+    fresh_dir: str | None = None      # cache of the fresh transitions (default: under OUT/raw/)
+    workers: int = 1                  # collection workers for the fresh transitions
+    out: str = str(RESULTS)
+    batch_size: int = 4096
+
+
+TARGETS = {2: 0.95, 3: 0.95, 4: 0.95, 5: 0.90, 6: 0.90}  # issue 4, exact match of the whole state
+UNARY = ("on_table", "clear", "long", "upright")
+BINARY = ("on(x,y)", "on(y,x)", "same_stack", "aligned_y")
+
+
+def parse_args(argv=None) -> BenchConfig:
+    d = BenchConfig("", "", "")
+    p = argparse.ArgumentParser(prog="python -m benchmarks.symbolic", description=__doc__.split("\n")[0])
+    p.add_argument("--run", required=True, help="training run folder with model.pt")
+    p.add_argument("--domain", required=True, help="domain folder of symbolic.extract (operators.json)")
+    p.add_argument("--data", required=True, help="transition data the model was trained on (its test split is used)")
+    p.add_argument("--fresh-objects", type=int, nargs="*", default=list(d.fresh_objects),
+                   help="object counts collected freshly (none: skip)")
+    p.add_argument("--fresh-samples", type=int, default=d.fresh_samples, help="fresh transitions per object count")
+    p.add_argument("--fresh-seed", type=int, default=d.fresh_seed, help="root seed of the fresh collection")
+    p.add_argument("--fresh-dir", default=None, help="cache folder of the fresh transitions")
+    p.add_argument("--workers", type=int, default=d.workers, help="collection workers")
+    p.add_argument("--out", default=d.out, help="results folder")
+    p.add_argument("--batch-size", type=int, default=d.batch_size)
+    a = p.parse_args(argv)
+    if a.fresh_samples < 1:
+        p.error("--fresh-samples must be >= 1")
+    if any(n < 2 for n in a.fresh_objects):
+        p.error("--fresh-objects must be >= 2")
+    return BenchConfig(a.run, a.domain, a.data, tuple(a.fresh_objects), a.fresh_samples, a.fresh_seed,
+                       a.fresh_dir, max(1, a.workers), a.out, a.batch_size)
+
+
+class BenchError(Exception):
+    """A one-line, user-facing error (exit 2)."""
+
+
+# ------------------------------------------------------------------------------------------
+# Exact match
+# ------------------------------------------------------------------------------------------
+def match_rows(ops, ds, ignore_offsets: bool = False) -> dict:
+    """Per transition of a SymbolicDataset: which parts of the predicted post-state match.
+
+    -> dict of (S,) bool arrays: exact, bits, rel, fired, unchanged (post == pre, the
+    'nothing changes' baseline), and (S,) int objects (real objects per transition)."""
+    from symbolic.operators import predict
+
+    b, r, fired = predict(ops, ds.pre_bits, ds.pre_rel, ds.action, ds.mask, ignore_offsets)
+    bits_ok = (b == ds.post_bits).all(axis=(1, 2))
+    rel_ok = (r == ds.post_rel).all(axis=(1, 2, 3))
+    unchanged = (ds.pre_bits == ds.post_bits).all(axis=(1, 2)) & (ds.pre_rel == ds.post_rel).all(axis=(1, 2, 3))
+    return {"exact": bits_ok & rel_ok, "bits": bits_ok, "rel": rel_ok, "fired": fired >= 0,
+            "unchanged": unchanged, "objects": ds.mask.sum(axis=1)}
+
+
+def summarise_rows(rows: dict, select=None) -> dict:
+    """Rates over the transitions in `select` (bool or index array; default all)."""
+    idx = np.arange(len(rows["exact"])) if select is None else np.asarray(select)
+    if idx.dtype == bool:
+        idx = np.flatnonzero(idx)
+    n = int(idx.size)
+    if n == 0:
+        return {"n": 0}
+    rate = lambda a: float(a[idx].mean())
+    fired = rows["fired"][idx]
+    return {"n": n, "exact": rate(rows["exact"]), "bits_exact": rate(rows["bits"]),
+            "rel_exact": rate(rows["rel"]), "fired": rate(rows["fired"]),
+            "exact_when_fired": float(rows["exact"][idx][fired].mean()) if fired.any() else None,
+            "exact_when_not_fired": float(rows["exact"][idx][~fired].mean()) if (~fired).any() else None,
+            "no_change_baseline": rate(rows["unchanged"]),
+            "exact_count": int(rows["exact"][idx].sum())}
+
+
+def exact_match_by_objects(ops, ds, select=None) -> dict:
+    """{object count: summarise_rows(...)} over the transitions in `select`."""
+    rows = match_rows(ops, ds)
+    keep = np.ones(len(rows["exact"]), bool) if select is None else _as_mask(select, len(rows["exact"]))
+    return {int(n): summarise_rows(rows, keep & (rows["objects"] == n))
+            for n in sorted(set(rows["objects"][keep].tolist()))}
+
+
+def _as_mask(select, n: int) -> np.ndarray:
+    select = np.asarray(select)
+    if select.dtype == bool:
+        return select
+    m = np.zeros(n, bool)
+    m[select] = True
+    return m
+
+
+# ------------------------------------------------------------------------------------------
+# Ground truth and grounding
+# ------------------------------------------------------------------------------------------
+def ground_truth(obj: np.ndarray, mask: np.ndarray) -> tuple[dict, dict]:
+    """Ground-truth predicates of states (perception.predicates on the real objects' poses).
+
+    obj (S, N, 9) world-frame features, mask (S, N). -> (unary {name: (S, N) bool},
+    binary {name: (S, N, N) bool}); binary[name][s, i, j] is the predicate with x = i, y = j."""
+    from perception import predicates as P
+
+    obj = np.asarray(obj, dtype=np.float64)
+    mask = np.asarray(mask, dtype=bool)
+    S, N = mask.shape
+    un = {k: np.zeros((S, N), bool) for k in UNARY}
+    bi = {k: np.zeros((S, N, N), bool) for k in BINARY}
+    for s in range(S):
+        real = np.flatnonzero(mask[s])
+        f = obj[s, real]
+        on = P.on(f)
+        ix = np.ix_(real, real)
+        un["on_table"][s, real] = P.on_table(f)
+        un["clear"][s, real] = P.clear(f)
+        un["long"][s, real] = P.block_types(f) == P.LONG
+        un["upright"][s, real] = P.upright(f)
+        bi["on(x,y)"][s][ix] = on
+        bi["on(y,x)"][s][ix] = on.T
+        bi["same_stack"][s][ix] = P.same_stack(f)
+        bi["aligned_y"][s][ix] = P.aligned_y(f)
+    return un, bi
+
+
+def score(symbol: np.ndarray, truth: np.ndarray) -> dict:
+    """Agreement of a binary symbol with a binary predicate over the same entries (1-D).
+
+    agreement: the best of P(symbol == truth) and P(symbol != truth); negated: the latter won
+    (the symbol encodes the predicate's negation); mcc, f1: of the (possibly negated) symbol
+    against the predicate (mcc 0 when either is constant)."""
+    s = np.asarray(symbol, dtype=bool).ravel()
+    t = np.asarray(truth, dtype=bool).ravel()
+    n = s.size
+    if n == 0:
+        return {"n": 0, "agreement": None, "negated": False, "mcc": None, "f1": None,
+                "symbol_rate": None, "predicate_rate": None, "majority_baseline": None}
+    a = float((s == t).mean())
+    negated = (1.0 - a) > a
+    if negated:
+        s = ~s
+    tp = float((s & t).sum())
+    fp = float((s & ~t).sum())
+    fn = float((~s & t).sum())
+    tn = float(n) - tp - fp - fn
+    den = np.sqrt((tp + fp) * (tp + fn) * (tn + fp) * (tn + fn))
+    mcc = float((tp * tn - fp * fn) / den) if den > 0 else 0.0
+    f1 = float(2 * tp / (2 * tp + fp + fn)) if (2 * tp + fp + fn) > 0 else 1.0
+    p = float(t.mean())
+    return {"n": int(n), "agreement": max(a, 1.0 - a), "negated": bool(negated), "mcc": mcc, "f1": f1,
+            "symbol_rate": float(np.asarray(symbol, bool).mean()), "predicate_rate": p,
+            "majority_baseline": max(p, 1.0 - p)}
+
+
+def symbol_table(bits: np.ndarray, rel: np.ndarray, mask: np.ndarray) -> tuple[dict, dict]:
+    """The learned symbols as flat value arrays over their valid entries.
+
+    -> (unary {name: values over real objects}, binary {name: values over ordered pairs of
+    distinct real objects}); unary: b<k>(x) and r<h>(x,x); binary: r<h>(x,y)."""
+    bits, rel, mask = np.asarray(bits, bool), np.asarray(rel, bool), np.asarray(mask, bool)
+    S, N = mask.shape
+    pairs = mask[:, :, None] & mask[:, None, :] & ~np.eye(N, dtype=bool)[None]
+    un = {f"b{k}(x)": bits[..., k][mask] for k in range(bits.shape[2])}
+    diag = np.diagonal(rel, axis1=2, axis2=3)  # (S, H, N)
+    un.update({f"r{h}(x,x)": diag[:, h][mask] for h in range(rel.shape[1])})
+    bi = {f"r{h}(x,y)": rel[:, h][pairs] for h in range(rel.shape[1])}
+    return un, bi
+
+
+def grounding(bits, rel, mask, truth_unary: dict, truth_binary: dict) -> dict:
+    """Score every learned symbol against every ground-truth predicate of its arity.
+
+    -> {"unary": {symbol: {predicate: score}}, "binary": ..., "best": {symbol: {...}}};
+    best: the predicate with the largest MCC of the oriented symbol (ties: higher agreement)."""
+    mask = np.asarray(mask, bool)
+    N = mask.shape[1]
+    pairs = mask[:, :, None] & mask[:, None, :] & ~np.eye(N, dtype=bool)[None]
+    su, sb = symbol_table(bits, rel, mask)
+    tu = {k: np.asarray(v, bool)[mask] for k, v in truth_unary.items()}
+    tb = {k: np.asarray(v, bool)[pairs] for k, v in truth_binary.items()}
+    out = {"unary": {s: {p: score(v, t) for p, t in tu.items()} for s, v in su.items()},
+           "binary": {s: {p: score(v, t) for p, t in tb.items()} for s, v in sb.items()}}
+    best = {}
+    for arity in ("unary", "binary"):
+        for sym, row in out[arity].items():
+            if not row:
+                continue
+            name = max(row, key=lambda p: (row[p]["mcc"] or 0.0, row[p]["agreement"] or 0.0))
+            r = row[name]
+            rate = r["symbol_rate"]
+            if rate in (0.0, 1.0):  # a constant symbol means nothing, whatever it agrees with
+                reads = f"constant ({'always' if rate else 'never'} on)"
+            else:
+                reads = ("not " if r["negated"] else "") + name
+            best[sym] = {"predicate": name, "reads_as": reads, "constant": rate in (0.0, 1.0), **r}
+    out["best"] = best
+    return out
+
+
+# ------------------------------------------------------------------------------------------
+# Domain size
+# ------------------------------------------------------------------------------------------
+def domain_size(ops, domain_dir: str | Path | None = None) -> dict:
+    """Counts of the learned domain (from the OperatorSet) and, if known, its extraction time."""
+    from symbolic.symbols import ExistsLiteral
+
+    pre = sum(len(op.preconditions) for op in ops.operators)
+    pre_exists = sum(isinstance(c, ExistsLiteral) for op in ops.operators for c in op.preconditions)
+    eff = sum(len(op.effects) for op in ops.operators)
+    lifted = [le for op in ops.operators for le in op.lifted_effects]
+    lifted_cond = sum(len(le.condition) for le in lifted)
+    lifted_eff = sum(len(le.effects) for le in lifted)
+    out = {
+        "predicates": ops.n_bits + ops.n_heads, "unary_predicates": ops.n_bits, "binary_predicates": ops.n_heads,
+        "actions": len(ops), "action_groups": len(ops.groups),
+        "precondition_literals": pre, "existential_preconditions": pre_exists,
+        "effect_literals": eff, "lifted_effects": len(lifted),
+        "lifted_condition_literals": lifted_cond, "lifted_effect_literals": lifted_eff,
+        "total_literals": pre + eff + lifted_cond + lifted_eff,
+        "support_total": sum(op.support for op in ops.operators),
+        "mean_probability": float(np.mean([op.probability for op in ops.operators])) if len(ops) else None,
+        "train_exact_match": ops.stats.get("train_exact_match"),
+        "extract_heldout_exact_match": ops.stats.get("heldout_exact_match"),
+    }
+    if domain_dir is not None:
+        d = Path(domain_dir)
+        for name in ("domain.pddl", "domain_prob.pddl", "operators.json"):
+            if (d / name).is_file():
+                out[f"{name}_bytes"] = (d / name).stat().st_size
+        out["extraction_time"] = extraction_time(d)
+    return out
+
+
+_TIME_KEY = re.compile(r"(second|time|wall|elapsed|duration)", re.I)
+_TIME_MD = re.compile(r"(?:extraction|wall|took|elapsed|time)[^\n]*?(\d+(?:\.\d+)?)\s*(s|seconds|sec)\b", re.I)
+
+
+def extraction_time(domain_dir: Path) -> dict:
+    """Extraction time as recorded in config.json / report.md, else an estimate from file times.
+
+    The estimate is config.json's mtime minus symbols.npz's mtime: operator learning and
+    writing (binarisation, written before symbols.npz, is not in it)."""
+    cfg = domain_dir / "config.json"
+    if cfg.is_file():
+        try:
+            c = json.loads(cfg.read_text())
+        except ValueError:
+            c = {}
+        stack = [("", c)]
+        while stack:
+            prefix, node = stack.pop()
+            if isinstance(node, dict):
+                for k, v in node.items():
+                    if isinstance(v, dict):
+                        stack.append((f"{prefix}{k}.", v))
+                    elif _TIME_KEY.search(k) and isinstance(v, (int, float)) and not isinstance(v, bool):
+                        return {"seconds": float(v), "source": f"config.json: {prefix}{k}"}
+    rep = domain_dir / "report.md"
+    if rep.is_file():
+        with open(rep) as f:
+            head = f.read(20000)
+        m = _TIME_MD.search(head)
+        if m:
+            return {"seconds": float(m.group(1)), "source": f"report.md: {m.group(0).strip()[:80]}"}
+    sym = domain_dir / "symbols.npz"
+    if sym.is_file() and cfg.is_file():
+        return {"seconds": None, "source": "not recorded",
+                "estimate_seconds": round(cfg.stat().st_mtime - sym.stat().st_mtime, 1),
+                "estimate_source": "mtime(config.json) - mtime(symbols.npz): operator learning + writing, "
+                                   "binarisation excluded"}
+    return {"seconds": None, "source": "not recorded"}
+
+
+# ------------------------------------------------------------------------------------------
+# Inputs
+# ------------------------------------------------------------------------------------------
+def _one_line(e: BaseException) -> str:
+    return (str(e).strip().splitlines() or [type(e).__name__])[0]
+
+
+def load_inputs(cfg: BenchConfig):
+    """-> (encode_fn, ops, data: learning.data.Data); BenchError on bad input."""
+    for flag, path in (("--run", cfg.run), ("--domain", cfg.domain), ("--data", cfg.data)):
+        if not Path(path).is_dir():
+            raise BenchError(f"{flag} {path}: no such folder")
+    from symbolic.extract import ExtractError, load_encoder
+    from symbolic.operators import OperatorSet
+
+    try:
+        encode_fn = load_encoder(cfg.run)
+    except ExtractError as e:
+        raise BenchError(str(e)) from None
+    try:
+        ops = OperatorSet.load(Path(cfg.domain) / "operators.json")
+    except ValueError as e:
+        raise BenchError(_one_line(e)) from None
+    from learning.data import DataError, load as load_data
+
+    try:
+        data = load_data(cfg.data)
+    except (DataError, ValueError) as e:
+        raise BenchError(_one_line(e)) from None
+    return encode_fn, ops, data
+
+
+def encode_transitions(encode_fn, obj_pre, obj_post, action, mask, ops, batch_size: int, source: str):
+    """Encoded pre/post symbols (symbolic.extract.binarise), checked against the operator set."""
+    from symbolic.extract import binarise
+
+    try:
+        ds = binarise(encode_fn, obj_pre, obj_post, action, mask, batch_size, source=source)
+    except ValueError as e:
+        raise BenchError(_one_line(e)) from None
+    except Exception as e:  # noqa: BLE001 - a shape mismatch inside the model etc.
+        raise BenchError(f"{source}: does not match the model ({type(e).__name__}: {_one_line(e)})") from None
+    if (ds.n_bits, ds.n_heads) != (ops.n_bits, ops.n_heads):
+        raise BenchError(f"{source}: the model gives {ds.n_bits} bits / {ds.n_heads} heads, the domain has "
+                         f"{ops.n_bits} / {ops.n_heads}: not the model the domain was extracted from")
+    return ds
+
+
+def extraction_holdout(domain_dir: Path, n_samples: int) -> tuple[np.ndarray | None, str]:
+    """Indices of the transitions symbolic.extract held out of operator learning (its random
+    `holdout` share, ``SymbolicDataset.split([holdout, 1 - holdout], default_rng(seed))``)."""
+    try:
+        c = json.loads((domain_dir / "config.json").read_text())
+    except (OSError, ValueError):
+        return None, "no readable config.json in the domain folder"
+    h, seed = c.get("holdout"), c.get("seed", 0)
+    if not isinstance(h, (int, float)) or not 0 < h < 1 or n_samples < 20:
+        return None, f"extraction held nothing out (holdout {h!r})"
+    perm = np.random.default_rng(seed).permutation(n_samples)
+    return np.sort(perm[: int(round(h * n_samples))]), f"random {h:.0%} of the transitions (seed {seed})"
+
+
+def check_domain_symbols(domain_dir: Path, ds_test, test_idx: np.ndarray, n_samples: int):
+    """Do the domain's stored symbols (symbols.npz) equal ours at the test-split indices?
+    Tells whether the domain was extracted with this model from this data (same order).
+    -> (info dict, the stored symbols of the test split or None)."""
+    from symbolic.dataset import SymbolicDataset
+
+    path = domain_dir / "symbols.npz"
+    if not path.is_file():
+        return {"checked": False, "why": "no symbols.npz"}, None
+    try:
+        stored = SymbolicDataset.load(path)
+    except ValueError as e:
+        return {"checked": False, "why": _one_line(e)}, None
+    if stored.n_samples != n_samples or stored.n_objects != ds_test.n_objects:
+        return {"checked": True, "same": False,
+                "why": f"symbols.npz has {stored.n_samples} samples x {stored.n_objects} objects, "
+                       f"the data {n_samples} x {ds_test.n_objects}"}, None
+    sub = stored.subset(test_idx)
+    same = ((sub.pre_bits == ds_test.pre_bits).all(axis=(1, 2)) & (sub.pre_rel == ds_test.pre_rel).all(axis=(1, 2, 3))
+            & (sub.post_bits == ds_test.post_bits).all(axis=(1, 2))
+            & (sub.post_rel == ds_test.post_rel).all(axis=(1, 2, 3)) & (sub.action == ds_test.action).all(axis=1))
+    frac = float(same.mean()) if same.size else float("nan")
+    return {"checked": True, "same": bool(frac >= 0.999), "identical_fraction": frac}, sub
+
+
+def fresh_transitions(cfg: BenchConfig, data_meta: dict):
+    """Collect (or reuse) the fresh transitions; -> (TransitionData, folder, meta)."""
+    from perception.collect import CollectConfig, CollectError, collect
+    from perception.dataset import DatasetError, load as load_perception, read_meta
+    from perception.world import WorldConfig
+
+    objects = tuple(sorted(set(cfg.fresh_objects)))
+    train_objects = set(int(n) for n in data_meta.get("objects", []) or [])
+    if data_meta.get("seed") == cfg.fresh_seed and train_objects & set(objects):
+        raise BenchError(f"--fresh-seed {cfg.fresh_seed} is the data's seed and it has {sorted(train_objects & set(objects))}"
+                         f"-object scenes: the fresh transitions would repeat training scenes")
+    folder = Path(cfg.fresh_dir) if cfg.fresh_dir else (
+        Path(cfg.out) / "raw" / "symbolic_fresh"
+        / f"n{'-'.join(map(str, objects))}_s{cfg.fresh_samples}_seed{cfg.fresh_seed}")
+    cc = CollectConfig(objects=objects, samples=cfg.fresh_samples, workers=cfg.workers, seed=cfg.fresh_seed,
+                       out=str(folder), resume=True, fidelity="fast", progress=sys.stderr.isatty())
+    world = dataclasses.asdict(WorldConfig(fidelity="fast"))
+    meta = None
+    if (folder / "meta.json").is_file():
+        try:
+            meta = read_meta(str(folder))
+        except DatasetError:
+            meta = None
+    fresh = (meta is not None and meta.get("complete") and meta.get("config") == cc.identity()
+             and meta.get("world_config") == world)
+    if not fresh:
+        stale = meta is not None and (meta.get("config") != cc.identity() or meta.get("world_config") != world)
+        cc = dataclasses.replace(cc, resume=not stale, force=stale)
+        print(f"collecting {cfg.fresh_samples} fresh transitions per object count {list(objects)} "
+              f"(seed {cfg.fresh_seed}) into {folder}", file=sys.stderr)
+        t0 = time.perf_counter()
+        try:
+            meta = collect(cc)
+        except CollectError as e:
+            raise BenchError(f"fresh collection: {_one_line(e)}") from None
+        print(f"collected in {time.perf_counter() - t0:.0f} s", file=sys.stderr)
+    try:
+        d = load_perception(str(folder))
+    except (DatasetError, ValueError) as e:
+        raise BenchError(_one_line(e)) from None
+    return d, folder, meta
+
+
+# ------------------------------------------------------------------------------------------
+# Report
+# ------------------------------------------------------------------------------------------
+def machine() -> dict:
+    model = None
+    try:
+        with open("/proc/cpuinfo") as f:
+            for line in f:
+                if line.startswith("model name"):
+                    model = line.split(":", 1)[1].strip()
+                    break
+    except OSError:
+        pass
+    load = os.getloadavg() if hasattr(os, "getloadavg") else None
+    return {"nproc": os.cpu_count(), "cpu_model": model or platform.processor(), "python": platform.python_version(),
+            "platform": platform.platform(), "loadavg_1_5_15": [round(x, 2) for x in load] if load else None}
+
+
+def git_head() -> str | None:
+    try:
+        head = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=ROOT, capture_output=True, text=True, timeout=10)
+        dirty = subprocess.run(["git", "status", "--porcelain", "--", "symbolic", "learning", "perception",
+                                "benchmarks/symbolic.py"], cwd=ROOT, capture_output=True, text=True, timeout=10)
+    except (OSError, subprocess.SubprocessError):
+        return None
+    if head.returncode != 0:
+        return None
+    return head.stdout.strip() + ("+dirty" if dirty.stdout.strip() else "")
+
+
+def heatmap(g: dict, path: str | Path) -> Path:
+    """Symbols x predicates: colour = signed MCC (negative: the symbol reads as the negation),
+    text = agreement (with a leading '¬' when negated)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    panels = [(a, list(g[a]), list(next(iter(g[a].values())).keys()) if g[a] else []) for a in ("unary", "binary")]
+    panels = [p for p in panels if p[1]]
+    fig, axes = plt.subplots(1, len(panels), figsize=(4.2 * len(panels) + 1, 0.45 * max(len(p[1]) for p in panels) + 2),
+                             squeeze=False)
+    im = None
+    for ax, (arity, syms, preds) in zip(axes[0], panels):
+        m = np.array([[(-1 if g[arity][s][p]["negated"] else 1) * (g[arity][s][p]["mcc"] or 0.0) for p in preds]
+                      for s in syms])
+        im = ax.imshow(m, cmap="RdBu_r", vmin=-1, vmax=1, aspect="auto")
+        for i, s in enumerate(syms):
+            for j, p in enumerate(preds):
+                r = g[arity][s][p]
+                ax.text(j, i, ("¬" if r["negated"] else "") + f"{r['agreement']:.2f}", ha="center", va="center",
+                        fontsize=8, color="white" if abs(m[i, j]) > 0.6 else "black")
+        ax.set_xticks(range(len(preds)), preds, rotation=30, ha="right")
+        ax.set_yticks(range(len(syms)), syms)
+        ax.set_title(f"{arity} symbols")
+    fig.colorbar(im, ax=axes[0].tolist(), label="MCC (sign: symbol = predicate or its negation)")
+    fig.suptitle("Grounding: learned symbols vs ground-truth predicates (text: agreement)")
+    path = Path(path)
+    fig.savefig(path, dpi=110, bbox_inches="tight")
+    plt.close(fig)
+    return path
+
+
+def _pct(v) -> str:
+    return "-" if v is None else f"{100 * v:.1f}%"
+
+
+def markdown(r: dict) -> str:
+    m = r["machine"]
+    lines = [
+        "# Symbolic benchmark: learned operators, domain size, grounding", "",
+        f"Command: `{r['command']}`  ",
+        f"Machine: {m['nproc']} cores, {m['cpu_model']}; load average {m['loadavg_1_5_15']} (shared cores); "
+        f"code {r['git_head']}; {r['seconds']:.0f} s.  ",
+        f"Run `{r['inputs']['run']}`, domain `{r['inputs']['domain']}`, data `{r['inputs']['data']}` "
+        f"(test split: {r['split']['test_transitions']} transitions of {r['split']['test_episodes']} episodes).", "",
+        "## Exact match of the predicted symbolic state", "",
+        "Operators applied to the encoded pre-state vs the encoded post-state. "
+        f"Held out: {r['split']['how']} Strict: {r['split']['strict_how']}", "",
+        "| objects | source | n | exact (whole state) | target | met | bits only | relations only | operator fired "
+        "| exact when fired | no-change baseline | strict n | strict exact |",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|",
+    ]
+    for row in r["exact_match"]:
+        if not row.get("n"):
+            continue
+        st = row.get("strict") or {}
+        lines.append(
+            f"| {row['objects']} | {row['source']} | {row['n']} | **{_pct(row['exact'])}** | >= {row['target']:.0%} "
+            f"| {'yes' if row['meets_target'] else 'no'} | {_pct(row['bits_exact'])} | {_pct(row['rel_exact'])} "
+            f"| {_pct(row['fired'])} | {_pct(row['exact_when_fired'])} | {_pct(row['no_change_baseline'])} "
+            f"| {st.get('n', '-')} | {_pct(st.get('exact'))} |")
+    chk = r["split"].get("domain_symbols_check", {})
+    lines += ["", "Columns: exact = every bit and relation of the predicted post-state equals the encoded one; "
+              "bits only / relations only = the same for one part; operator fired = some operator's preconditions "
+              "held (otherwise the state is predicted unchanged); no-change baseline = share of transitions whose "
+              "encoded state does not change at all (what predicting 'nothing happens' scores). "
+              f"Domain's stored symbols vs this run's encoding of the test split: {chk}.", ""]
+    d = r["domain"]
+    et = d.get("extraction_time", {})
+    et_s = (f"{et['seconds']:.1f} s ({et['source']})" if et.get("seconds") is not None else
+            f"not recorded; estimate {et['estimate_seconds']} s ({et['estimate_source']})"
+            if et.get("estimate_seconds") is not None else "not recorded")
+    lines += [
+        "## Domain size", "",
+        "| predicates (unary bits + binary heads) | actions (groups of kinds) | precondition literals (existential) "
+        "| effect literals | quantified conditional effects (condition / effect literals) | total literals "
+        "| domain.pddl | extraction time |",
+        "|---|---|---|---|---|---|---|---|",
+        f"| {d['predicates']} ({d['unary_predicates']} + {d['binary_predicates']}) | {d['actions']} ({d['action_groups']}) "
+        f"| {d['precondition_literals']} ({d['existential_preconditions']}) | {d['effect_literals']} "
+        f"| {d['lifted_effects']} ({d['lifted_condition_literals']} / {d['lifted_effect_literals']}) "
+        f"| {d['total_literals']} | {d.get('domain.pddl_bytes', 0) / 1e6:.2f} MB | {et_s} |",
+        "",
+        f"Exact match recorded by the extraction: training {_pct(d['train_exact_match'])}, its random held-out "
+        f"share {_pct(d['extract_heldout_exact_match'])}.", "",
+    ]
+    g = r["grounding"]
+    lines += [
+        "## Grounding: what the learned symbols mean", "",
+        f"Over the pre-states of the evaluated transitions ({g['states']} states: {g['sources']}); "
+        "unary symbols over real objects, binary over ordered pairs of distinct real objects. "
+        "Orientation: a symbol is read as 'not P' when it disagrees with P more often than it agrees. "
+        "Best match = the predicate with the largest MCC of the oriented symbol (a negative MCC: the agreement "
+        "comes from base rates only). Majority baseline = the agreement a constant symbol would get.", "",
+        "| symbol | on-rate | best match | agreement | MCC | F1 | predicate rate | majority baseline |",
+        "|---|---|---|---|---|---|---|---|",
+    ]
+    for sym, b in g["scores"]["best"].items():
+        lines.append(f"| {sym} | {_pct(b['symbol_rate'])} | {b['reads_as']} | {b['agreement']:.3f} | {b['mcc']:.3f} "
+                     f"| {b['f1']:.3f} | {_pct(b['predicate_rate'])} | {b['majority_baseline']:.3f} |")
+    for arity in ("unary", "binary"):
+        tab = g["scores"][arity]
+        if not tab:
+            continue
+        preds = list(next(iter(tab.values())).keys())
+        lines += ["", f"All {arity} pairs (agreement / MCC; ¬ = negated):", "",
+                  "| symbol | " + " | ".join(preds) + " |", "|---|" + "---|" * len(preds)]
+        for sym, row in tab.items():
+            lines.append(f"| {sym} | " + " | ".join(
+                f"{'¬' if row[p]['negated'] else ''}{row[p]['agreement']:.3f} / {row[p]['mcc']:.2f}" for p in preds) + " |")
+    lines += ["", f"Heatmap: `{Path(r['files']['heatmap']).name}`.", ""]
+    if r.get("notes"):
+        lines += ["## Notes", ""] + [f"- {n}" for n in r["notes"]] + [""]
+    return "\n".join(lines)
+
+
+# ------------------------------------------------------------------------------------------
+# The run
+# ------------------------------------------------------------------------------------------
+def _command(cfg: BenchConfig, argv) -> str:
+    if argv is None:
+        argv = sys.argv[1:]
+    return "python -m benchmarks.symbolic " + " ".join(argv)
+
+
+def run(cfg: BenchConfig, argv=None) -> dict:
+    t_start = time.perf_counter()
+    env = machine()
+    notes = []
+    encode_fn, ops, data = load_inputs(cfg)
+    domain_dir = Path(cfg.domain)
+    S = len(data)
+    test = data.split["test"].numpy()
+    np_ = lambda t: t.numpy()
+    meta = data.metas[0] if data.metas else {}
+    print(f"encoding the test split: {len(test)} of {S} transitions", file=sys.stderr)
+    ds_test = encode_transitions(encode_fn, np_(data.obj_pre)[test], np_(data.obj_post)[test],
+                                 np_(data.action)[test], np_(data.mask)[test], ops, cfg.batch_size, str(cfg.data))
+    # which test transitions were also held out of operator learning
+    chk, stored = check_domain_symbols(domain_dir, ds_test, test, S)
+    ext_hold, ext_how = extraction_holdout(domain_dir, S)
+    strict = None
+    if ext_hold is not None and chk.get("same"):
+        strict = np.isin(test, ext_hold)
+        strict_how = (f"the test-split transitions that symbolic.extract also kept out of operator learning "
+                      f"({ext_how}; the domain's symbols.npz equals this encoding, so it came from this model and data).")
+    elif ext_hold is None:
+        strict_how = f"not available ({ext_how})."
+    else:
+        strict_how = ("not available: the domain's symbols.npz does not match this model's encoding of this data "
+                      f"({chk.get('why', chk)}), so which transitions the operators saw is unknown.")
+        notes.append("The domain does not seem to come from this run and data (or the model code changed since "
+                     "the extraction): " + strict_how)
+    run_cfg = {}
+    try:
+        run_cfg = json.loads((Path(cfg.run) / "config.json").read_text())
+    except (OSError, ValueError):
+        pass
+    trained_on = (run_cfg.get("train") or {}).get("data") or (run_cfg.get("data") or {}).get("sources")
+    if trained_on and all(os.path.realpath(p) != os.path.realpath(cfg.data) for p in trained_on):
+        notes.append(f"The run was trained on {trained_on}, not on {cfg.data}: the test split of {cfg.data} "
+                     "may not be held out from the model.")
+
+    print(f"applying {len(ops)} operators", file=sys.stderr)
+    rows = match_rows(ops, ds_test)
+    table = []
+    for n in sorted(set(rows["objects"].tolist())):
+        sel = rows["objects"] == n
+        row = {"objects": int(n), "source": "data test split", **summarise_rows(rows, sel)}
+        if strict is not None:
+            row["strict"] = summarise_rows(rows, sel & strict)
+        table.append(row)
+    all_rows = {"test_split": summarise_rows(rows)}
+    stored_match = None
+    if stored is not None and not chk.get("same"):
+        # diagnostic: the operators on the symbols they were learned from (the domain's own encoding)
+        stored_match = {str(k): v for k, v in exact_match_by_objects(ops, stored).items()}
+        notes.append("Exact match on the domain's stored symbols of the same test-split transitions (its own "
+                     "encoding, not this model's): " + ", ".join(
+                         f"{k} objects {_pct(v.get('exact'))} (n={v['n']})" for k, v in stored_match.items()))
+    if strict is not None:
+        all_rows["strict"] = summarise_rows(rows, strict)
+
+    # grounding states: the test split's pre-states (+ the fresh ones below)
+    g_states = [(np_(data.obj_pre)[test], np_(data.mask)[test], ds_test.pre_bits, ds_test.pre_rel, "test split")]
+    fresh_info = None
+    if cfg.fresh_objects:
+        fd, folder, fmeta = fresh_transitions(cfg, meta)
+        fobj_pre, fobj_post = np.asarray(fd.obj_pre), np.asarray(fd.obj_post)
+        fmask, fact = np.asarray(fd.mask, bool), np.asarray(fd.action)
+        print(f"encoding {len(fmask)} fresh transitions", file=sys.stderr)
+        ds_fresh = encode_transitions(encode_fn, fobj_pre, fobj_post, fact, fmask, ops, cfg.batch_size, str(folder))
+        frows = match_rows(ops, ds_fresh)
+        for n in sorted(set(frows["objects"].tolist())):
+            sel = frows["objects"] == n
+            s = summarise_rows(frows, sel)
+            table.append({"objects": int(n), "source": "fresh (never seen)", **s, "strict": s})
+        all_rows["fresh"] = summarise_rows(frows)
+        g_states.append((fobj_pre, fmask, ds_fresh.pre_bits, ds_fresh.pre_rel, "fresh"))
+        fresh_info = {"folder": str(folder), "objects": list(sorted(set(cfg.fresh_objects))),
+                      "samples_per_count": cfg.fresh_samples, "seed": cfg.fresh_seed,
+                      "world_config": (fmeta or {}).get("world_config"),
+                      "collect_seconds": sum(r.get("wall_seconds", 0) for r in (fmeta or {}).get("runs", []))}
+        if (fmeta or {}).get("world_config") != meta.get("world_config"):
+            notes.append("The fresh transitions were collected with the current world configuration, which differs "
+                         f"from the data's (data: {meta.get('world_config')}; fresh: {(fmeta or {}).get('world_config')}).")
+    for row in table:
+        row["target"] = TARGETS.get(row["objects"], 0.90)
+        row["meets_target"] = bool(row.get("n") and row["exact"] >= row["target"])
+
+    print("grounding", file=sys.stderr)
+    N = max(x[1].shape[1] for x in g_states)
+    pad2 = lambda a: np.pad(a, [(0, 0), (0, N - a.shape[1])] + [(0, 0)] * (a.ndim - 2))
+    obj_g = np.concatenate([pad2(x[0]) for x in g_states])
+    mask_g = np.concatenate([pad2(x[1]) for x in g_states])
+    bits_g = np.concatenate([pad2(x[2]) for x in g_states])
+    rel_g = np.concatenate([np.pad(x[3], [(0, 0), (0, 0), (0, N - x[3].shape[2]), (0, N - x[3].shape[3])])
+                            for x in g_states])
+    tu, tb = ground_truth(obj_g, mask_g)
+    scores = grounding(bits_g, rel_g, mask_g, tu, tb)
+
+    out = Path(cfg.out)
+    out.mkdir(parents=True, exist_ok=True)
+    files = {"json": str(out / "symbolic.json"), "markdown": str(out / "symbolic.md"),
+             "heatmap": str(heatmap(scores, out / "symbolic_grounding.png"))}
+    result = {
+        "benchmark": "symbolic", "command": _command(cfg, argv), "machine": env, "git_head": git_head(),
+        "inputs": {"run": cfg.run, "domain": cfg.domain, "data": cfg.data, "run_trained_on": trained_on,
+                   "model": run_cfg.get("model"), "domain_config": _read_json(domain_dir / "config.json")},
+        "config": dataclasses.asdict(cfg),
+        "split": {"how": ("the test split of learning.data.load (80/10/10 of the episodes, permutation seeded with the "
+                          f"data's meta seed {meta.get('seed')!r}): episodes the model never trained on; the operators "
+                          "were fit on a random share of all transitions and saw most of these."),
+                  "strict_how": strict_how, "test_transitions": int(len(test)),
+                  "test_episodes": int(len(np.unique(np_(data.episode)[test]))), "data_transitions": S,
+                  "domain_symbols_check": chk},
+        "exact_match": table, "exact_match_all": all_rows, "exact_match_stored_symbols": stored_match, "targets": {str(k): v for k, v in TARGETS.items()},
+        "domain": domain_size(ops, domain_dir),
+        "grounding": {"states": int(len(mask_g)), "sources": ", ".join(f"{x[4]} ({len(x[1])})" for x in g_states),
+                      "predicates": {"unary": list(UNARY), "binary": list(BINARY)},
+                      "truth_rates": {k: float(v[mask_g].mean()) for k, v in tu.items()},
+                      "scores": scores},
+        "fresh": fresh_info, "notes": notes, "files": files,
+        "seconds": time.perf_counter() - t_start,
+    }
+    with open(files["json"], "w") as f:
+        json.dump(result, f, indent=1, default=_json_default)
+        f.write("\n")
+    md = markdown(result)
+    with open(files["markdown"], "w") as f:
+        f.write(md)
+    return result
+
+
+def _read_json(path: Path):
+    try:
+        return json.loads(path.read_text())
+    except (OSError, ValueError):
+        return None
+
+
+def _json_default(o):
+    if isinstance(o, np.generic):
+        return o.item()
+    if isinstance(o, np.ndarray):
+        return o.tolist()
+    raise TypeError(f"not JSON serialisable: {type(o).__name__}")
+
+
+def main(argv=None) -> int:
+    cfg = parse_args(argv)
+    try:
+        r = run(cfg, argv)
+    except BenchError as e:
+        print(f"error: {e}", file=sys.stderr)
+        return 2
+    for row in r["exact_match"]:
+        if row.get("n"):
+            print(f"{row['objects']} objects ({row['source']}, n={row['n']}): exact {_pct(row['exact'])} "
+                  f"(target {row['target']:.0%}), bits {_pct(row['bits_exact'])}, relations {_pct(row['rel_exact'])}, "
+                  f"fired {_pct(row['fired'])}")
+    for sym, b in r["grounding"]["scores"]["best"].items():
+        print(f"{sym}: {b['reads_as']} (agreement {b['agreement']:.3f}, MCC {b['mcc']:.3f})")
+    print(f"wrote {', '.join(r['files'].values())}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
