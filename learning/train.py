@@ -8,7 +8,7 @@ Several --data folders are trained on as their union (e.g. the 2, 3 and 4 object
 The whole dataset sits in memory as tensors; batches are padded to the dataset's n_max
 with a mask. Split: 80/10/10 by episode, fixed by the data (see learning.data).
 
-Schedule (default): Adam at batch 1024, learning rate warmed up linearly from 0 over the
+Schedule (default): Adam at batch 256, learning rate warmed up linearly from 0 over the
 first 5% of training to 3e-3, then cosine-decayed to 1% of it; gradient-norm clip 10.
 Progress is step / total steps with --epochs, elapsed / budget with --time-budget (both
 given: epochs set the schedule and the budget stops early). Neither given: a 600 s budget.
@@ -61,7 +61,7 @@ class Config:
     hidden: int = 128              # hidden width of every MLP (two hidden layers)
     tau: float = 1.0               # Gumbel-sigmoid temperature
     soft: bool = False             # soft Gumbel-sigmoid instead of straight-through hard bits
-    batch_size: int = 1024
+    batch_size: int = 256          # 256 beat 1024 per sample seen on data/dev, ~10% slower per sample
     lr: float = 3e-3               # peak learning rate
     warmup: float = 0.05           # fraction of training spent warming up
     min_lr_frac: float = 0.01      # final lr = lr * min_lr_frac (cosine decay)
@@ -87,7 +87,7 @@ def parse(argv=None) -> Config:
     p.add_argument("--hidden", type=int, default=128)
     p.add_argument("--tau", type=float, default=1.0)
     p.add_argument("--soft", action="store_true", help="soft Gumbel-sigmoid (no straight-through)")
-    p.add_argument("--batch-size", type=int, default=1024)
+    p.add_argument("--batch-size", type=int, default=256)
     p.add_argument("--lr", type=float, default=3e-3)
     p.add_argument("--warmup", type=float, default=0.05)
     p.add_argument("--min-lr-frac", type=float, default=0.01)
