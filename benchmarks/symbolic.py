@@ -647,10 +647,22 @@ def run(cfg: BenchConfig, argv=None) -> dict:
     chk, stored = check_domain_symbols(domain_dir, ds_test, test, S)
     ext_hold, ext_how = extraction_holdout(domain_dir, S)
     strict = None
+    reproduced = None
     if ext_hold is not None and chk.get("same"):
         strict = np.isin(test, ext_hold)
+        # check of the reproduced holdout: the extraction's own held-out exact match, recomputed
+        from symbolic.dataset import SymbolicDataset
+        from symbolic.operators import exact_match
+        held = SymbolicDataset.load(domain_dir / "symbols.npz").subset(ext_hold)
+        reproduced = {"recomputed": exact_match(ops, held), "recorded": ops.stats.get("heldout_exact_match"),
+                      "n": int(held.n_samples), "recorded_n": ops.stats.get("heldout_samples")}
         strict_how = (f"the test-split transitions that symbolic.extract also kept out of operator learning "
-                      f"({ext_how}; the domain's symbols.npz equals this encoding, so it came from this model and data).")
+                      f"({ext_how}; the domain's symbols.npz equals this encoding, so it came from this model and "
+                      f"data; the extraction's held-out exact match recomputed on the reproduced share: "
+                      f"{_pct(reproduced['recomputed'])} over {reproduced['n']}, recorded {_pct(reproduced['recorded'])}).")
+        if reproduced["recorded"] is not None and abs(reproduced["recomputed"] - reproduced["recorded"]) > 1e-9:
+            notes.append("The reproduced extraction holdout does not give the extraction's recorded held-out exact "
+                         "match: the strict columns may include transitions the operators were fit on.")
     elif ext_hold is None:
         strict_how = f"not available ({ext_how})."
     else:
@@ -738,7 +750,7 @@ def run(cfg: BenchConfig, argv=None) -> dict:
         "split": {"how": ("the test split of learning.data.load (80/10/10 of the episodes, permutation seeded with the "
                           f"data's meta seed {meta.get('seed')!r}): episodes the model never trained on; the operators "
                           "were fit on a random share of all transitions and saw most of these."),
-                  "strict_how": strict_how, "test_transitions": int(len(test)),
+                  "strict_how": strict_how, "extraction_holdout_check": reproduced, "test_transitions": int(len(test)),
                   "test_episodes": int(len(np.unique(np_(data.episode)[test]))), "data_transitions": S,
                   "domain_symbols_check": chk},
         "exact_match": table, "exact_match_all": all_rows, "exact_match_stored_symbols": stored_match, "targets": {str(k): v for k, v in TARGETS.items()},
