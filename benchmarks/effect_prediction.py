@@ -13,13 +13,14 @@ grasped object, as Table I; --frame state writes *_state files) and scored with 
 test split of its dataset. Welch's t-test (scipy.stats.ttest_ind, equal_var=False)
 compares Relational DeepSym with each baseline over the seeds.
 
-Every run lives in RESULTS/raw/effect_prediction[_quick]/<dataset>/<model>/seed<k>/ and is
-kept: a finished run (done.json) is skipped, an interrupted one resumes from its last.pt,
+Every run lives in RESULTS/raw/effect_prediction[_quick]/<t600s|e50>/<dataset>/<model>/seed<k>/
+(by training length, so another --time-budget starts new runs) and is kept: a finished run (done.json) is skipped, an interrupted one resumes from its last.pt,
 so re-running the command continues where it stopped. Outputs in RESULTS/:
 effect_prediction[_quick].json and .md (mean ± std over seeds, p-values, the paper's
 Table I beside it, training time per run), _curves.png (validation error vs training
 time) and _sequence.png (position error vs number of actions).
 
+--no-train tabulates the finished runs only (e.g. while a long benchmark is still going).
 --quick: 3 seeds, 15 s per run (about 12 minutes in all on 2 cores): a rough table.
 """
 from __future__ import annotations
@@ -65,6 +66,7 @@ class Config:
     results: str = "benchmarks/results"
     threads: int = 2
     train_args: list = field(default_factory=list)  # extra learning.train flags
+    no_train: bool = False              # only tabulate the runs already finished
 
 
 def parse(argv=None) -> Config:
@@ -82,6 +84,7 @@ def parse(argv=None) -> Config:
     p.add_argument("--results", default="benchmarks/results")
     p.add_argument("--threads", type=int, default=2)
     p.add_argument("--train-args", nargs="+", default=[], help="extra learning.train flags, e.g. --train-args=--lr=1e-3")
+    p.add_argument("--no-train", action="store_true", help="tabulate finished runs only")
     cfg = Config(**vars(p.parse_args(argv)))
     if cfg.quick:
         cfg.time_budget, cfg.epochs = min(cfg.time_budget, 15.0), None
@@ -139,7 +142,7 @@ def summarise(runs: dict) -> dict:
         for m, rs in by_model.items():
             err = [r["test_error_cm"] for r in rs]
             row[m] = {"mean": float(np.mean(err)), "std": float(np.std(err, ddof=1)) if len(err) > 1 else 0.0,
-                      "errors": err, "padded_mean": float(np.mean([r["test_error_padded_cm"] for r in rs])),
+                      "errors": err, "n": len(rs), "padded_mean": float(np.mean([r["test_error_padded_cm"] for r in rs])),
                       "train_s": float(np.mean([r["train_s"] for r in rs])),
                       "epochs": float(np.mean([r["epochs"] for r in rs])),
                       "samples_per_s": float(np.mean([r["samples_per_s"] for r in rs]))}
@@ -179,7 +182,9 @@ def markdown(cfg: Config, table: dict, elapsed: float) -> str:
         lines.append(f"| {ds} objects | " + " | ".join(
             f"{row[m]['train_s']:.0f} s, {row[m]['epochs']:.0f} ep, {row[m]['samples_per_s']:.0f}/s"
             if m in row else "-" for m in MODELS) + " |")
-    lines += ["", f"Total wall time of this invocation: {elapsed:.0f} s (finished runs are reused)."]
+    total = sum(c["train_s"] * c["n"] for row in table.values() for c in row.values())
+    lines += ["", f"Training time summed over all {sum(c['n'] for row in table.values() for c in row.values())} "
+              f"runs: {total / 60:.0f} min; this invocation: {elapsed:.0f} s (finished runs are reused)."]
     return "\n".join(lines) + "\n"
 
 
@@ -201,6 +206,9 @@ def plots(runs: dict, prefix: str) -> list:
                     else:
                         ax.plot(r["sequence"]["k"], r["sequence"]["model"], "o-", color=colours[m],
                                 alpha=0.7, lw=1, label=label)
+            if what == "sequence":
+                first = next(iter(by_model.values()))[0]["sequence"]
+                ax.plot(first["k"], first["true_effects"], "k--", lw=1, label="recorded effects")
             if what == "curves":
                 ax.set_xlabel("training time (s)")
                 ax.set_ylabel("validation error (cm)")
@@ -224,7 +232,8 @@ def main(argv=None) -> dict:
     name = "effect_prediction_quick" if cfg.quick else "effect_prediction"
     if cfg.frame != "paper":
         name += f"_{cfg.frame}"
-    raw = os.path.join(cfg.results, "raw", name)
+    length = f"e{cfg.epochs}" if cfg.epochs else f"t{cfg.time_budget:g}s"
+    raw = os.path.join(cfg.results, "raw", name, length + "".join(f"_{a}" for a in cfg.train_args))
     os.makedirs(raw, exist_ok=True)
     runs: dict = {}
     todo = [(ds, m, s) for ds in cfg.datasets for m in cfg.models for s in cfg.seeds]
@@ -232,9 +241,12 @@ def main(argv=None) -> dict:
         data_args = dataset_args(cfg, ds)
         if data_args is None:
             continue
+        run_dir = os.path.join(raw, ds, m, f"seed{s}")
+        if cfg.no_train and not os.path.isfile(os.path.join(run_dir, "done.json")):
+            continue
         note(f"{PROG}: [{i + 1}/{len(todo)}] {ds} objects, {m}, seed {s}")
         try:
-            r = one_run(cfg, data_args, m, s, os.path.join(raw, ds, m, f"seed{s}"))
+            r = one_run(cfg, data_args, m, s, run_dir)
         except SystemExit as e:
             raise fail(PROG, f"{ds} objects, {m}, seed {s}: {e.code}") from None
         runs.setdefault(ds, {}).setdefault(m, []).append(r)

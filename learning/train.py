@@ -205,6 +205,7 @@ def run(cfg: Config) -> dict:
 
     bar = tqdm(total=cfg.epochs, initial=state["epoch"], disable=not cfg.progress, file=sys.stderr,
                desc=f"{model.config.kind} seed {cfg.seed}", unit="epoch", leave=False)
+
     def finished() -> bool:
         return (cfg.epochs is not None and state["epoch"] >= cfg.epochs) or \
             (cfg.time_budget is not None and state["elapsed"] >= cfg.time_budget)

@@ -140,7 +140,7 @@ def test_benchmark_runs_and_resumes(data_dir, tmp_path):
     assert "p_vs_relational" in row["deepsym"]
     md = open(tmp_path / "effect_prediction.md").read()
     assert "0.50 ± 0.03" in md and (tmp_path / "effect_prediction_curves.png").is_file()
-    done = tmp_path / "raw" / "effect_prediction" / "2" / "relational" / "seed0" / "done.json"
+    done = tmp_path / "raw" / "effect_prediction" / "e1_--hidden=32" / "2" / "relational" / "seed0" / "done.json"
     stamp = os.path.getmtime(done)
     again = bench.main(argv)  # finished runs are reused, not retrained
     assert os.path.getmtime(done) == stamp
