@@ -145,3 +145,11 @@ def test_benchmark_runs_and_resumes(data_dir, tmp_path):
     again = bench.main(argv)  # finished runs are reused, not retrained
     assert os.path.getmtime(done) == stamp
     assert again["table"]["2"]["relational"]["errors"] == row["relational"]["errors"]
+
+
+def test_object_count_subset_follows_the_run(data_dir, tmp_path):
+    run = tmp_path / "two"
+    _train(data_dir, run, "--epochs", "1", "--objects", "2", "--model", "deepsym")
+    assert json.load(open(run / "config.json"))["data"]["n_max"] == 2
+    res = evaluate.main(["--run", str(run), "--no-plots", "--threads", "1"])
+    assert res["objects"] == [2] and res["effect"]["sum_cm"] == res["effect"]["sum_cm_padded"]
