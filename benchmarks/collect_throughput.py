@@ -26,13 +26,12 @@ import argparse
 import dataclasses
 import json
 import os
-import platform
 import statistics
-import subprocess
 import sys
 import tempfile
 import time
 
+from benchmarks.common import git_head, machine
 from perception.collect import CollectConfig, collect
 from perception.world import WorldConfig
 
@@ -41,21 +40,6 @@ PAPER_COUNTS = {2: 120_000, 3: 180_000, 4: 240_000}
 PAPER_TOTAL = sum(PAPER_COUNTS.values())
 AUTHORS = {"interactions_per_s_per_core": 0.43, "kept_samples_per_s": 0.30, "core_hours_540k": 500}
 PRODUCTION_SHARD = CollectConfig().shard_size
-
-
-def machine() -> dict:
-    model = None
-    try:
-        with open("/proc/cpuinfo") as f:
-            for line in f:
-                if line.startswith("model name"):
-                    model = line.split(":", 1)[1].strip()
-                    break
-    except OSError:
-        pass
-    load = os.getloadavg() if hasattr(os, "getloadavg") else None
-    return {"nproc": os.cpu_count(), "cpu_model": model or platform.processor(), "python": platform.python_version(),
-            "platform": platform.platform(), "loadavg_1_5_15": [round(x, 2) for x in load] if load else None}
 
 
 def one_run(objects, samples, workers, fidelity, shard_size, seed) -> dict:
@@ -105,20 +89,6 @@ def write(result: dict, out: str) -> str:
     with open(os.path.join(out, "collect_throughput.md"), "w") as f:
         f.write(md)
     return md
-
-
-def git_head() -> str | None:
-    """The commit the measured code comes from (with '+dirty' for local changes), if known."""
-    root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-    try:
-        head = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=root, capture_output=True, text=True, timeout=10)
-        dirty = subprocess.run(["git", "status", "--porcelain", "--", "perception"], cwd=root, capture_output=True,
-                               text=True, timeout=10)
-    except (OSError, subprocess.SubprocessError):
-        return None
-    if head.returncode != 0:
-        return None
-    return head.stdout.strip() + ("+dirty" if dirty.stdout.strip() else "")
 
 
 def main(argv=None) -> int:
@@ -212,7 +182,7 @@ def main(argv=None) -> int:
                      "episode_length": CollectConfig().episode_length, "full_samples": full_samples, "seed": args.seed,
                      "production_shard_size": PRODUCTION_SHARD},
         "authors": AUTHORS, "paper_counts": PAPER_COUNTS,
-        "world_config": dataclasses.asdict(WorldConfig()), "git_head": git_head(),
+        "world_config": dataclasses.asdict(WorldConfig()), "git_head": git_head("perception"),
         "fast": fast, "full": full, "summary": summary,
     }
     print(write(result, args.out))

@@ -23,12 +23,12 @@ import dataclasses
 import json
 import multiprocessing as mp
 import os
-import subprocess
 import sys
 import time
 
 import numpy as np
 
+from benchmarks.common import git_head
 from perception.predicates import on
 from perception.world import Action, TabletopWorld, WorldConfig
 
@@ -99,20 +99,6 @@ def rates(rows: list[dict]) -> dict:
     return out
 
 
-def git_head() -> str | None:
-    """The commit the measured code comes from (with '+dirty' for local changes), if known."""
-    root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-    try:
-        head = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=root, capture_output=True, text=True, timeout=10)
-        dirty = subprocess.run(["git", "status", "--porcelain", "--", "perception"], cwd=root, capture_output=True,
-                               text=True, timeout=10)
-    except (OSError, subprocess.SubprocessError):
-        return None
-    if head.returncode != 0:
-        return None
-    return head.stdout.strip() + ("+dirty" if dirty.stdout.strip() else "")
-
-
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(prog="python -m benchmarks.fidelity_agreement", description=__doc__.split("\n\n")[0])
     p.add_argument("--quick", action="store_true", help="50 pairs")
@@ -136,7 +122,7 @@ def main(argv=None) -> int:
         + (f" --pairs {args.pairs}" if args.pairs else "") + (f" --seed {args.seed}" if args.seed else ""),
         "machine": {"nproc": os.cpu_count()},
         "seconds": seconds, "seed": args.seed, "moved_tolerance_m": MOVED_TOL,
-        "world_config": dataclasses.asdict(WorldConfig()), "git_head": git_head(),
+        "world_config": dataclasses.asdict(WorldConfig()), "git_head": git_head("perception"),
         "total": rates(rows),
         "per_objects": {str(n): rates([r for r in rows if r["objects"] == n]) for n in COUNTS},
         "stacked_before": rates([r for r in rows if r["stacked_before"]]),

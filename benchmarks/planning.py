@@ -18,13 +18,13 @@ from __future__ import annotations
 
 import argparse
 import json
-import os
 import pathlib
-import platform
 import sys
 import time
 
 import numpy as np
+
+from benchmarks.common import git_head, machine
 
 RESULTS = pathlib.Path(__file__).resolve().parent / "results"
 SEED_BASE = 10_000
@@ -102,7 +102,8 @@ def markdown(summary: dict, meta: dict) -> str:
         "# Planning: stacking goals planned and executed in the simulator",
         "",
         f"Command: `{meta['command']}`  ",
-        f"Machine: {meta['machine']}; planner {meta['planner']}.",
+        f"Machine: {meta['machine']['nproc']} cores, {meta['machine']['cpu_model']}, load average "
+        f"{meta['machine']['loadavg_1_5_15']}; code {meta['git_head']}; planner {meta['planner']}.",
         "",
         "| domain | objects | problems | success (physical) | symbolic success | plan found | plan length / min moves | replans | planning s median | p95 |",
         "|---|---|---|---|---|---|---|---|---|---|",
@@ -176,7 +177,7 @@ def main(argv=None) -> int:
     summary = summarise(rows)
     meta = {
         "command": "python -m benchmarks.planning " + " ".join(argv if argv is not None else sys.argv[1:]),
-        "machine": f"{platform.processor() or platform.machine()}, {os.cpu_count()} cores",
+        "machine": machine(), "git_head": git_head(),
         "planner": args.planner, "run": args.run, "domain": args.domain,
     }
     (out / "planning.json").write_text(json.dumps({"meta": meta, "summary": summary}, indent=1))

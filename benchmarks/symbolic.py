@@ -49,15 +49,15 @@ import argparse
 import dataclasses
 import json
 import os
-import platform
 import re
-import subprocess
 import sys
 import time
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
+
+from benchmarks.common import git_head, machine
 
 ROOT = Path(__file__).resolve().parent.parent
 RESULTS = Path(__file__).resolve().parent / "results"
@@ -477,33 +477,6 @@ def fresh_transitions(cfg: BenchConfig, data_meta: dict):
 # ------------------------------------------------------------------------------------------
 # Report
 # ------------------------------------------------------------------------------------------
-def machine() -> dict:
-    model = None
-    try:
-        with open("/proc/cpuinfo") as f:
-            for line in f:
-                if line.startswith("model name"):
-                    model = line.split(":", 1)[1].strip()
-                    break
-    except OSError:
-        pass
-    load = os.getloadavg() if hasattr(os, "getloadavg") else None
-    return {"nproc": os.cpu_count(), "cpu_model": model or platform.processor(), "python": platform.python_version(),
-            "platform": platform.platform(), "loadavg_1_5_15": [round(x, 2) for x in load] if load else None}
-
-
-def git_head() -> str | None:
-    try:
-        head = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=ROOT, capture_output=True, text=True, timeout=10)
-        dirty = subprocess.run(["git", "status", "--porcelain", "--", "symbolic", "learning", "perception",
-                                "benchmarks/symbolic.py"], cwd=ROOT, capture_output=True, text=True, timeout=10)
-    except (OSError, subprocess.SubprocessError):
-        return None
-    if head.returncode != 0:
-        return None
-    return head.stdout.strip() + ("+dirty" if dirty.stdout.strip() else "")
-
-
 def heatmap(g: dict, path: str | Path) -> Path:
     """Symbols x predicates: colour = signed MCC (negative: the symbol reads as the negation),
     text = agreement (with a leading '¬' when negated)."""
@@ -743,7 +716,7 @@ def run(cfg: BenchConfig, argv=None) -> dict:
     files = {"json": str(out / "symbolic.json"), "markdown": str(out / "symbolic.md"),
              "heatmap": str(heatmap(scores, out / "symbolic_grounding.png"))}
     result = {
-        "benchmark": "symbolic", "command": _command(cfg, argv), "machine": env, "git_head": git_head(),
+        "benchmark": "symbolic", "command": _command(cfg, argv), "machine": env, "git_head": git_head("symbolic", "learning", "perception", "benchmarks/symbolic.py"),
         "inputs": {"run": cfg.run, "domain": cfg.domain, "data": cfg.data, "run_trained_on": trained_on,
                    "model": run_cfg.get("model"), "domain_config": _read_json(domain_dir / "config.json")},
         "config": dataclasses.asdict(cfg),

@@ -30,7 +30,6 @@ Positions are metres in the world frame; the table top is at z = TABLE_TOP_Z.
 
 from __future__ import annotations
 
-import dataclasses
 from dataclasses import dataclass
 
 import numpy as np
