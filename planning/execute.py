@@ -112,8 +112,8 @@ def free_side(features: np.ndarray, held: int, target: int) -> int:
         centre = features[target, 2:4] + (0.0, side * OFFSET)
         spot_lo, spot_hi = centre - half_held - 0.01, centre + half_held + 0.01
         blocked = any(
-            j not in (held,) and np.all(lo[j, :2] < spot_hi) and np.all(hi[j, :2] > spot_lo)
-            for j in range(len(features)) if j != target
+            np.all(lo[j, :2] < spot_hi) and np.all(hi[j, :2] > spot_lo)
+            for j in range(len(features)) if j not in (held, target)
         )
         if not blocked:
             return side
