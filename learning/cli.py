@@ -19,6 +19,16 @@ def fail(prog: str, message: str) -> SystemExit:
     return SystemExit(f"{prog}: error: {first}")
 
 
+def run_reporting(prog: str, run, cfg, path_hint: str, errors: tuple):
+    """Call run(cfg); turn the expected errors and OSErrors into one-line exits."""
+    try:
+        return run(cfg)
+    except errors as e:
+        raise fail(prog, e) from None
+    except OSError as e:
+        raise fail(prog, f"{e.filename or path_hint}: {e.strerror or e}") from None
+
+
 def write_json(path, obj) -> None:
     tmp = f"{path}.tmp"
     with open(tmp, "w") as f:

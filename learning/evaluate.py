@@ -25,7 +25,7 @@ import numpy as np
 import torch
 
 from . import checkpoint, data as dataio, plots
-from .cli import Parser, fail, note, write_json, write_text
+from .cli import Parser, note, run_reporting, write_json, write_text
 from .features import object_inputs
 from .metrics import LIFT_FRACTION, effect_errors, sequence_errors
 from .models import KINDS
@@ -162,12 +162,7 @@ def run(cfg: Config) -> dict:
 
 def main(argv=None) -> dict:
     cfg = parse(argv)
-    try:
-        return run(cfg)
-    except (dataio.DataError, checkpoint.CheckpointError) as e:
-        raise fail(PROG, e) from None
-    except OSError as e:
-        raise fail(PROG, f"{e.filename or cfg.run}: {e.strerror or e}") from None
+    return run_reporting(PROG, run, cfg, cfg.run, (dataio.DataError, checkpoint.CheckpointError))
 
 
 if __name__ == "__main__":

@@ -37,7 +37,7 @@ import torch
 from tqdm import tqdm
 
 from . import checkpoint, data as dataio
-from .cli import Parser, fail, note, write_json
+from .cli import Parser, note, run_reporting, write_json
 from .features import FRAMES
 from .metrics import effect_errors, masked_mse
 from .models import KINDS, build_model, init_weights, make_config
@@ -262,12 +262,7 @@ def run(cfg: Config) -> dict:
 
 def main(argv=None) -> dict:
     cfg = parse(argv)
-    try:
-        return run(cfg)
-    except (dataio.DataError, checkpoint.CheckpointError) as e:
-        raise fail(PROG, e) from None
-    except OSError as e:
-        raise fail(PROG, f"{e.filename or cfg.out}: {e.strerror or e}") from None
+    return run_reporting(PROG, run, cfg, cfg.out, (dataio.DataError, checkpoint.CheckpointError))
 
 
 if __name__ == "__main__":
