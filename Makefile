@@ -3,7 +3,7 @@ PY ?= python3
 VENV := .venv
 BIN := $(VENV)/bin
 
-.PHONY: venv test test-slow demo clean
+.PHONY: venv test test-slow demo reproduce reproduce-quick clean
 
 $(BIN)/activate: pyproject.toml
 	$(PY) -m venv $(VENV)
@@ -21,10 +21,18 @@ test: venv
 test-slow: venv
 	$(BIN)/python -m pytest -q -m slow
 
-## the main job: collect a small dataset and render a scene
+## the main job: plan and execute a 4-block tower with the embedded default model and domain
 demo: venv
-	$(BIN)/python -m perception.collect --objects 2 3 4 --samples 300 --workers 2 --seed 0 --out data/demo --force
-	$(BIN)/python -m perception.render --objects 4 --seed 0 --out data/demo/scene.png
+	$(BIN)/python -m planning.solve --objects 4 --seed 2 --goal "o0 o1 o2 o3" --execute --render --out plans/demo
+
+## the whole pipeline from scratch into runs/reproduce (30-60 minutes here; resumes when rerun);
+## summary also in benchmarks/results/reproduce.{json,md}
+reproduce: venv
+	$(BIN)/python -m benchmarks.reproduce
+
+## the same, small: runs/reproduce_quick in 2-3 minutes (summary there only)
+reproduce-quick: venv
+	$(BIN)/python -m benchmarks.reproduce --quick
 
 clean:
 	rm -rf $(VENV) data runs domains plans

@@ -25,6 +25,11 @@ def machine() -> dict:
             "platform": platform.platform(), "loadavg_1_5_15": [round(x, 2) for x in load] if load else None}
 
 
+def machine_text(m: dict) -> str:
+    """One line for a results table: cores, CPU, load average."""
+    return f"{m['nproc']} cores, {m['cpu_model']}, load average {m['loadavg_1_5_15']} (1/5/15 min)"
+
+
 def git_head(*paths: str) -> str | None:
     """The commit the measured code comes from, with '+dirty' when `paths` (default: the
     whole tree) have local changes; None outside a git checkout."""

@@ -37,8 +37,15 @@ from learning import evaluate as lev, train as ltrain
 from learning.cli import Parser, fail, note, write_json, write_text
 
 PROG = "benchmarks.effect_prediction"
-MODELS = ("deepsym", "attentive", "relational")
-LABELS = {"deepsym": "DeepSym", "attentive": "Attentive", "relational": "Relational"}
+MODELS = ("deepsym", "attentive", "relational", "relational-pair")
+LABELS = {"deepsym": "DeepSym", "attentive": "Attentive", "relational": "Relational",
+          "relational-pair": "Relational, pair heads (ours)"}
+# benchmark model name -> learning.train flags; "relational-pair" is Relational DeepSym with
+# its relation heads computed by a pair MLP (learning.models, relation="pairwise")
+TRAIN_FLAGS = {"deepsym": ["--model", "deepsym"], "attentive": ["--model", "attentive"],
+               "relational": ["--model", "relational"],
+               "relational-pair": ["--model", "relational", "--relation", "pairwise"]}
+RELATIONAL = ("relational", "relational-pair")  # each compared with the two baselines
 DATASETS = ("2", "3", "4", "2-4")
 PAPER = {  # Table I of the paper: mean, std over 5 seeds (cm)
     "2": {"deepsym": (2.22, 0.56), "attentive": (0.89, 0.10), "relational": (0.50, 0.03)},
@@ -110,7 +117,7 @@ def one_run(cfg: Config, data_args: list, model: str, seed: int, run_dir: str) -
         with open(done_path) as f:
             return json.load(f)
     length = ["--epochs", str(cfg.epochs)] if cfg.epochs else ["--time-budget", str(cfg.time_budget)]
-    summary = ltrain.main([*data_args, "--model", model, "--seed", str(seed), "--out", run_dir,
+    summary = ltrain.main([*data_args, *TRAIN_FLAGS[model], "--seed", str(seed), "--out", run_dir,
                            *length, "--frame", cfg.frame, "--threads", str(cfg.threads), "--resume", "--no-progress",
                            *cfg.train_args])
     res = lev.main(["--run", run_dir, "--no-plots", "--threads", str(cfg.threads)])
@@ -145,11 +152,11 @@ def summarise(runs: dict) -> dict:
                       "train_s": float(np.mean([r["train_s"] for r in rs])),
                       "epochs": float(np.mean([r["epochs"] for r in rs])),
                       "samples_per_s": float(np.mean([r["samples_per_s"] for r in rs]))}
-        rel = row.get("relational")
-        if rel:
-            for m in ("deepsym", "attentive"):
-                if m in row:
-                    row[m]["p_vs_relational"] = welch(rel["errors"], row[m]["errors"])
+        for r in RELATIONAL:
+            if r in row:
+                for m in ("deepsym", "attentive"):
+                    if m in row:
+                        row[r][f"p_vs_{m}"] = welch(row[r]["errors"], row[m]["errors"])
         table[ds] = row
     return table
 
@@ -161,22 +168,28 @@ def markdown(cfg: Config, table: dict, elapsed: float) -> str:
     lines = ["# Effect prediction (test split; cm, absolute error summed over the 6 effect dims)", "",
              f"{len(cfg.seeds)} seeds ({', '.join(map(str, cfg.seeds))}), {budget} of training per run on "
              f"{cfg.threads} CPU threads, {cfg.frame} frame{' (--quick: rough)' if cfg.quick else ''}; mean ± std over seeds. "
-             "p: Welch's t-test of Relational against that baseline. Paper: Table I (5 seeds, 4000 epochs, GPU).", "",
-             "| dataset | DeepSym | Attentive | Relational | p DeepSym | p Attentive | paper DeepSym | paper Attentive | paper Relational |",
-             "|---|---|---|---|---|---|---|---|---|"]
+             "p: Welch's t-test of that relational model against that baseline. Relational, pair heads: "
+             "our variant whose relation heads are a pair MLP over (o_i, o_j, o_j - o_i) instead of the paper's "
+             "q.k (learning.models). Paper: Table I (5 seeds, 4000 epochs, GPU).", "",
+             "| dataset | DeepSym | Attentive | Relational | Relational, pair heads (ours) "
+             "| p Rel. vs DeepSym | p Rel. vs Attentive | p pair vs DeepSym | p pair vs Attentive "
+             "| paper DeepSym | paper Attentive | paper Relational |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for ds, row in table.items():
         paper = PAPER[ds]
         cells = [fmt(row.get(m)) for m in MODELS]
-        ps = [pfmt(row.get(m, {}).get("p_vs_relational")) for m in ("deepsym", "attentive")]
-        pcells = [f"{paper[m][0]:.2f} ± {paper[m][1]:.2f}" for m in MODELS]
+        ps = [pfmt(row.get(r, {}).get(f"p_vs_{m}")) for r in RELATIONAL for m in ("deepsym", "attentive")]
+        pcells = [f"{paper[m][0]:.2f} ± {paper[m][1]:.2f}" for m in ("deepsym", "attentive", "relational")]
         lines.append(f"| {ds} objects | " + " | ".join(cells + ps + pcells) + " |")
+    header = "| dataset | " + " | ".join(LABELS[m] for m in MODELS) + " |"
+    rule = "|---|" + "---|" * len(MODELS)
     lines += ["", "Padded slots counted in the average (the authors' code's measure):", "",
-              "| dataset | DeepSym | Attentive | Relational |", "|---|---|---|---|"]
+              header, rule]
     for ds, row in table.items():
         lines.append(f"| {ds} objects | " + " | ".join(
             f"{row[m]['padded_mean']:.2f}" if m in row else "-" for m in MODELS) + " |")
     lines += ["", "Training per run (mean over seeds): seconds, epochs, training samples/s:", "",
-              "| dataset | DeepSym | Attentive | Relational |", "|---|---|---|---|"]
+              header, rule]
     for ds, row in table.items():
         lines.append(f"| {ds} objects | " + " | ".join(
             f"{row[m]['train_s']:.0f} s, {row[m]['epochs']:.0f} ep, {row[m]['samples_per_s']:.0f}/s"
@@ -191,7 +204,8 @@ def plots(runs: dict, prefix: str) -> list:
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    colours = {"deepsym": "tab:blue", "attentive": "tab:orange", "relational": "tab:green"}
+    colours = {"deepsym": "tab:blue", "attentive": "tab:orange", "relational": "tab:green",
+               "relational-pair": "tab:red"}
     out = []
     for what in ("curves", "sequence"):
         fig, axes = plt.subplots(1, len(runs), figsize=(4 * len(runs), 3.4), squeeze=False, layout="constrained")

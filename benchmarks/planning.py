@@ -46,7 +46,8 @@ def make_problem(n_objects: int, index: int):
     return seed, scene, towers
 
 
-def run_one(worlds, domain: str, n_objects: int, index: int, learned, planner: str, timeout: float) -> dict:
+def run_one(worlds, domain: str, n_objects: int, index: int, learned, planner: str, timeout: float,
+            goal_mode: str = "adjacent", actions: str = "centred-first", monitor: str = "plan") -> dict:
     """One problem; `worlds` = (goal world, execution world), reused across problems."""
     from planning import execute, goals
 
@@ -61,9 +62,9 @@ def run_one(worlds, domain: str, n_objects: int, index: int, learned, planner: s
     else:
         from planning.learned import LearnedAdapter
 
-        adapter = LearnedAdapter(learned[0], learned[1], goal_features, towers)
+        adapter = LearnedAdapter(learned[0], learned[1], goal_features, towers, goal_mode, actions)
     start = time.perf_counter()
-    report = execute.run(world, adapter, towers, planner, timeout)
+    report = execute.run(world, adapter, towers, planner, timeout, monitor=monitor)
     return {
         "domain": domain, "objects": n_objects, "index": index, "seed": seed,
         "towers": [list(t) for t in towers], "status": report.status, "success": report.success,
@@ -128,6 +129,12 @@ def main(argv=None) -> int:
     p.add_argument("--problems", type=int, default=100, help="problems per object count")
     p.add_argument("--planner", default="fast-downward", choices=("fast-downward", "pyperplan"))
     p.add_argument("--timeout", type=float, default=30.0)
+    p.add_argument("--goal-mode", default="adjacent", choices=("adjacent", "relations", "relations+bits"),
+                   help="which goal-scene literals form the learned goal (planning.learned)")
+    p.add_argument("--monitor", default="plan", choices=("plan", "state"),
+                   help="when to replan (planning.execute)")
+    p.add_argument("--actions", default="centred-first", choices=("centred-first", "all", "centred"),
+                   help="learned operators the planner may use (planning.learned.centred_only)")
     p.add_argument("--out", default=str(RESULTS), help="results folder")
     args = p.parse_args(argv)
     if args.problems <= 0 or any(n < 2 or n > 8 for n in args.objects):
@@ -153,6 +160,10 @@ def main(argv=None) -> int:
     raw.parent.mkdir(parents=True, exist_ok=True)
     key = lambda r: (r["domain"], r["objects"], r["index"], r.get("model", ""))  # noqa: E731
     model_id = f"{args.run}|{args.domain}" if learned else ""
+    if learned:  # rows of another goal mode or action set are other experiments
+        model_id += f"|{args.goal_mode}|{args.actions}"
+    ref_id = "" if args.monitor == "plan" else f"monitor={args.monitor}"
+    model_id += f"|{ref_id}" if learned and ref_id else ""
     done = {}
     if raw.exists():
         for line in raw.read_text().splitlines():
@@ -165,20 +176,22 @@ def main(argv=None) -> int:
 
     with raw.open("a") as log, TabletopWorld() as goal_world, TabletopWorld() as world:
         for d, n, i in tqdm(todo, desc="problems"):
-            k = (d, n, i, model_id if d == "learned" else "")
+            k = (d, n, i, model_id if d == "learned" else ref_id)
             if k in done:
                 continue
-            row = run_one((goal_world, world), d, n, i, learned, args.planner, args.timeout)
+            row = run_one((goal_world, world), d, n, i, learned, args.planner, args.timeout, args.goal_mode,
+                         args.actions, args.monitor)
             row["model"] = k[3]
             log.write(json.dumps(row) + "\n")
             log.flush()
             done[k] = row
-    rows = [done[(d, n, i, model_id if d == "learned" else "")] for d, n, i in todo]
+    rows = [done[(d, n, i, model_id if d == "learned" else ref_id)] for d, n, i in todo]
     summary = summarise(rows)
     meta = {
         "command": "python -m benchmarks.planning " + " ".join(argv if argv is not None else sys.argv[1:]),
         "machine": machine(), "git_head": git_head(),
-        "planner": args.planner, "run": args.run, "domain": args.domain,
+        "planner": args.planner, "run": args.run, "domain": args.domain, "goal_mode": args.goal_mode,
+        "actions": args.actions, "monitor": args.monitor,
     }
     (out / "planning.json").write_text(json.dumps({"meta": meta, "summary": summary}, indent=1))
     (out / "planning.md").write_text(markdown(summary, meta))

@@ -88,8 +88,9 @@ BINARY = ("on(x,y)", "on(y,x)", "same_stack", "aligned_y")
 def parse_args(argv=None) -> BenchConfig:
     d = BenchConfig("", "", "")
     p = argparse.ArgumentParser(prog="python -m benchmarks.symbolic", description=__doc__.split("\n")[0])
-    p.add_argument("--run", required=True, help="training run folder with model.pt")
-    p.add_argument("--domain", required=True, help="domain folder of symbolic.extract (operators.json)")
+    p.add_argument("--run", default=None, help="training run folder with model.pt (default: default_model/)")
+    p.add_argument("--domain", default=None,
+                   help="domain folder of symbolic.extract (default: default_model/domain)")
     p.add_argument("--data", required=True, help="transition data the model was trained on (its test split is used)")
     p.add_argument("--fresh-objects", type=int, nargs="*", default=list(d.fresh_objects),
                    help="object counts collected freshly (none: skip)")
@@ -104,7 +105,11 @@ def parse_args(argv=None) -> BenchConfig:
         p.error("--fresh-samples must be >= 1")
     if any(n < 2 for n in a.fresh_objects):
         p.error("--fresh-objects must be >= 2")
-    return BenchConfig(a.run, a.domain, a.data, tuple(a.fresh_objects), a.fresh_samples, a.fresh_seed,
+    from learning.default import domain_or_default, run_or_default
+
+    if (a.run is None) != (a.domain is None):
+        p.error("give both --run and --domain (a model and the domain extracted from it), or neither")
+    return BenchConfig(run_or_default(a.run), domain_or_default(a.domain), a.data, tuple(a.fresh_objects), a.fresh_samples, a.fresh_seed,
                        a.fresh_dir, max(1, a.workers), a.out, a.batch_size)
 
 

@@ -12,6 +12,11 @@ Relational DeepSym (the paper, Sec. III-B):
     h_i^j = (A_j @ value(concat(z, a)))_i ;  h_i = concat_j h_i^j
     e_i   = decoder(h_i)
   Padded objects take no part: A is zeroed in their rows and columns.
+  relation="pairwise" (our extension, not the paper's): the relation logits of head j are
+    pair_mlp(concat(o_i, o_j, o_j - o_i))_j over every ordered pair instead of q_i . k_j.
+    A dot product of two per-object codes of absolute positions struggles to express
+    "j sits right under i"; the pair MLP sees the displacement directly, and a pair of
+    untouched objects keeps exactly its relation when a third one moves.
 DeepSym (baseline): objects reordered [grasped, target, rest...], padded to n_max, flattened;
     one encoder -> Gumbel-sigmoid scene code -> decoder(code, offsets) -> all effects,
     put back in the original object order.
@@ -37,6 +42,7 @@ from .features import (ACTION_FEATURES, EFFECT_DIM, FRAMES, IN_FEATURES, action_
                        object_inputs, offsets_onehot)
 
 KINDS = ("relational", "deepsym", "attentive")
+RELATIONS = ("dot", "pairwise")
 
 
 @dataclass
@@ -57,6 +63,8 @@ class RelationalConfig(ModelConfig):
     n_heads: int = 4               # relation heads = binary relations
     d_qk: int = 32                 # query/key size per head (d in Eq. 1)
     d_value: int = 64              # output size of the aggregation MLP, per head in h_i
+    relation: str = "dot"          # "dot": the paper's GumbelSigmoid(QK^T/sqrt(d)); "pairwise":
+                                   # an MLP over (o_i, o_j, o_j - o_i) per ordered pair (ours)
 
 
 @dataclass
@@ -156,8 +164,13 @@ class RelationalDeepSym(EffectModel):
     def __init__(self, config: RelationalConfig):
         super().__init__(config)
         c = config
+        if c.relation not in RELATIONS:
+            raise ValueError(f"unknown relation {c.relation!r}; expected one of {RELATIONS}")
         self.encoder = mlp(IN_FEATURES, c.hidden, c.layers, c.n_bits)
-        self.attention = mlp(IN_FEATURES, c.hidden, c.layers, 2 * c.n_heads * c.d_qk)
+        if c.relation == "dot":
+            self.attention = mlp(IN_FEATURES, c.hidden, c.layers, 2 * c.n_heads * c.d_qk)
+        else:
+            self.pair = mlp(3 * IN_FEATURES, c.hidden, c.layers, c.n_heads)
         self.value = mlp(c.n_bits + ACTION_FEATURES, c.hidden, c.layers, c.d_value)
         self.decoder = mlp(c.n_heads * c.d_value, c.hidden, c.layers, EFFECT_DIM)
 
@@ -165,6 +178,11 @@ class RelationalDeepSym(EffectModel):
         c = self.config
         x = self.inputs(obj, mask, action)  # (B, N, 9)
         B, N, _ = x.shape
+        if c.relation == "pairwise":
+            xi = x[:, :, None, :].expand(B, N, N, x.shape[-1])  # (B, N, N, 9) row object i
+            xj = x[:, None, :, :].expand(B, N, N, x.shape[-1])  # (B, N, N, 9) column object j
+            rel = self.pair(torch.cat([xi, xj, xj - xi], dim=-1))  # (B, N, N, H)
+            return self.encoder(x), rel.permute(0, 3, 1, 2)  # (B, N, n_bits), (B, H, N, N)
         qk = self.attention(x).view(B, N, 2, c.n_heads, c.d_qk)  # (B, N, 2, H, d)
         q = qk[:, :, 0].transpose(1, 2)  # (B, H, N, d)
         k = qk[:, :, 1].transpose(1, 2)  # (B, H, N, d)

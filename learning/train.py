@@ -40,7 +40,7 @@ from . import checkpoint, data as dataio
 from .cli import Parser, note, run_reporting, write_json
 from .features import FRAMES
 from .metrics import effect_errors, masked_mse
-from .models import KINDS, build_model, init_weights, make_config
+from .models import KINDS, RELATIONS, build_model, init_weights, make_config
 
 PROG = "learning.train"
 DEFAULT_BUDGET_S = 600.0
@@ -58,6 +58,7 @@ class Config:
     frame: str = "state"           # input frame: "state" (action-independent) | "paper"
     bits: int = 4                  # object-symbol bits
     heads: int = 4                 # relation / attention heads
+    relation: str = "dot"          # relational model's heads: "dot" (the paper) | "pairwise"
     hidden: int = 128              # hidden width of every MLP (two hidden layers)
     tau: float = 1.0               # Gumbel-sigmoid temperature
     soft: bool = False             # soft Gumbel-sigmoid instead of straight-through hard bits
@@ -84,6 +85,8 @@ def parse(argv=None) -> Config:
     p.add_argument("--frame", choices=FRAMES, default="state")
     p.add_argument("--bits", type=int, default=4)
     p.add_argument("--heads", type=int, default=4)
+    p.add_argument("--relation", choices=RELATIONS, default="dot",
+                   help="relation heads: the paper's q.k ('dot') or a pair MLP ('pairwise')")
     p.add_argument("--hidden", type=int, default=128)
     p.add_argument("--tau", type=float, default=1.0)
     p.add_argument("--soft", action="store_true", help="soft Gumbel-sigmoid (no straight-through)")
@@ -119,6 +122,7 @@ def lr_at(cfg: Config, progress: float) -> float:
 
 def model_config(cfg: Config, data: dataio.Data):
     return make_config(cfg.model, frame=cfg.frame, n_bits=cfg.bits, n_heads=cfg.heads,
+                       relation=cfg.relation,
                        hidden=cfg.hidden, tau=cfg.tau, hard=not cfg.soft,
                        ground_z=data.ground_z, n_max=data.n_max)
 

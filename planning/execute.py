@@ -8,8 +8,12 @@ A *domain adapter* tells this loop how to talk about a scene in a domain's vocab
     to_action(step, features) -> perception Action  (how a plan step runs on the robot)
 
 After each step the observed atoms are compared with the atoms the domain predicted for
-that step (unified-planning's SequentialSimulator applied to the plan); on a mismatch the
-loop replans from the observed scene, at most `max_replans` times. Success is physical:
+that step (unified-planning's SequentialSimulator applied to the plan). On a mismatch,
+`monitor="plan"` (default) first checks whether the rest of the plan still applies and
+reaches the goal from the observed state (in the same domain): if so execution goes on, as
+an atom that changed and that no later step or goal needs is no reason to stop. Otherwise
+(always, with `monitor="state"`) the loop replans from the observed scene, at most
+`max_replans` times. Success is physical:
 `planning.goals.towers_stand` on the final poses.
 """
 
@@ -23,7 +27,9 @@ import numpy as np
 from perception.world import OFFSET, Action, TabletopWorld
 from perception import predicates
 from planning.goals import towers_stand
-from planning.planner import plan, predicted_atoms, pretty
+from planning.planner import plan, plan_reaches_goal, predicted_atoms, pretty
+
+MONITORS = ("plan", "state")
 
 
 @dataclass
@@ -34,6 +40,7 @@ class StepRecord:
     predicted: list
     observed: list
     match: bool
+    plan_still_valid: bool = True  # after a mismatch: the rest of the plan still reaches the goal
 
 
 @dataclass
@@ -53,8 +60,10 @@ class ExecutionReport:
 
 
 def run(world: TabletopWorld, adapter, towers, planner: str = "fast-downward", timeout: float = 30.0,
-        max_replans: int = 3, max_steps: int = 40, on_step=None) -> ExecutionReport:
+        max_replans: int = 3, max_steps: int = 40, on_step=None, monitor: str = "plan") -> ExecutionReport:
     """Plan from the world's current scene to the goal, execute, monitor and replan."""
+    if monitor not in MONITORS:
+        raise ValueError(f"unknown monitor {monitor!r}; expected one of {MONITORS}")
     report = ExecutionReport(status="not-reached", success=False, symbolic_success=False)
     features = world.observe()
     executed = 0
@@ -62,7 +71,16 @@ def run(world: TabletopWorld, adapter, towers, planner: str = "fast-downward", t
     for attempt in range(max_replans + 1):
         problem = adapter.problem(features)
         result = plan(problem, planner, timeout)
-        report.planning_seconds.append(result.time_s)
+        seconds = result.time_s
+        fallback = 0
+        while result.status == "unsolvable" and getattr(adapter, "action_sets", None):
+            wider = adapter.problem(features, fallback + 1)  # an adapter's less preferred actions
+            if wider is None:
+                break
+            fallback += 1
+            problem, result = wider, plan(wider, planner, timeout)
+            seconds += result.time_s
+        report.planning_seconds.append(seconds)
         if result.status != "solved":
             report.status = "no-plan" if result.status == "unsolvable" else "planner-failed"
             report.message = result.message
@@ -71,24 +89,33 @@ def run(world: TabletopWorld, adapter, towers, planner: str = "fast-downward", t
         report.plans.append(steps_text)
         if not result.actions:  # the goal holds symbolically already
             break
+        try:  # the domain's own successor function, step by step, before the robot moves
+            predictions = [predicted_atoms(problem, result.actions[: k + 1]) for k in range(len(result.actions))]
+        except ValueError as err:  # a plan unified-planning's simulator rejects
+            report.status, report.message = "planner-failed", f"invalid plan: {err}"
+            break
         exec_start = exec_start or time.perf_counter()
         mismatch = False
         for k, step in enumerate(result.actions):
             if executed >= max_steps:
                 report.message = f"stopped after {max_steps} executed actions"
                 break
-            predicted = predicted_atoms(problem, result.actions[: k + 1])
+            predicted = predictions[k]
             action = adapter.to_action(step, features)
             outcome = world.execute(action)
             executed += 1
             features = world.observe()
             observed = adapter.atoms(features)
             match = observed == predicted
+            still_valid = match
+            if not match and monitor == "plan":  # after the last step: does the goal hold?
+                here = adapter.problem(features, fallback) if fallback else adapter.problem(features)
+                still_valid = plan_reaches_goal(here, result.actions[k + 1:])
             report.steps.append(StepRecord(steps_text[k], asdict(action), outcome.grasp_ok,
-                                           sorted(predicted), sorted(observed), match))
+                                           sorted(predicted), sorted(observed), match, still_valid))
             if on_step is not None:
                 on_step(world)
-            if not match:
+            if not still_valid:
                 mismatch = True
                 break
         if not mismatch or executed >= max_steps or attempt == max_replans:

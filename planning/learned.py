@@ -6,11 +6,14 @@ relation atoms `r<h>(a, b)`. The goal is never written by hand: the goal configu
 built and settled in a separate simulator, encoded the same way, and the goal literals are
 taken from it:
 
-- `relations` (default): for every ordered pair of objects in the same goal tower and every
-  relation head, the atom as it is in the goal scene (positive or negated). These are the
-  facts that make a tower a tower in the model's own vocabulary, and they do not depend on
-  where on the table the tower stands.
-- `relations+bits`: also every bit of every tower object, positive or negated.
+- `adjacent` (default): for each block of a goal tower and the block right below it, the
+  atom of every relation head in both directions, positive or negated, as it is in the goal
+  scene. A tower is a chain of such pairs, and the atoms do not depend on where on the
+  table it stands. Pairs two or more levels apart are left out: the operators were fit on
+  2-4 object scenes where such pairs are rare, and asking for them made every 4-high tower
+  unsolvable in the default domain.
+- `relations`: every ordered pair of objects in the same goal tower, every head.
+- `relations+bits`: those and every bit of every tower object, positive or negated.
 """
 
 from __future__ import annotations
@@ -20,17 +23,51 @@ import numpy as np
 from perception.world import Action
 from symbolic.pddl import domain_problem, make_problem
 
-GOAL_MODES = ("relations", "relations+bits")
+GOAL_MODES = ("adjacent", "relations", "relations+bits")
+ACTION_SETS = ("centred-first", "all", "centred")
+
+
+def centred_only(operators):
+    """The operators learned for the centred action kind (g=0, r=0), executed as such.
+
+    The goal scene is a centred tower, but the learned symbols barely tell a block resting
+    centred on another from one resting 7.5 cm off its centre (on a long block's end, or
+    leaning on a short one): a plan through off-centre operators then reaches the goal
+    symbolically and not physically. Planning with the centred kind only is the
+    stacking skill of the paper's action space; the operators themselves stay as learned.
+    A centred action always puts the block on top of another, so a wrong stack cannot be
+    undone with it alone: `actions="centred-first"` (the default) plans with the centred
+    operators and falls back to all operators when that finds no plan.
+    """
+    from dataclasses import replace
+
+    keep = tuple(replace(op, offsets=((0, 0),)) for op in operators.operators if (0, 0) in op.offsets)
+    if not keep:
+        raise ValueError("the domain has no operator for the centred action (g=0, r=0)")
+    return replace(operators, operators=keep)
+
 
 
 class LearnedAdapter:
-    def __init__(self, model, operators, goal_features: np.ndarray, towers, goal_mode: str = "relations"):
+    def __init__(self, model, operators, goal_features: np.ndarray, towers, goal_mode: str = "adjacent",
+                 actions: str = "centred-first"):
         if goal_mode not in GOAL_MODES:
             raise ValueError(f"unknown goal mode {goal_mode!r}; expected one of {GOAL_MODES}")
+        if actions not in ACTION_SETS:
+            raise ValueError(f"unknown action set {actions!r}; expected one of {ACTION_SETS}")
         if model.config.frame != "state":
             raise ValueError("planning needs a model trained in the state frame (--frame state)")
-        self.model, self.operators, self.towers = model, operators, towers
-        self.domain = domain_problem(operators)
+        # operator sets to plan with, in order of preference; self.operators: the active one
+        centred = any((0, 0) in op.offsets for op in operators.operators)
+        if actions == "all" or (actions == "centred-first" and not centred):
+            self.action_sets = [operators]
+        else:
+            self.action_sets = [centred_only(operators)]  # raises when there is none
+        if actions == "centred-first" and centred:
+            self.action_sets.append(operators)
+        self.domains = [domain_problem(ops) for ops in self.action_sets]
+        self.model, self.towers = model, towers
+        self.operators, self.domain = self.action_sets[0], self.domains[0]
         n_bits = sum(1 for f in self.domain.fluents if f.arity == 1)
         n_heads = sum(1 for f in self.domain.fluents if f.arity == 2)
         bits, rel = self.encode(goal_features)
@@ -56,9 +93,11 @@ class LearnedAdapter:
             literals.append(atom if value else f"(not {atom})")
 
         for tower in towers:
+            adjacent = {(a, b) for a, b in zip(tower[:-1], tower[1:])}
+            adjacent |= {(b, a) for a, b in adjacent}
             for a in tower:
                 for b in tower:
-                    if a != b:
+                    if a != b and (goal_mode != "adjacent" or (a, b) in adjacent):
                         for h in range(rel.shape[0]):
                             add(f"(r{h} o{a} o{b})", bool(rel[h, a, b]))
                 if goal_mode == "relations+bits":
@@ -82,7 +121,12 @@ class LearnedAdapter:
                 return False
         return True
 
-    def problem(self, features):
+    def problem(self, features, fallback: int = 0):
+        """The problem over the `fallback`-th preferred operator set (None when there is
+        no such set); it becomes the active one that `to_action` executes."""
+        if fallback >= len(self.domains):
+            return None
+        self.operators, self.domain = self.action_sets[fallback], self.domains[fallback]
         bits, rel = self.encode(features)
         names = [f"o{i}" for i in range(len(features))]
         return make_problem(self.domain, names, bits, rel, self.goal_literals)

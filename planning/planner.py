@@ -18,6 +18,19 @@ PLANNERS = ("fast-downward", "pyperplan")
 up.get_environment().credits_stream = None  # the engines' banners would clutter the CLI
 
 
+INSTALL_HINT = {"fast-downward": "pip install up-fast-downward", "pyperplan": "pip install up-pyperplan"}
+
+
+def check_installed(planner: str) -> None:
+    """Raise RuntimeError with the fix to apply when `planner`'s engine is not installed."""
+    if planner not in PLANNERS:
+        raise ValueError(f"unknown planner {planner!r}; expected one of {PLANNERS}")
+    if planner not in up.get_environment().factory.engines:
+        other = next(p for p in PLANNERS if p != planner)
+        raise RuntimeError(f"planner {planner!r} is not installed: run `{INSTALL_HINT[planner]}` "
+                           f"(or make venv), or use --planner {other}")
+
+
 def plan(problem: up.Problem, planner: str = "fast-downward", timeout: float = 30.0) -> PlanResult:
     """Solve `problem`; the result's status is solved, unsolvable, timeout or error."""
     if planner not in PLANNERS:
@@ -44,6 +57,21 @@ def true_atoms(state, problem: up.Problem) -> set[str]:
             if state.get_value(fluent_exp).bool_constant_value():
                 atoms.add(atom_string(fluent_exp))
     return atoms
+
+
+def plan_reaches_goal(problem: up.Problem, steps) -> bool:
+    """Whether `steps` ((name, args)) apply one after another from the problem's initial
+    state and end in a state where its goals hold."""
+    with up.SequentialSimulator(problem) as sim:
+        state = sim.get_initial_state()
+        for name, args in steps:
+            act, params = problem.action(name), [problem.object(a) for a in args]
+            if not sim.is_applicable(state, act, params):
+                return False
+            state = sim.apply(state, act, params)
+            if state is None:
+                return False
+        return bool(sim.is_goal(state))
 
 
 def predicted_atoms(problem: up.Problem, plan_prefix) -> set[str]:

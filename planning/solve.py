@@ -3,6 +3,8 @@
     python -m planning.solve --run runs/rel --domain domains/rel --objects 4 --seed 0 \
         --goal "o2 o0 o3" --execute --render --out plans/demo
 
+Without --run and --domain, the embedded default model and domain (default_model/) are used.
+
 Writes to --out: config.json, problem.pddl, plan.txt, report.json and, with --render,
 initial.png, goal.png, final.png and execution.gif.
 
@@ -27,8 +29,8 @@ EXIT_REACHED, EXIT_BAD_INPUT, EXIT_NO_PLAN, EXIT_PLANNER, EXIT_NOT_REACHED = 0, 
 
 @dataclass
 class SolveConfig:
-    run: str | None = None  # trained model folder (holds model.pt); not needed with --reference
-    domain: str | None = None  # extracted domain folder (holds operators.json)
+    run: str | None = None  # trained model folder (holds model.pt); default: default_model/
+    domain: str | None = None  # extracted domain folder (holds operators.json); default: default_model/domain
     reference: bool = False  # plan with the hand-written domain over true predicates instead
     objects: int = 4  # blocks in a random scene (ignored with --scene)
     scene: str | None = None  # JSON scene file: {"types": [...], "positions": [[x, y, z], ...]}
@@ -36,9 +38,11 @@ class SolveConfig:
     seed: int = 0  # seed of the random scene and of the goal towers' spots
     planner: str = "fast-downward"  # or "pyperplan"
     timeout: float = 30.0  # planner time limit per call (s)
-    goal_mode: str = "relations"  # which goal-scene literals become the goal (planning.learned)
+    goal_mode: str = "adjacent"  # which goal-scene literals become the goal (planning.learned)
+    actions: str = "centred-first"  # learned operators to plan with (planning.learned.centred_only)
     execute: bool = False  # run the plan in the simulator, monitor and replan
     max_replans: int = 3
+    monitor: str = "plan"  # replan when the rest of the plan no longer reaches the goal ("plan") or on any mismatch ("state")
     render: bool = False  # write PNGs of the initial, goal and final scenes and a GIF
     out: str = "plans/latest"
 
@@ -55,9 +59,13 @@ def parse_args(argv=None) -> SolveConfig:
     p.add_argument("--seed", type=int, default=d.seed)
     p.add_argument("--planner", choices=("fast-downward", "pyperplan"), default=d.planner)
     p.add_argument("--timeout", type=float, default=d.timeout)
-    p.add_argument("--goal-mode", choices=("relations", "relations+bits"), default=d.goal_mode)
+    p.add_argument("--goal-mode", choices=("adjacent", "relations", "relations+bits"), default=d.goal_mode)
+    p.add_argument("--actions", choices=("centred-first", "all", "centred"), default=d.actions,
+                   help="centred-first: plan with the centred operators, else with all of them")
     p.add_argument("--execute", action="store_true")
     p.add_argument("--max-replans", type=int, default=d.max_replans)
+    p.add_argument("--monitor", choices=("plan", "state"), default=d.monitor,
+                   help="replan when the rest of the plan fails from the observed state (plan) or on any mismatch (state)")
     p.add_argument("--render", action="store_true")
     p.add_argument("--out", default=d.out)
     a = p.parse_args(argv)
@@ -74,10 +82,13 @@ def _load_learned(cfg: SolveConfig):
     from learning.checkpoint import load_model
     from symbolic.operators import OperatorSet
 
-    if not cfg.run or not cfg.domain:
-        raise ValueError("give --run and --domain (a trained model and its extracted domain), or --reference")
-    model_path = pathlib.Path(cfg.run) / "model.pt"
-    ops_path = pathlib.Path(cfg.domain) / "operators.json"
+    from learning.default import domain_or_default, run_or_default
+
+    if (cfg.run is None) != (cfg.domain is None):
+        raise ValueError("give both --run and --domain (a model and the domain extracted from it), "
+                         "or neither for the embedded default")
+    model_path = pathlib.Path(run_or_default(cfg.run)) / "model.pt"
+    ops_path = pathlib.Path(domain_or_default(cfg.domain)) / "operators.json"
     for path in (model_path, ops_path):
         if not path.is_file():
             raise ValueError(f"{path} does not exist")
@@ -89,7 +100,7 @@ def solve(cfg: SolveConfig) -> int:
     from perception.render import render, save_png
     from perception.world import TabletopWorld
     from planning import execute, goals
-    from planning.planner import PLANNERS, plan, pretty
+    from planning.planner import PLANNERS, check_installed, plan, pretty
 
     out = pathlib.Path(cfg.out)
     try:
@@ -102,6 +113,11 @@ def solve(cfg: SolveConfig) -> int:
     except (ValueError, OSError) as err:
         print(f"error: {err}", file=sys.stderr)
         return EXIT_BAD_INPUT
+    try:
+        check_installed(cfg.planner)
+    except RuntimeError as err:
+        print(f"error: {err}", file=sys.stderr)
+        return EXIT_PLANNER
     _write_json(out / "config.json", asdict(cfg))
 
     with TabletopWorld() as goal_world:
@@ -122,7 +138,8 @@ def solve(cfg: SolveConfig) -> int:
             else:
                 from planning.learned import LearnedAdapter
 
-                adapter = LearnedAdapter(learned[0], learned[1], goal_features, towers, cfg.goal_mode)
+                adapter = LearnedAdapter(learned[0], learned[1], goal_features, towers, cfg.goal_mode,
+                                         cfg.actions)
         except ValueError as err:
             print(f"error: {err}", file=sys.stderr)
             return EXIT_BAD_INPUT
@@ -138,7 +155,7 @@ def solve(cfg: SolveConfig) -> int:
             code = {"solved": EXIT_REACHED, "unsolvable": EXIT_NO_PLAN}.get(result.status, EXIT_PLANNER)
         else:
             start = time.perf_counter()
-            rep = execute.run(world, adapter, towers, cfg.planner, cfg.timeout, cfg.max_replans,
+            rep = execute.run(world, adapter, towers, cfg.planner, cfg.timeout, cfg.max_replans, monitor=cfg.monitor,
                               on_step=(lambda w: frames.append(render(w))) if cfg.render else None)
             report = rep.to_json()
             report["wall_seconds"] = time.perf_counter() - start
@@ -157,11 +174,16 @@ def solve(cfg: SolveConfig) -> int:
             save_png(render(world), out / "final.png")
             iio.imwrite(out / "execution.gif", np.stack(frames + [frames[-1]]), duration=800, loop=0)
 
-    plan_lines = report.get("plan") or (report.get("plans") or [[]])[-1]
-    (out / "plan.txt").write_text("\n".join(plan_lines) + "\n")
+    plans = [report["plan"]] if "plan" in report else [p for p in report.get("plans", []) if p]
+    plan_lines = plans[0] if plans else []
+    text = "\n".join(plan_lines) + "\n"
+    for k, later in enumerate(plans[1:], 1):
+        text += f"; replan {k}\n" + "".join(f"{line}\n" for line in later)
+    (out / "plan.txt").write_text(text)
     _write_json(out / "report.json", report)
     print("plan:", " ; ".join(plan_lines) if plan_lines else "(none)")
     if cfg.execute:
+        print("executed:", " ; ".join(s["step"] for s in report["steps"]) or "(nothing)")
         print(f"outcome: {report['status']} (physical success {report['success']}, "
               f"symbolic {report['symbolic_success']}, replans {report['replans']})")
     print(f"wrote {out}")

@@ -214,7 +214,8 @@ def run(cfg: ExtractConfig) -> dict:
 def parse_args(argv=None) -> ExtractConfig:
     d = ExtractConfig("", "", "")
     p = argparse.ArgumentParser(prog="python -m symbolic.extract", description=__doc__.split("\n")[0])
-    p.add_argument("--run", required=True, help="training run folder with model.pt")
+    p.add_argument("--run", default=None,
+                   help="training run folder with model.pt (default: the embedded default_model/)")
     p.add_argument("--data", required=True, help="transition dataset folder (perception.collect)")
     p.add_argument("--out", required=True, help="output folder (e.g. domains/NAME)")
     p.add_argument("--max-depth", type=int, default=d.max_depth, help="max depth of every tree (0: unlimited)")
@@ -235,7 +236,9 @@ def parse_args(argv=None) -> ExtractConfig:
     a = p.parse_args(argv)
     if a.min_support < 1:
         p.error("--min-support must be >= 1")
-    return ExtractConfig(run=a.run, data=a.data, out=a.out,
+    from learning.default import run_or_default
+
+    return ExtractConfig(run=run_or_default(a.run), data=a.data, out=a.out,
                          max_depth=None if a.max_depth == 0 else a.max_depth,
                          min_support=a.min_support, min_gain=a.min_gain,
                          min_probability=a.min_probability, merge_kinds=not a.no_merge_kinds,

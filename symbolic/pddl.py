@@ -16,7 +16,10 @@
 """
 from __future__ import annotations
 
+import contextlib
+import os
 import re
+import tempfile
 import time
 import warnings
 from dataclasses import dataclass, field
@@ -304,6 +307,21 @@ def _compile_for(engine, problem):
     return problem, results
 
 
+@contextlib.contextmanager
+def _private_cwd():
+    """Run a planner in a fresh temporary working directory: Fast Downward's driver writes
+    its intermediate ./output.sas into the current directory and deletes it, so two
+    planner runs started from one folder (two benchmarks side by side) read each other's
+    tasks and return plans for the wrong problem."""
+    here = os.getcwd()
+    with tempfile.TemporaryDirectory(prefix="reldeepsym-plan-") as tmp:
+        os.chdir(tmp)
+        try:
+            yield tmp
+        finally:
+            os.chdir(here)
+
+
 _STATUS = {"SOLVED_SATISFICING": "solved", "SOLVED_OPTIMALLY": "solved",
            "UNSOLVABLE_PROVEN": "unsolvable", "UNSOLVABLE_INCOMPLETELY": "unsolvable",
            "TIMEOUT": "timeout"}
@@ -325,7 +343,7 @@ def solve(problem, planner: str = "fast-downward", timeout: float | None = None)
                 if not engine.supports(compiled.kind):
                     return PlanResult("error", planner=planner, time_s=time.perf_counter() - t0,
                                       message=f"{planner} does not support this problem kind")
-            with warnings.catch_warnings():
+            with warnings.catch_warnings(), _private_cwd():
                 warnings.simplefilter("ignore")
                 res = engine.solve(compiled, timeout=timeout)
     except Exception as e:  # engine missing or crashed

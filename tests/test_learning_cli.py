@@ -131,13 +131,16 @@ def test_exit_code_and_no_traceback_from_the_shell(tmp_path):
 
 def test_benchmark_runs_and_resumes(data_dir, tmp_path):
     from benchmarks import effect_prediction as bench
-    argv = ["--data-2", str(data_dir), "--datasets", "2", "--models", "relational", "deepsym",
+    argv = ["--data-2", str(data_dir), "--datasets", "2", "--models", "relational", "relational-pair", "deepsym",
             "--seeds", "0", "1", "--epochs", "1", "--results", str(tmp_path), "--threads", "1",
             "--train-args=--hidden=32"]
     res = bench.main(argv)
     row = res["table"]["2"]
-    assert set(row) == {"relational", "deepsym"} and len(row["relational"]["errors"]) == 2
-    assert "p_vs_relational" in row["deepsym"]
+    assert set(row) == {"relational", "relational-pair", "deepsym"} and len(row["relational"]["errors"]) == 2
+    assert "p_vs_deepsym" in row["relational"] and "p_vs_deepsym" in row["relational-pair"]
+    pair_cfg = json.load(open(tmp_path / "raw" / "effect_prediction" / "e1_--hidden=32" / "2" / "relational-pair"
+                              / "seed0" / "config.json"))
+    assert pair_cfg["model"]["relation"] == "pairwise"
     md = open(tmp_path / "effect_prediction.md").read()
     assert "0.50 ± 0.03" in md and (tmp_path / "effect_prediction_curves.png").is_file()
     done = tmp_path / "raw" / "effect_prediction" / "e1_--hidden=32" / "2" / "relational" / "seed0" / "done.json"

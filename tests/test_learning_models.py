@@ -34,9 +34,13 @@ def _batch(B=6, N=4, seed=0):
     return obj, mask, action
 
 
-@pytest.mark.parametrize("kind", KINDS)
-def test_shapes_and_padded_rows(kind):
-    model = _model(kind)
+VARIANTS = [("relational", {}), ("relational", {"relation": "pairwise"}),
+            ("deepsym", {}), ("attentive", {})]
+
+
+@pytest.mark.parametrize("kind,extra", VARIANTS)
+def test_shapes_and_padded_rows(kind, extra):
+    model = _model(kind, **extra)
     obj, mask, action = _batch()
     out = model(obj, mask, action)
     assert out.shape == (6, 4, 6)
@@ -44,9 +48,9 @@ def test_shapes_and_padded_rows(kind):
     assert (pred[~mask] == 0).all() and torch.isfinite(pred).all()
 
 
-@pytest.mark.parametrize("kind", KINDS)
-def test_padded_objects_change_nothing(kind):
-    model = _model(kind)
+@pytest.mark.parametrize("kind,extra", VARIANTS)
+def test_padded_objects_change_nothing(kind, extra):
+    model = _model(kind, **extra)
     obj, mask, action = _batch()
     ref = model.predict(obj, mask, action)
     garbage = obj.clone()
@@ -59,9 +63,10 @@ def test_padded_objects_change_nothing(kind):
         assert torch.allclose(out[:, :4][mask], ref[mask], atol=1e-5)
 
 
-@pytest.mark.parametrize("frame", ["state", "paper"])
-def test_relational_permutation_equivariance(frame):
-    model = _model("relational", frame=frame)
+@pytest.mark.parametrize("frame,relation", [("state", "dot"), ("paper", "dot"),
+                                            ("state", "pairwise")])
+def test_relational_permutation_equivariance(frame, relation):
+    model = _model("relational", frame=frame, relation=relation)
     obj, mask, action = _batch(B=5, N=4, seed=3)
     mask[:] = True
     perm = torch.tensor([2, 0, 3, 1])
@@ -74,6 +79,20 @@ def test_relational_permutation_equivariance(frame):
     pbits, prels = encode(model, obj[:, perm], mask, pact)
     assert (pbits == bits[:, perm]).all()
     assert (prels == rels[:, :, perm][:, :, :, perm]).all()
+
+
+def test_pairwise_relation_of_untouched_pair_ignores_third_object():
+    """With pair heads, moving object 2 leaves the relations between objects 0 and 1 as they were."""
+    model = _model("relational", relation="pairwise")
+    obj, mask, _ = _batch(B=4, N=3, seed=5)
+    mask[:] = True
+    _, rels = encode(model, obj, mask)
+    moved = obj.clone()
+    moved[:, 2, 2:5] += torch.tensor([0.2, -0.1, 0.05])
+    _, mrels = encode(model, moved, mask)
+    assert (mrels[:, :, :2, :2] == rels[:, :, :2, :2]).all()
+    with pytest.raises(ValueError, match="unknown relation"):
+        _model("relational", relation="bilinear")
 
 
 def test_encode_is_deterministic_and_masks_padding():

@@ -30,7 +30,7 @@ def test_reference_solve_executes_and_writes_outputs(tmp_path):
         (["--reference", "--objects", "3", "--goal", "o0 o5"], "unknown object 'o5'"),
         (["--reference", "--objects", "3", "--goal", "o0 o1", "--goal", "o1 o2"], "twice"),
         (["--reference", "--objects", "1", "--goal", "o0 o1"], "--objects"),
-        (["--objects", "3", "--goal", "o0 o1"], "--run and --domain"),
+        (["--run", "runs/x", "--objects", "3", "--goal", "o0 o1"], "--run and --domain"),
         (["--run", "no/such/run", "--domain", "no/such/domain", "--objects", "3", "--goal", "o0 o1"], "does not exist"),
     ],
 )
@@ -53,6 +53,18 @@ def test_planner_timeout_exits_4(tmp_path):
     code = solve.main(["--reference", "--objects", "6", "--goal", "o0 o1 o2 o3 o4 o5", "--timeout", "0.0001",
                        "--out", str(tmp_path / "o")])
     assert code == solve.EXIT_PLANNER
+
+
+def test_missing_planner_reports_the_fix_and_exits_4(tmp_path, capsys, monkeypatch):
+    from unified_planning.shortcuts import get_environment
+
+    factory = get_environment().factory
+    monkeypatch.setattr(type(factory), "engines",
+                        property(lambda self: [e for e in self._engines if e != "fast-downward"]))
+    code = solve.main(["--reference", "--objects", "3", "--goal", "o0 o1", "--out", str(tmp_path / "o")])
+    err = capsys.readouterr().err.strip()
+    assert code == solve.EXIT_PLANNER
+    assert "pip install up-fast-downward" in err and "--planner pyperplan" in err and "\n" not in err
 
 
 class KnockOffOnce:
