@@ -24,11 +24,6 @@ once a stage has run, every later stage is redone from scratch. A stage recorded
 arguments than the current ones is an error (pass --force, or another --out). --force
 redoes everything.
 
-The planning stage runs in a private temporary working directory: Fast Downward's driver
-writes its task to ./output.sas, so planners started from one directory at the same time
-(another benchmark or test in the same checkout) read each other's tasks, and solvable
-problems come back unsolvable or with wrong plans.
-
 Defaults (full mode): 2, 3, 4 objects, 20000 samples each, 420 s of training, --min-support
 200, planning 2..6 objects with 20 problems each; OUT = runs/reproduce, and the summary is
 also copied to benchmarks/results/reproduce.{json,md}. --quick: 2 and 3 objects, 1500
@@ -46,13 +41,10 @@ are kept, rerun the same command to resume).
 from __future__ import annotations
 
 import argparse
-import contextlib
-import importlib
 import json
 import os
 import shutil
 import sys
-import tempfile
 import time
 from dataclasses import asdict, dataclass
 from pathlib import Path
@@ -265,38 +257,11 @@ def _clear(cfg: ReproduceConfig, stage: str) -> None:
         shutil.rmtree(target)
 
 
-@contextlib.contextmanager
-def _private_cwd():
-    """Run inside a fresh temporary working directory. Fast Downward's driver writes its
-    translator output to ./output.sas and deletes it afterwards, so two planners started
-    from one directory at once (another benchmark or test in the same checkout) read or
-    delete each other's task, and a solvable problem comes back 'unsolvable'."""
-    before = os.getcwd()
-    with tempfile.TemporaryDirectory(prefix="reproduce-fd-") as tmp:
-        os.chdir(tmp)
-        try:
-            yield
-        finally:
-            os.chdir(before)
-
-
-def _absolute(argv: list[str], flags=("--run", "--domain", "--out")) -> list[str]:
-    return [os.path.abspath(a) if i and argv[i - 1] in flags else a for i, a in enumerate(argv)]
-
-
 def _call(stage: str, argv: list[str], log: Path):
     """Run one entry point in-process; its one-line errors become StageFailed."""
-    if stage == "planning":  # the planner runs in a private directory: paths made absolute first
+    if stage == "planning":
         import benchmarks.planning as mod
-
-        # the planning code imports lazily: import it here, before the working directory changes
-        for name in ("perception.world", "planning.execute", "planning.goals", "planning.learned",
-                     "planning.solve", "tqdm"):
-            importlib.import_module(name)
-
-        with _private_cwd():
-            return _check(stage, mod, lambda: mod.main(_absolute(argv)), log)
-    if stage == "collect":
+    elif stage == "collect":
         from perception import collect as mod
     elif stage == "train":
         from learning import train as mod
