@@ -18,6 +18,7 @@ from __future__ import annotations
 import argparse
 import json
 import sys
+import time
 from dataclasses import asdict, dataclass, replace
 from pathlib import Path
 from typing import Callable
@@ -149,9 +150,13 @@ def binarise(encode_fn: EncodeFn, obj_pre, obj_post, action, mask, batch_size: i
 # Report and entry point
 # ------------------------------------------------------------------------------------------
 def report_markdown(cfg: ExtractConfig, ds: SymbolicDataset, ops: OperatorSet,
-                    heldout: float | None) -> str:
+                    heldout: float | None, timing: dict | None = None) -> str:
     st = ops.stats
-    lines = [f"# Symbolic domain from `{cfg.run}` on `{cfg.data}`", "",
+    lines = [f"# Symbolic domain from `{cfg.run}` on `{cfg.data}`", ""]
+    if timing:
+        lines += [f"Extraction time: {sum(timing.values()):.1f} s ("
+                  + ", ".join(f"{k} {v:.1f} s" for k, v in timing.items()) + ").", ""]
+    lines += [
              "## Symbolic dataset", "", ds.summary_markdown(), "",
              "## Operators", "",
              f"- {len(ops)} operators in {len(ops.groups)} groups of action kinds (g, r): "
@@ -170,6 +175,7 @@ def report_markdown(cfg: ExtractConfig, ds: SymbolicDataset, ops: OperatorSet,
 
 
 def run(cfg: ExtractConfig) -> dict:
+    t0 = time.perf_counter()
     encode_fn = load_encoder(cfg.run)
     data = load_transitions(cfg.data)
     try:
@@ -183,6 +189,8 @@ def run(cfg: ExtractConfig) -> dict:
     out = Path(cfg.out)
     out.mkdir(parents=True, exist_ok=True)
     paths = {"symbols": ds.save(out / "symbols.npz")}
+    timing = {"binarisation": time.perf_counter() - t0}
+    t0 = time.perf_counter()
     rng = np.random.default_rng(cfg.seed)
     train, test = ds, None
     if 0 < cfg.holdout < 1 and ds.n_samples >= 20:
@@ -203,10 +211,13 @@ def run(cfg: ExtractConfig) -> dict:
     if heldout is not None:
         ops = replace(ops, stats={**ops.stats, "heldout_exact_match": heldout,
                                   "heldout_samples": test.n_samples})
+    timing["operator learning"] = time.perf_counter() - t0
+    t0 = time.perf_counter()
     paths["operators"] = ops.save(out / "operators.json")
     paths["domain"] = write_domain(ops, out / "domain.pddl")
     paths["domain_prob"] = write_prob_domain(ops, out / "domain_prob.pddl")
-    paths["report"] = write_text_atomic(out / "report.md", report_markdown(cfg, ds, ops, heldout))
+    timing["writing"] = time.perf_counter() - t0
+    paths["report"] = write_text_atomic(out / "report.md", report_markdown(cfg, ds, ops, heldout, timing))
     paths["config"] = write_text_atomic(out / "config.json", json.dumps(asdict(cfg), indent=1) + "\n")
     return paths
 

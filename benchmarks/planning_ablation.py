@@ -1,0 +1,108 @@
+"""What each planning choice buys: the learned domain with one choice switched back at a time.
+
+    python -m benchmarks.planning_ablation --run runs/main_pair --domain domains/main_pair_small \
+        [--problems 20] [--objects 2 3 4 5 6]
+
+Runs `benchmarks.planning` (the same seeded problems, indices 0..problems-1) once per
+variant, each in benchmarks/results/ablation/<variant>/ (resumable, like the benchmark), and
+writes benchmarks/results/planning_ablation.json and .md: physical success per object count.
+Variants:
+    default          --actions centred-first --goal-mode adjacent --monitor plan
+    actions_all      plan with every learned operator (offsets included) from the start
+    goal_relations   goal literals over every pair of a tower, not only adjacent blocks
+    monitor_state    replan on any mismatch between predicted and observed symbols
+Finished rows of benchmarks/results/raw/planning.jsonl (the main benchmark, same problems)
+are reused: its reference rows for every variant but monitor_state (which changes the
+reference run too), and its learned rows for the default (a row only counts for the run and
+domain it was made with: benchmarks.planning keys rows by them).
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+from benchmarks import planning as bench
+from benchmarks.common import git_head, machine, machine_text
+
+RESULTS = Path(__file__).resolve().parent / "results"
+VARIANTS = {
+    "default": [],
+    "actions_all": ["--actions", "all"],
+    "goal_relations": ["--goal-mode", "relations"],
+    "monitor_state": ["--monitor", "state"],
+}
+LABELS = {
+    "default": "default (centred-first, adjacent goal, plan monitor)",
+    "actions_all": "all operators from the start",
+    "goal_relations": "goal over every pair of a tower",
+    "monitor_state": "replan on any symbol mismatch",
+}
+
+
+def _seed_rows(out: Path, problems: int, learned_too: bool) -> None:
+    """Copy finished rows of the main benchmark (same problems, same code path): its
+    reference rows, and with `learned_too` its learned ones (the default variant)."""
+    main_raw, raw = RESULTS / "raw" / "planning.jsonl", out / "raw" / "planning.jsonl"
+    if raw.exists() or not main_raw.exists():
+        return
+    raw.parent.mkdir(parents=True, exist_ok=True)
+    rows = [l for l in main_raw.read_text().splitlines()
+            if l.strip() and (r := json.loads(l))["index"] < problems
+            and ((r["domain"] == "reference" and r.get("model", "") == "") or (learned_too and r["domain"] == "learned"))]
+    raw.write_text("".join(r + "\n" for r in rows))
+
+
+def main(argv=None) -> int:
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--run", required=True)
+    p.add_argument("--domain", required=True)
+    p.add_argument("--problems", type=int, default=20)
+    p.add_argument("--objects", type=int, nargs="+", default=[2, 3, 4, 5, 6])
+    p.add_argument("--variants", nargs="+", choices=list(VARIANTS), default=list(VARIANTS))
+    p.add_argument("--timeout", type=float, default=10.0)
+    p.add_argument("--results", default=str(RESULTS))
+    a = p.parse_args(argv)
+    results = Path(a.results)
+    table = {}
+    for name in a.variants:
+        out = results / "ablation" / name
+        if name != "monitor_state":
+            _seed_rows(out, a.problems, learned_too=name == "default")
+        code = bench.main(["--run", a.run, "--domain", a.domain, "--problems", str(a.problems),
+                           "--objects", *map(str, a.objects), "--timeout", str(a.timeout),
+                           "--out", str(out), *VARIANTS[name]])
+        if code != 0:
+            print(f"error: variant {name}: benchmarks.planning exited {code}", file=sys.stderr)
+            return code
+        table[name] = json.loads((out / "planning.json").read_text())["summary"]
+    meta = {"command": "python -m benchmarks.planning_ablation " + " ".join(argv if argv is not None else sys.argv[1:]),
+            "machine": machine(), "git_head": git_head()}
+    (results / "planning_ablation.json").write_text(json.dumps({"meta": meta, "table": table}, indent=1))
+    lines = ["# Planning ablation: the learned domain with one choice switched back", "",
+             f"Command: `{meta['command']}`  ", f"Machine: {machine_text(meta['machine'])}; code {meta['git_head']}.  ",
+             f"{a.problems} problems per object count (the first {a.problems} of benchmarks.planning); "
+             "physical success, learned domain (reference domain in the last row).", "",
+             "| variant | " + " | ".join(f"{n} objects" for n in a.objects) + " |",
+             "|---|" + "---|" * len(a.objects)]
+    for name, summary in table.items():
+        cells = [f"{summary[f'learned/{n}']['success_rate']:.0%}" for n in a.objects]
+        lines.append(f"| {LABELS[name]} | " + " | ".join(cells) + " |")
+    ref = next(iter(table.values()))
+    lines.append("| reference domain (true predicates) | " + " | ".join(
+        f"{ref[f'reference/{n}']['success_rate']:.0%}" for n in a.objects) + " |")
+    lines += ["", "Replans per problem and median planning time (s) of the learned domain:", "",
+              "| variant | " + " | ".join(f"{n} objects" for n in a.objects) + " |",
+              "|---|" + "---|" * len(a.objects)]
+    for name, summary in table.items():
+        cells = [f"{summary[f'learned/{n}']['mean_replans']:.2f}, {summary[f'learned/{n}']['planning_s_median']:.2f} s"
+                 for n in a.objects]
+        lines.append(f"| {LABELS[name]} | " + " | ".join(cells) + " |")
+    (results / "planning_ablation.md").write_text("\n".join(lines) + "\n")
+    print("\n".join(lines))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
