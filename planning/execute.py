@@ -59,6 +59,23 @@ class ExecutionReport:
         return asdict(self)
 
 
+def plan_preferred(adapter, features, planner: str = "fast-downward", timeout: float = 30.0):
+    """Plan with the adapter's preferred actions, then, while that finds no plan, with its
+    less preferred ones (adapters with `action_sets`, e.g. the learned domain's centred
+    operators first). -> (problem, PlanResult, planning seconds in all, index of the set)."""
+    problem = adapter.problem(features)
+    result = plan(problem, planner, timeout)
+    seconds, fallback = result.time_s, 0
+    while result.status == "unsolvable" and getattr(adapter, "action_sets", None):
+        wider = adapter.problem(features, fallback + 1)
+        if wider is None:
+            break
+        fallback += 1
+        problem, result = wider, plan(wider, planner, timeout)
+        seconds += result.time_s
+    return problem, result, seconds, fallback
+
+
 def run(world: TabletopWorld, adapter, towers, planner: str = "fast-downward", timeout: float = 30.0,
         max_replans: int = 3, max_steps: int = 40, on_step=None, monitor: str = "plan") -> ExecutionReport:
     """Plan from the world's current scene to the goal, execute, monitor and replan."""
@@ -69,17 +86,7 @@ def run(world: TabletopWorld, adapter, towers, planner: str = "fast-downward", t
     executed = 0
     exec_start = None
     for attempt in range(max_replans + 1):
-        problem = adapter.problem(features)
-        result = plan(problem, planner, timeout)
-        seconds = result.time_s
-        fallback = 0
-        while result.status == "unsolvable" and getattr(adapter, "action_sets", None):
-            wider = adapter.problem(features, fallback + 1)  # an adapter's less preferred actions
-            if wider is None:
-                break
-            fallback += 1
-            problem, result = wider, plan(wider, planner, timeout)
-            seconds += result.time_s
+        problem, result, seconds, fallback = plan_preferred(adapter, features, planner, timeout)
         report.planning_seconds.append(seconds)
         if result.status != "solved":
             report.status = "no-plan" if result.status == "unsolvable" else "planner-failed"

@@ -47,7 +47,6 @@ def centred_only(operators):
     return replace(operators, operators=keep)
 
 
-
 class LearnedAdapter:
     def __init__(self, model, operators, goal_features: np.ndarray, towers, goal_mode: str = "adjacent",
                  actions: str = "centred-first"):

@@ -100,7 +100,7 @@ def solve(cfg: SolveConfig) -> int:
     from perception.render import render, save_png
     from perception.world import TabletopWorld
     from planning import execute, goals
-    from planning.planner import PLANNERS, check_installed, plan, pretty
+    from planning.planner import PLANNERS, check_installed, pretty
 
     out = pathlib.Path(cfg.out)
     try:
@@ -144,16 +144,16 @@ def solve(cfg: SolveConfig) -> int:
             print(f"error: {err}", file=sys.stderr)
             return EXIT_BAD_INPUT
         frames = [render(world)] if cfg.render else []
-        problem = adapter.problem(initial)
         from symbolic.pddl import write_problem
 
-        write_problem(problem, out / "problem.pddl")
         if not cfg.execute:
-            result = plan(problem, cfg.planner, cfg.timeout)
-            report = {"status": result.status, "plan": pretty(result), "planning_seconds": result.time_s,
+            problem, result, seconds, _ = execute.plan_preferred(adapter, initial, cfg.planner, cfg.timeout)
+            write_problem(problem, out / "problem.pddl")
+            report = {"status": result.status, "plan": pretty(result), "planning_seconds": seconds,
                       "message": result.message}
             code = {"solved": EXIT_REACHED, "unsolvable": EXIT_NO_PLAN}.get(result.status, EXIT_PLANNER)
         else:
+            write_problem(adapter.problem(initial), out / "problem.pddl")  # the first, preferred one
             start = time.perf_counter()
             rep = execute.run(world, adapter, towers, cfg.planner, cfg.timeout, cfg.max_replans, monitor=cfg.monitor,
                               on_step=(lambda w: frames.append(render(w))) if cfg.render else None)

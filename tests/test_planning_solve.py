@@ -100,3 +100,39 @@ def test_mismatch_triggers_replanning(max_replans, reached):
     assert report.success is reached
     assert report.replans == (1 if reached else 0)
     assert report.status == ("reached" if reached else "not-reached")
+
+
+class StackBystanders:
+    """A world whose first executed action also puts bystander o3 on bystander o4: the
+    observed atoms differ from the prediction, but nothing the rest of the plan needs."""
+
+    def __init__(self, world):
+        self.world, self.done = world, False
+
+    def __getattr__(self, name):
+        return getattr(self.world, name)
+
+    def execute(self, action):
+        result = self.world.execute(action)
+        if not self.done:
+            self.done = True
+            x, y, _ = self.world.observe()[4, 2:5]
+            pb.resetBasePositionAndOrientation(self.world.bodies[3], (x, y, Z + 0.076), (0, 0, 0, 1),
+                                               physicsClientId=self.world.client)
+            self.world.settle()
+        return result
+
+
+@pytest.mark.parametrize("monitor, replans", [("plan", 0), ("state", 1)])
+def test_plan_monitor_goes_on_when_the_rest_of_the_plan_still_works(monitor, replans):
+    positions = ((0.6, -0.3, Z + 0.025), (0.75, 0.0, Z + 0.025), (0.6, 0.3, Z + 0.025),
+                 (0.9, -0.35, Z + 0.025), (0.9, 0.35, Z + 0.025))
+    scene = goals.Scene((SHORT,) * 5, positions)
+    towers = [(1, 2, 0)]
+    with TabletopWorld() as world:
+        world.place(scene.types, scene.positions)
+        world.settle()
+        report = execute.run(StackBystanders(world), execute.ReferenceAdapter(towers), towers, monitor=monitor)
+    assert not report.steps[0].match and "on(o3, o4)" in report.steps[0].observed
+    assert report.steps[0].plan_still_valid is (monitor == "plan")
+    assert report.success and report.replans == replans

@@ -1,0 +1,55 @@
+"""planning.learned on the embedded default: goal literals and the centred-first action sets."""
+
+from dataclasses import replace
+
+import pytest
+
+from learning.checkpoint import load_model
+from learning.default import DEFAULT_DOMAIN, DEFAULT_RUN
+from perception.world import TabletopWorld
+from planning import goals
+from planning.learned import LearnedAdapter, centred_only
+from symbolic.operators import OperatorSet
+
+pytestmark = pytest.mark.sim
+
+
+@pytest.fixture(scope="module")
+def default():
+    model, _ = load_model(DEFAULT_RUN / "model.pt")
+    ops = OperatorSet.load(DEFAULT_DOMAIN / "operators.json")
+    scene = goals.random_scene(4, 2)
+    towers = [(0, 1, 2, 3)]
+    with TabletopWorld() as world:
+        goal_features = goals.build_goal_scene(world, scene, towers, seed=2)
+    return model, ops, goal_features, towers
+
+
+def test_adjacent_goal_names_only_neighbouring_pairs(default):
+    model, ops, goal_features, towers = default
+    heads = ops.n_heads
+    adjacent = LearnedAdapter(model, ops, goal_features, towers, "adjacent").goal_literals
+    every_pair = LearnedAdapter(model, ops, goal_features, towers, "relations").goal_literals
+    assert len(adjacent) == 3 * 2 * heads  # 3 neighbouring pairs, both directions, every head
+    assert len(every_pair) == 4 * 3 * heads and set(adjacent) <= set(every_pair)
+    assert not any(" o0 o2)" in l or " o0 o3)" in l or " o1 o3)" in l for l in adjacent)
+
+
+def test_centred_first_plans_with_centred_operators_then_all(default):
+    model, ops, goal_features, towers = default
+    adapter = LearnedAdapter(model, ops, goal_features, towers, actions="centred-first")
+    first, second = adapter.action_sets
+    assert all(op.offsets == ((0, 0),) for op in first) and len(first) < len(second) == len(ops)
+    adapter.problem(goal_features, fallback=1)
+    assert adapter.operators is second  # the set that planned is the one to_action executes
+    assert adapter.problem(goal_features, fallback=2) is None
+    assert len(LearnedAdapter(model, ops, goal_features, towers, actions="all").action_sets) == 1
+
+
+def test_a_domain_without_centred_operators(default):
+    model, ops, goal_features, towers = default
+    off_centre = replace(ops, operators=tuple(op for op in ops if (0, 0) not in op.offsets))
+    with pytest.raises(ValueError, match="no operator for the centred action"):
+        centred_only(off_centre)
+    adapter = LearnedAdapter(model, off_centre, goal_features, towers)  # centred-first: all of them
+    assert adapter.action_sets == [off_centre]
