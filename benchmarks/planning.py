@@ -9,8 +9,11 @@ two towers. Each problem is planned (Fast Downward, lama-first) and executed in 
 simulator with monitoring and replanning, in the learned domain and in the reference
 domain over true predicates. Reported per object count and domain: physical success rate,
 plan-found rate, plan length vs the minimum number of moves, replans, planning time
-(median, p95 of the first planner call). Problem seeds start at 10_000, away from the
-collection seeds. Writes benchmarks/results/planning.json and planning.md; finished
+(median, p95 of the first planning round: the preferred operators and, when they
+find no plan, the fallback). Problem seeds start at 10_000, away from the
+collection seeds. The learned domain is used as `planning.solve` uses it: --goal-mode
+(adjacent), --actions (centred-first), --monitor (plan); benchmarks.planning_ablation
+switches them one at a time. Writes benchmarks/results/planning.json and planning.md; finished
 problems are kept in benchmarks/results/raw/planning.jsonl, so a rerun resumes.
 """
 
@@ -104,7 +107,9 @@ def markdown(summary: dict, meta: dict) -> str:
         "",
         f"Command: `{meta['command']}`  ",
         f"Machine: {meta['machine']['nproc']} cores, {meta['machine']['cpu_model']}, load average "
-        f"{meta['machine']['loadavg_1_5_15']}; code {meta['git_head']}; planner {meta['planner']}.",
+        f"{meta['machine']['loadavg_1_5_15']}; code {meta['git_head']}; planner {meta['planner']}; "
+        f"learned domain with --goal-mode {meta.get('goal_mode')} --actions {meta.get('actions')} "
+        f"--monitor {meta.get('monitor')}.",
         "",
         "| domain | objects | problems | success (physical) | symbolic success | plan found | plan length / min moves | replans | planning s median | p95 |",
         "|---|---|---|---|---|---|---|---|---|---|",
