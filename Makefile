@@ -23,7 +23,7 @@ test-slow: venv
 
 ## the main job: plan and execute a 4-block tower with the embedded default model and domain
 demo: venv
-	$(BIN)/python -m planning.solve --objects 4 --seed 2 --goal "o0 o1 o2 o3" --execute --render --out plans/demo
+	$(BIN)/python -m planning.solve --objects 4 --seed 3 --goal "o0 o1 o2 o3" --execute --render --out plans/demo
 
 ## the whole pipeline from scratch into runs/reproduce (30-60 minutes here; resumes when rerun);
 ## summary also in benchmarks/results/reproduce.{json,md}

@@ -22,15 +22,19 @@ from perception.world import MAX_OBJECTS, TABLE_TOP_Z, Action, TabletopWorld, Wo
 
 def render(world: TabletopWorld, width: int = 640, height: int = 480, distance: float = 1.9,
            yaw: float = 55.0, pitch: float = -28.0, target=(0.5, 0.0, None)) -> np.ndarray:
-    """(H, W, 3) uint8 image of the world's current state."""
+    """(H, W, 3) uint8 image of the world's current state; the world steps on as if it had
+    not been rendered (the arm's picture copy is removed again)."""
     world.arm.show_arm()
     cid = dict(physicsClientId=world.client)
-    look_at = (target[0], target[1], TABLE_TOP_Z + 0.3 if target[2] is None else target[2])
-    view = pb.computeViewMatrixFromYawPitchRoll(look_at, distance, yaw, pitch, 0.0, 2, **cid)
-    proj = pb.computeProjectionMatrixFOV(50.0, width / height, 0.05, 5.0, **cid)
-    _, _, rgba, _, _ = pb.getCameraImage(
-        width, height, view, proj, renderer=pb.ER_TINY_RENDERER, lightDirection=(1.0, -1.0, 2.0), **cid
-    )
+    try:
+        look_at = (target[0], target[1], TABLE_TOP_Z + 0.3 if target[2] is None else target[2])
+        view = pb.computeViewMatrixFromYawPitchRoll(look_at, distance, yaw, pitch, 0.0, 2, **cid)
+        proj = pb.computeProjectionMatrixFOV(50.0, width / height, 0.05, 5.0, **cid)
+        _, _, rgba, _, _ = pb.getCameraImage(
+            width, height, view, proj, renderer=pb.ER_TINY_RENDERER, lightDirection=(1.0, -1.0, 2.0), **cid
+        )
+    finally:
+        world.arm.hide_arm()
     return np.asarray(rgba, dtype=np.uint8).reshape(height, width, 4)[:, :, :3]
 
 

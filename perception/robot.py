@@ -189,6 +189,13 @@ class Arm:
             angle = pb.getJointState(self.ur10, j, physicsClientId=self.arm_client)[0]
             pb.resetJointState(self.visual_ur10, j, angle, **cid)
 
+    def hide_arm(self) -> None:
+        """Remove the picture copy again: a body left in the physics client changes how the
+        world steps (an extra multibody in the solver and in the bounding-box checks)."""
+        if self.visual_ur10 is not None:
+            pb.removeBody(self.visual_ur10, physicsClientId=self.client)
+            self.visual_ur10 = None
+
     def close(self) -> None:
         if self.arm_client != self.client and pb.isConnected(self.arm_client):
             pb.disconnect(self.arm_client)

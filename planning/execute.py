@@ -132,7 +132,7 @@ def run(world: TabletopWorld, adapter, towers, planner: str = "fast-downward", t
         report.execution_seconds = time.perf_counter() - exec_start
     report.symbolic_success = adapter.goal_holds(adapter.atoms(features))
     report.success = towers_stand(features, towers)
-    if report.status == "not-reached" and report.success:
+    if report.success:  # physics is the judge, whatever the symbols or a last replan said
         report.status = "reached"
     return report
 

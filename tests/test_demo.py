@@ -40,6 +40,10 @@ def test_demo_reaches_the_goal_and_runs_twice(tmp_path, capsys):
     assert "plan: pick-place" in printed and "outcome: reached" in printed
     report = json.loads((out / "report.json").read_text())
     assert report["success"] and len(report["towers"][0]) == 4
+    # the pictures do not change the physics: without --render, the same final poses
+    plain = [a for a in argv if a != "--render"] + ["--out", str(tmp_path / "plain")]
+    assert solve.main(plain) == solve.EXIT_REACHED
+    assert json.loads((tmp_path / "plain" / "report.json").read_text())["final_positions"] == report["final_positions"]
     for name in ("initial.png", "goal.png", "final.png", "execution.gif", "problem.pddl", "plan.txt"):
         assert (out / name).stat().st_size > 0, name
 
