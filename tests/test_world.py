@@ -125,4 +125,3 @@ def test_random_layouts_do_not_overlap():
             w.settle()
             assert np.abs(w.observe()[:, 2:5] - before[:, 2:5]).max() < 0.003
             assert not predicates.on(w.observe()).any()
-
