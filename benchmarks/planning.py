@@ -164,11 +164,9 @@ def main(argv=None) -> int:
     raw = out / "raw" / "planning.jsonl"
     raw.parent.mkdir(parents=True, exist_ok=True)
     key = lambda r: (r["domain"], r["objects"], r["index"], r.get("model", ""))  # noqa: E731
-    model_id = f"{args.run}|{args.domain}" if learned else ""
-    if learned:  # rows of another goal mode or action set are other experiments
-        model_id += f"|{args.goal_mode}|{args.actions}"
+    # a row counts only for the experiment it was made in: model, domain, and the choices
     ref_id = "" if args.monitor == "plan" else f"monitor={args.monitor}"
-    model_id += f"|{ref_id}" if learned and ref_id else ""
+    model_id = "|".join(filter(None, (args.run, args.domain, args.goal_mode, args.actions, ref_id))) if learned else ""
     done = {}
     if raw.exists():
         for line in raw.read_text().splitlines():

@@ -30,13 +30,12 @@ KEEP = ("model_config", "model", "normaliser", "train_config", "state")
 
 def export(run: str | os.PathLike, domain: str | os.PathLike, out: str | os.PathLike) -> Path:
     run, domain, out = Path(run), Path(domain), Path(out)
-    ckpt = checkpoint.load(run / "model.pt")
+    model, meta = checkpoint.load_model(run / "model.pt")  # it must rebuild before we ship it
     missing = [f for f in DOMAIN_FILES if not (domain / f).is_file()]
     if missing:
         raise checkpoint.CheckpointError(f"{domain}: not a domain folder (missing {', '.join(missing)})")
-    checkpoint.load_model(run / "model.pt")  # it must rebuild before we ship it
     (out / "domain").mkdir(parents=True, exist_ok=True)
-    slim = {k: ckpt[k] for k in KEEP if k in ckpt}
+    slim = {**{k: meta[k] for k in KEEP if k in meta}, "model": model.state_dict()}
     tmp = out / "model.pt.tmp"
     torch.save(slim, tmp)
     os.replace(tmp, out / "model.pt")

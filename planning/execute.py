@@ -2,7 +2,10 @@
 
 A *domain adapter* tells this loop how to talk about a scene in a domain's vocabulary:
 
-    problem(features) -> unified_planning Problem   (initial state observed, goal set)
+    problem(features, fallback=0) -> Problem or None (initial state observed, goal set;
+                                      fallback k: the k-th less preferred action set, None
+                                      when there is none; the last one asked for is the
+                                      one `to_action` executes)
     atoms(features)   -> set of atom strings        (what the domain observes)
     goal_holds(atoms) -> bool                       (the goal, read symbolically)
     to_action(step, features) -> perception Action  (how a plan step runs on the robot)
@@ -61,12 +64,12 @@ class ExecutionReport:
 
 def plan_preferred(adapter, features, planner: str = "fast-downward", timeout: float = 30.0):
     """Plan with the adapter's preferred actions, then, while that finds no plan, with its
-    less preferred ones (adapters with `action_sets`, e.g. the learned domain's centred
-    operators first). -> (problem, PlanResult, planning seconds in all, index of the set)."""
+    less preferred ones (e.g. the learned domain's centred operators first).
+    -> (problem, PlanResult, planning seconds in all, index of the action set)."""
     problem = adapter.problem(features)
     result = plan(problem, planner, timeout)
     seconds, fallback = result.time_s, 0
-    while result.status == "unsolvable" and getattr(adapter, "action_sets", None):
+    while result.status == "unsolvable":
         wider = adapter.problem(features, fallback + 1)
         if wider is None:
             break
@@ -116,7 +119,7 @@ def run(world: TabletopWorld, adapter, towers, planner: str = "fast-downward", t
             match = observed == predicted
             still_valid = match
             if not match and monitor == "plan":  # after the last step: does the goal hold?
-                here = adapter.problem(features, fallback) if fallback else adapter.problem(features)
+                here = adapter.problem(features, fallback)
                 still_valid = plan_reaches_goal(here, result.actions[k + 1:])
             report.steps.append(StepRecord(steps_text[k], asdict(action), outcome.grasp_ok,
                                            sorted(predicted), sorted(observed), match, still_valid))
@@ -171,8 +174,9 @@ class ReferenceAdapter:
     def goal_holds(self, atoms: set[str]) -> bool:
         return self.goal_atoms <= atoms
 
-    def problem(self, features):
-        return self._reference.reference_problem(features, self.towers)
+    def problem(self, features, fallback: int = 0):
+        """One action set (stack, put-beside): no fallback."""
+        return self._reference.reference_problem(features, self.towers) if fallback == 0 else None
 
     def atoms(self, features):
         return self._reference.observed_atoms(features)

@@ -67,9 +67,8 @@ def test_missing_planner_reports_the_fix_and_exits_4(tmp_path, capsys, monkeypat
     assert "pip install up-fast-downward" in err and "--planner pyperplan" in err and "\n" not in err
 
 
-class KnockOffOnce:
-    """A world whose first executed action is undone by a push: the placed block is put
-    back on the table, as if it had slipped off."""
+class PerturbOnce:
+    """A world that, right after its first executed action, is pushed by `perturb`."""
 
     def __init__(self, world):
         self.world, self.done = world, False
@@ -81,11 +80,21 @@ class KnockOffOnce:
         result = self.world.execute(action)
         if not self.done:
             self.done = True
-            body = self.world.bodies[action.grasp_obj]
-            pb.resetBasePositionAndOrientation(body, (0.9, -0.4, Z + 0.025), (0, 0, 0, 1),
-                                               physicsClientId=self.world.client)
+            self.perturb(action)
             self.world.settle()
         return result
+
+    def move(self, index, position):
+        pb.resetBasePositionAndOrientation(self.world.bodies[index], position, (0, 0, 0, 1),
+                                           physicsClientId=self.world.client)
+
+
+class KnockOffOnce(PerturbOnce):
+    """The first action is undone: the placed block is put back on the table, as if it had
+    slipped off."""
+
+    def perturb(self, action):
+        self.move(action.grasp_obj, (0.9, -0.4, Z + 0.025))
 
 
 @pytest.mark.parametrize("max_replans, reached", [(2, True), (0, False)])
@@ -102,25 +111,13 @@ def test_mismatch_triggers_replanning(max_replans, reached):
     assert report.status == ("reached" if reached else "not-reached")
 
 
-class StackBystanders:
-    """A world whose first executed action also puts bystander o3 on bystander o4: the
-    observed atoms differ from the prediction, but nothing the rest of the plan needs."""
+class StackBystanders(PerturbOnce):
+    """The first action also puts bystander o3 on bystander o4: the observed atoms differ
+    from the prediction, but nothing the rest of the plan needs."""
 
-    def __init__(self, world):
-        self.world, self.done = world, False
-
-    def __getattr__(self, name):
-        return getattr(self.world, name)
-
-    def execute(self, action):
-        result = self.world.execute(action)
-        if not self.done:
-            self.done = True
-            x, y, _ = self.world.observe()[4, 2:5]
-            pb.resetBasePositionAndOrientation(self.world.bodies[3], (x, y, Z + 0.076), (0, 0, 0, 1),
-                                               physicsClientId=self.world.client)
-            self.world.settle()
-        return result
+    def perturb(self, action):
+        x, y, _ = self.world.observe()[4, 2:5]
+        self.move(3, (x, y, Z + 0.076))
 
 
 @pytest.mark.parametrize("monitor, replans", [("plan", 0), ("state", 1)])
