@@ -13,10 +13,11 @@ grasped object, as Table I; --frame state writes *_state files) and scored with 
 test split of its dataset. Welch's t-test (scipy.stats.ttest_ind, equal_var=False)
 compares Relational DeepSym with each baseline over the seeds.
 
-Every run lives in RESULTS/raw/effect_prediction[_quick]/<t600s|e50>/<dataset>/<model>/seed<k>/
+Every run lives in RESULTS/raw/NAME/<t600s|e50>/<dataset>/<model>/seed<k>/ (NAME: --name, default
+effect_prediction[_quick]; give each data folder its own name)
 (by training length, so another --time-budget starts new runs) and is kept: a finished run (done.json) is skipped, an interrupted one resumes from its last.pt,
 so re-running the command continues where it stopped. Outputs in RESULTS/:
-effect_prediction[_quick].json and .md (mean ± std over seeds, p-values, the paper's
+NAME.json and .md (mean ± std over seeds, p-values, the paper's
 Table I beside it, training time per run), _curves.png (validation error vs training
 time) and _sequence.png (position error vs number of actions).
 
@@ -33,6 +34,7 @@ from typing import Optional
 
 import numpy as np
 
+from benchmarks.common import git_head, machine, machine_text
 from learning import evaluate as lev, train as ltrain
 from learning.cli import Parser, fail, note, write_json, write_text
 
@@ -73,6 +75,7 @@ class Config:
     threads: int = 2
     train_args: list = field(default_factory=list)  # extra learning.train flags
     no_train: bool = False              # only tabulate the runs already finished
+    name: Optional[str] = None          # output name (default effect_prediction[_quick][_FRAME])
 
 
 def parse(argv=None) -> Config:
@@ -91,6 +94,8 @@ def parse(argv=None) -> Config:
     p.add_argument("--threads", type=int, default=2)
     p.add_argument("--train-args", nargs="+", default=[], help="extra learning.train flags, e.g. --train-args=--lr=1e-3")
     p.add_argument("--no-train", action="store_true", help="tabulate finished runs only")
+    p.add_argument("--name", help="output name: RESULTS/NAME.json/.md and RESULTS/raw/NAME/ "
+                   "(default effect_prediction[_quick][_FRAME]); one name per data folder")
     cfg = Config(**vars(p.parse_args(argv)))
     if cfg.quick:
         cfg.time_budget, cfg.epochs = min(cfg.time_budget, 15.0), None
@@ -111,11 +116,28 @@ def dataset_args(cfg: Config, name: str) -> Optional[list]:
     return ["--data", *explicit] if explicit else None
 
 
-def one_run(cfg: Config, data_args: list, model: str, seed: int, run_dir: str) -> dict:
+def data_text(cfg: Config) -> str:
+    if cfg.data:
+        return f"`{cfg.data}` (its 2-, 3- and 4-object scenes and their union)"
+    return "; ".join(f"{k} objects: {' '.join(v)}" for k, v in
+                     (("2", cfg.data_2), ("3", cfg.data_3), ("4", cfg.data_4), ("2-4", cfg.data_2_4)) if v)
+
+
+def by_objects(res: dict) -> dict:
+    """{object count: test error (cm)} of a mixed-count run's evaluation (empty otherwise)."""
+    return {n: v["sum_cm"] for n, v in res.get("effect_by_objects", {}).items()}
+
+
+def one_run(cfg: Config, data_args: list, model: str, seed: int, run_dir: str, mixed: bool = False) -> dict:
     done_path = os.path.join(run_dir, "done.json")
     if os.path.isfile(done_path):
         with open(done_path) as f:
-            return json.load(f)
+            out = json.load(f)
+        if mixed and "by_objects" not in out:  # finished before per-count scores existed: add them
+            res = lev.main(["--run", run_dir, "--no-plots", "--threads", str(cfg.threads)])
+            out["by_objects"] = by_objects(res)
+            write_json(done_path, out)
+        return out
     length = ["--epochs", str(cfg.epochs)] if cfg.epochs else ["--time-budget", str(cfg.time_budget)]
     summary = ltrain.main([*data_args, *TRAIN_FLAGS[model], "--seed", str(seed), "--out", run_dir,
                            *length, "--frame", cfg.frame, "--threads", str(cfg.threads), "--resume", "--no-progress",
@@ -128,7 +150,8 @@ def one_run(cfg: Config, data_args: list, model: str, seed: int, run_dir: str) -
            "epochs": summary["epochs"], "best_epoch": summary["best_epoch"],
            "samples_per_s": float(np.median([r["samples_per_s"] for r in curve])),
            "curve": [[r["wall_s"], r["val_error_cm"]] for r in curve],
-           "sequence": {k: res["sequence"][k] for k in ("k", "model", "true_effects", "no_motion")}}
+           "sequence": {k: res["sequence"][k] for k in ("k", "model", "true_effects", "no_motion")},
+           "by_objects": by_objects(res)}
     write_json(done_path, out)
     return out
 
@@ -152,6 +175,11 @@ def summarise(runs: dict) -> dict:
                       "train_s": float(np.mean([r["train_s"] for r in rs])),
                       "epochs": float(np.mean([r["epochs"] for r in rs])),
                       "samples_per_s": float(np.mean([r["samples_per_s"] for r in rs]))}
+            counts = sorted({n for r in rs for n in r.get("by_objects", {})}, key=int)
+            if counts:  # a mixed-count run scored on each count's test scenes
+                row[m]["by_objects"] = {n: {"mean": float(np.mean([r["by_objects"][n] for r in rs])),
+                                            "std": float(np.std([r["by_objects"][n] for r in rs], ddof=1))
+                                            if len(rs) > 1 else 0.0} for n in counts}
         for r in RELATIONAL:
             if r in row:
                 for m in ("deepsym", "attentive"):
@@ -171,6 +199,7 @@ def markdown(cfg: Config, table: dict, elapsed: float) -> str:
              "p: Welch's t-test of that relational model against that baseline. Relational, pair heads: "
              "our variant whose relation heads are a pair MLP over (o_i, o_j, o_j - o_i) instead of the paper's "
              "q.k (learning.models). Paper: Table I (5 seeds, 4000 epochs, GPU).", "",
+             f"Data: {data_text(cfg)}. Machine: {machine_text(machine())}; code {git_head()}.", "",
              "| dataset | DeepSym | Attentive | Relational | Relational, pair heads (ours) "
              "| p Rel. vs DeepSym | p Rel. vs Attentive | p pair vs DeepSym | p pair vs Attentive "
              "| paper DeepSym | paper Attentive | paper Relational |",
@@ -194,6 +223,18 @@ def markdown(cfg: Config, table: dict, elapsed: float) -> str:
         lines.append(f"| {ds} objects | " + " | ".join(
             f"{row[m]['train_s']:.0f} s, {row[m]['epochs']:.0f} ep, {row[m]['samples_per_s']:.0f}/s"
             if m in row else "-" for m in MODELS) + " |")
+    mixed = {ds: row for ds, row in table.items() if any("by_objects" in c for c in row.values())}
+    for ds, row in mixed.items():
+        counts = sorted({n for c in row.values() for n in c.get("by_objects", {})}, key=int)
+        lines += ["", f"Trained on the {ds} objects dataset, scored on the test scenes of each object count "
+                      "(mean ± std over seeds), beside the paper's models trained on that count alone:", "",
+                  "| test scenes | " + " | ".join(LABELS[m] for m in MODELS) + " | paper Relational (trained on that count) |",
+                  "|---|" + "---|" * (len(MODELS) + 1)]
+        for n in counts:
+            cells = [fmt(row[m]["by_objects"].get(n)) if m in row and "by_objects" in row[m] else "-" for m in MODELS]
+            paper = PAPER.get(n, {}).get("relational")
+            lines.append(f"| {n} objects | " + " | ".join(cells) + f" | {paper[0]:.2f} ± {paper[1]:.2f} |"
+                         if paper else f"| {n} objects | " + " | ".join(cells) + " | - |")
     total = sum(c["train_s"] * c["n"] for row in table.values() for c in row.values())
     lines += ["", f"Training time summed over all {sum(c['n'] for row in table.values() for c in row.values())} "
               f"runs: {total / 60:.0f} min; this invocation: {elapsed:.0f} s (finished runs are reused)."]
@@ -242,9 +283,11 @@ def plots(runs: dict, prefix: str) -> list:
 def main(argv=None) -> dict:
     cfg = parse(argv)
     t0 = time.perf_counter()
-    name = "effect_prediction_quick" if cfg.quick else "effect_prediction"
-    if cfg.frame != "paper":
-        name += f"_{cfg.frame}"
+    name = cfg.name
+    if name is None:
+        name = "effect_prediction_quick" if cfg.quick else "effect_prediction"
+        if cfg.frame != "paper":
+            name += f"_{cfg.frame}"
     length = f"e{cfg.epochs}" if cfg.epochs else f"t{cfg.time_budget:g}s"
     raw = os.path.join(cfg.results, "raw", name, length + "".join(f"_{a}" for a in cfg.train_args))
     os.makedirs(raw, exist_ok=True)
@@ -259,7 +302,7 @@ def main(argv=None) -> dict:
             continue
         note(f"{PROG}: [{i + 1}/{len(todo)}] {ds} objects, {m}, seed {s}")
         try:
-            r = one_run(cfg, data_args, m, s, run_dir)
+            r = one_run(cfg, data_args, m, s, run_dir, mixed=ds == "2-4")
         except SystemExit as e:
             raise fail(PROG, f"{ds} objects, {m}, seed {s}: {e.code}") from None
         runs.setdefault(ds, {}).setdefault(m, []).append(r)

@@ -8,7 +8,7 @@ split is recomputed from the data, so the test episodes are those training never
 
 Writes RUN/eval/:
   metrics.json   effect error (per dim, summed, and the padded-slot variant; see
-                 learning.metrics), sequence prediction for 1..max-actions actions, symbol
+                 learning.metrics; on mixed data also per object count), sequence prediction for 1..max-actions actions, symbol
                  usage (codes and counts, relation densities)
   metrics.md     the same as markdown tables
   sequence_error.png, symbols.png, relations.png (the latter two when the model has
@@ -104,6 +104,8 @@ def markdown(res: dict) -> str:
              "| effect error (cm) | real objects | padded slots counted |", "|---|---|---|",
              f"| **sum over 6 dims** | **{e['sum_cm']:.3f}** | {e['sum_cm_padded']:.3f} |"]
     lines += [f"| {n} | {v:.3f} | |" for n, v in zip(EFFECT_NAMES, e["per_dim_cm"])]
+    lines += [f"| sum, scenes of {n} objects ({v['n_samples']} samples) | {v['sum_cm']:.3f} | {v['sum_cm_padded']:.3f} |"
+              for n, v in res.get("effect_by_objects", {}).items()]
     s = res["sequence"]
     if s["k"]:
         lines += ["", f"Sequence prediction (mean position error, cm; lifted when predicted lift dz > "
@@ -147,6 +149,10 @@ def run(cfg: Config) -> dict:
            "effect": {**effect_errors(model, data, test), "names": list(EFFECT_NAMES)},
            "sequence": sequence_errors(model, data, test, lift, cfg.max_actions),
            "lift_fraction": LIFT_FRACTION, "config": asdict(cfg)}
+    counts = data.mask[test].sum(1)  # (T,) real objects per test sample
+    if len(counts.unique()) > 1:  # a mixed dataset: the error on each object count too
+        res["effect_by_objects"] = {str(int(n)): effect_errors(model, data, test[counts == n])
+                                    for n in counts.unique()}
     if cfg.plots and res["sequence"]["k"]:
         plots.sequence_plot(res["sequence"], os.path.join(out_dir, "sequence_error.png"),
                             title=f"{model.config.kind}: action-sequence prediction (test)")

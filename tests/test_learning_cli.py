@@ -73,6 +73,11 @@ def test_train_then_evaluate(data_dir, tmp_path):
     assert metrics["effect"]["sum_cm_padded"] <= metrics["effect"]["sum_cm"]
     assert metrics["sequence"]["k"][0] == 1 and res["effect"]["sum_cm"] == metrics["effect"]["sum_cm"]
     assert "| **sum over 6 dims** |" in open(out / "metrics.md").read()
+    # mixed 2/3-object data: the error per object count too, and they average to the whole
+    by = metrics["effect_by_objects"]
+    assert set(by) == {"2", "3"} and sum(v["n_samples"] for v in by.values()) == metrics["effect"]["n_samples"]
+    weighted = sum(v["sum_cm"] * v["n_objects"] for v in by.values()) / metrics["effect"]["n_objects"]
+    assert weighted == pytest.approx(metrics["effect"]["sum_cm"], rel=1e-6)
     # the checkpoint alone gives the symbols symbolic/ uses
     model, meta = checkpoint.load_model(run / "model.pt")
     d = make_transitions(3, 2, 3, seed=1)
@@ -150,9 +155,22 @@ def test_benchmark_runs_and_resumes(data_dir, tmp_path):
     assert again["table"]["2"]["relational"]["errors"] == row["relational"]["errors"]
 
 
+def test_benchmark_scores_the_mixed_dataset_per_object_count(data_dir, tmp_path):
+    from benchmarks import effect_prediction as bench
+    res = bench.main(["--data", str(data_dir), "--datasets", "2-4", "--models", "relational", "deepsym",
+                      "--seeds", "0", "1", "--epochs", "1", "--results", str(tmp_path), "--threads", "1",
+                      "--name", "mixed", "--train-args=--hidden=32"])
+    cell = res["table"]["2-4"]["relational"]
+    assert set(cell["by_objects"]) == {"2", "3"} and len(res["runs"]["2-4"]["relational"][0]["by_objects"]) == 2
+    md = (tmp_path / "mixed.md").read_text()
+    assert "scored on the test scenes of each object count" in md and "| 3 objects |" in md
+    assert (tmp_path / "raw" / "mixed" / "e1_--hidden=32" / "2-4" / "deepsym" / "seed1" / "done.json").is_file()
+
+
 def test_object_count_subset_follows_the_run(data_dir, tmp_path):
     run = tmp_path / "two"
     _train(data_dir, run, "--epochs", "1", "--objects", "2", "--model", "deepsym")
     assert json.load(open(run / "config.json"))["data"]["n_max"] == 2
     res = evaluate.main(["--run", str(run), "--no-plots", "--threads", "1"])
     assert res["objects"] == [2] and res["effect"]["sum_cm"] == res["effect"]["sum_cm_padded"]
+    assert "effect_by_objects" not in res  # one object count: nothing to break down
