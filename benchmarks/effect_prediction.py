@@ -11,7 +11,8 @@ the union of the three others). Every model is trained with `learning.train` (de
 its schedule, --time-budget seconds per run, the paper's frame: positions relative to the
 grasped object, as Table I; --frame state writes *_state files) and scored with `learning.evaluate` on the
 test split of its dataset. Welch's t-test (scipy.stats.ttest_ind, equal_var=False)
-compares Relational DeepSym with each baseline over the seeds.
+compares Relational DeepSym with each baseline over the seeds (needs 2 or more; one seed at a
+time may be trained, e.g. on two cores in parallel, and tabulated together with --no-train).
 
 Every run lives in RESULTS/raw/NAME/<t600s|e50>/<dataset>/<model>/seed<k>/ (NAME: --name, default
 effect_prediction[_quick]; give each data folder its own name)
@@ -101,8 +102,6 @@ def parse(argv=None) -> Config:
         cfg.time_budget, cfg.epochs = min(cfg.time_budget, 15.0), None
     if not cfg.data and not (cfg.data_2 or cfg.data_3 or cfg.data_4 or cfg.data_2_4):
         p.error("give --data DIR or --data-2/--data-3/--data-4 [--data-2-4]")
-    if len(cfg.seeds) < 2:
-        p.error("need at least 2 seeds for a t-test")
     return cfg
 
 

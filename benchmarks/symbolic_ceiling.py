@@ -21,8 +21,10 @@ predicates, once from them alone and once with two finer relations added to the 
 aligned_y(x, y) and offset_neighbour(x, y) (y's centre one action offset, 7.5 cm, from x's
 along y, within 3 cm, and within 3 cm in x). They tell how much of the remaining
 non-determinism lies in the physics at this granularity rather than in the learned symbols.
-Last, for the objects an action neither grasps nor releases on: how far they moved and how
-often one of their bits changed (bystander_stability).
+Then the learned operators' exact match as a function of the amount of data (operators
+learned from 1/8, 1/4, 1/2 and all of the fit transitions: data_size_curve). Last, for the
+objects an action neither grasps nor releases on: how far they moved and how often one of
+their bits changed (bystander_stability).
 
 Writes OUT/symbolic_ceiling.json and .md. Bad input: one line, exit 2.
 """
@@ -130,6 +132,32 @@ def truth_state(obj: np.ndarray, mask: np.ndarray):
     return bits, rel, fine
 
 
+DATA_SHARES = (0.125, 0.25, 0.5, 1.0)
+
+
+def data_size_curve(ds, keys, values, fit_idx, test_idx, objects, shares=DATA_SHARES, seed: int = 0) -> list:
+    """Operators learned (symbolic.operators defaults) from a random share of the fit
+    transitions, scored on the test transitions; with the lookup table's coverage at that
+    share. Exact match that still grows with the data says more data would move it."""
+    from symbolic.operators import learn_operators
+    from benchmarks.symbolic import match_rows
+
+    rng = np.random.default_rng(seed)
+    order = rng.permutation(fit_idx)
+    test_ds = ds.subset(test_idx)
+    rows = []
+    for share in shares:
+        part = np.sort(order[: max(1, int(round(share * len(order))))])
+        ops = learn_operators(ds.subset(part))
+        exact = match_rows(ops, test_ds)["exact"]
+        covered, _ = lookup_ceiling(keys, values, part, test_idx)
+        for n in sorted(set(objects.tolist())):
+            sel = objects == n
+            rows.append({"share": share, "fit_transitions": int(len(part)), "objects": int(n), "operators": len(ops),
+                         "exact": rate(exact[sel]), "covered": rate(covered[sel])})
+    return rows
+
+
 DISPLACEMENT_BINS_M = (0.0, 1e-4, 1e-3, 5e-3, 2e-2, np.inf)
 
 
@@ -195,6 +223,8 @@ def run(cfg: Config, argv=None) -> dict:
     for name, arrays in variants.items():
         print(f"lookup table: {name}", file=sys.stderr)
         keys, values = keys_and_values(action=action, mask=mask, **arrays)
+        if name == "learned symbols":
+            keys_learned, values_learned = keys, values
         covered, correct = lookup_ceiling(keys, values, fit_idx, test_idx)
         well, well_correct = lookup_ceiling(keys, values, fit_idx, test_idx, min_seen=WELL_SEEN)
         for n in sorted(set(objects.tolist())):
@@ -208,11 +238,13 @@ def run(cfg: Config, argv=None) -> dict:
                 row["operators_on_well_seen"] = rate(op_exact[sel & well])
                 row["operators_all"] = rate(op_exact[sel])
             rows.append(row)
+    print("data-size curve", file=sys.stderr)
+    curve = data_size_curve(ds, keys_learned, values_learned, fit_idx, test_idx, objects)
     stability = bystander_stability(obj_pre, obj_post, ds.pre_bits, ds.post_bits, action, mask)
     result = {"benchmark": "symbolic_ceiling", "command": "python -m benchmarks.symbolic_ceiling "
               + " ".join(argv if argv is not None else sys.argv[1:]), "config": asdict(cfg), "run": run_dir,
               "machine": machine(), "git_head": git_head(), "fit_transitions": int(len(fit_idx)),
-              "test_transitions": int(len(test_idx)), "rows": rows, "bystanders": stability, "seconds": time.perf_counter() - t0}
+              "test_transitions": int(len(test_idx)), "rows": rows, "data_size_curve": curve, "bystanders": stability, "seconds": time.perf_counter() - t0}
     out = Path(cfg.out)
     out.mkdir(parents=True, exist_ok=True)
     (out / "symbolic_ceiling.json").write_text(json.dumps(result, indent=1) + "\n")
@@ -240,6 +272,17 @@ def markdown(r: dict) -> str:
                      f"**{pct(row['ceiling_on_covered'])}** | {pct(row.get('operators_on_covered'))} | "
                      f"{pct(row['well_seen'])} | **{pct(row['ceiling_on_well_seen'])}** | "
                      f"{pct(row.get('operators_on_well_seen'))} | {pct(row.get('operators_all'))} |")
+    curve = r["data_size_curve"]
+    counts = sorted({c["objects"] for c in curve})
+    lines += ["", "Operators learned (symbolic.extract's defaults) from a random share of the fit transitions, "
+                  "exact match on the test transitions (and the share of test states the table has seen):", "",
+              "| fit transitions | operators | " + " | ".join(f"{n} objects" for n in counts) + " |",
+              "|---|---|" + "---|" * len(counts)]
+    for share in sorted({c["share"] for c in curve}):
+        cs = {c["objects"]: c for c in curve if c["share"] == share}
+        first = next(iter(cs.values()))
+        lines.append(f"| {first['fit_transitions']} | {first['operators']} | " + " | ".join(
+            f"{pct(cs[n]['exact'])} ({pct(cs[n]['covered'])} seen)" for n in counts) + " |")
     lines += ["", "Objects the action neither grasps nor releases on (all transitions): how far they moved and how "
                   "often one of their learned bits changed:", "",
               "| centre displacement | objects | share | some bit changed |", "|---|---|---|---|"]

@@ -82,3 +82,22 @@ def test_bystander_stability_bins_by_displacement():
     rows = ceil.bystander_stability(pre, post, bits, post_bits, action, np.ones((2, 3), bool))
     assert [r["objects"] for r in rows] == [1, 0, 0, 0, 1]
     assert rows[0]["bit_change_rate"] == 0.0 and rows[-1]["bit_change_rate"] == 1.0 and rows[-1]["to_m"] is None
+
+
+def test_data_size_curve_learns_a_deterministic_rule_from_any_share():
+    from symbolic.dataset import SymbolicDataset
+    rng = np.random.default_rng(2)
+    S = 400
+    pre_bits = np.zeros((S, 2, 1), bool)
+    pre_bits[:, 0, 0] = rng.random(S) < 0.5
+    post_bits = pre_bits.copy()
+    post_bits[:, 0, 0] = True  # the action always sets ?x's bit
+    rel = np.zeros((S, 1, 2, 2), bool)
+    action = np.tile([0, 0, 1, 0], (S, 1))
+    mask = np.ones((S, 2), bool)
+    ds = SymbolicDataset(pre_bits, rel, action, post_bits, rel, mask)
+    keys, values = ceil.keys_and_values(pre_bits, rel, post_bits, rel, action, mask)
+    fit, test = np.arange(300), np.arange(300, S)
+    rows = ceil.data_size_curve(ds, keys, values, fit, test, mask.sum(1)[test], shares=(0.25, 1.0))
+    assert [r["fit_transitions"] for r in rows] == [75, 300]
+    assert all(r["exact"] == 1.0 and r["covered"] == 1.0 and r["operators"] >= 1 for r in rows)
