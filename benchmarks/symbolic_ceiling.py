@@ -192,11 +192,13 @@ def run(cfg: Config, argv=None) -> dict:
 
     t0 = time.perf_counter()
     run_dir = run_or_default(cfg.run)
+    if cfg.domain and not (Path(cfg.domain) / "operators.json").is_file():
+        raise CeilingError(f"{cfg.domain}: no operators.json (a symbolic.extract output folder)")
+    encode_fn = load_encoder(run_dir)  # ExtractError: no checkpoint
     try:
         data = load([cfg.data])
     except DataError as e:
-        raise SystemExit(f"benchmarks.symbolic_ceiling: {e}")
-    encode_fn = load_encoder(run_dir)
+        raise CeilingError(str(e)) from None
     np_ = lambda t: t.numpy()
     obj_pre, obj_post, action, mask = np_(data.obj_pre), np_(data.obj_post), np_(data.action), np_(data.mask)
     print(f"encoding {len(mask)} transitions", file=sys.stderr)
@@ -244,7 +246,8 @@ def run(cfg: Config, argv=None) -> dict:
     result = {"benchmark": "symbolic_ceiling", "command": "python -m benchmarks.symbolic_ceiling "
               + " ".join(argv if argv is not None else sys.argv[1:]), "config": asdict(cfg), "run": run_dir,
               "machine": machine(), "git_head": git_head(), "fit_transitions": int(len(fit_idx)),
-              "test_transitions": int(len(test_idx)), "rows": rows, "data_size_curve": curve, "bystanders": stability, "seconds": time.perf_counter() - t0}
+              "test_transitions": int(len(test_idx)), "rows": rows, "data_size_curve": curve,
+              "bystanders": stability, "seconds": time.perf_counter() - t0}
     out = Path(cfg.out)
     out.mkdir(parents=True, exist_ok=True)
     (out / "symbolic_ceiling.json").write_text(json.dumps(result, indent=1) + "\n")
@@ -293,9 +296,26 @@ def markdown(r: dict) -> str:
     return "\n".join(lines) + "\n"
 
 
-def main(argv=None) -> dict:
-    return run(parse(argv), argv)
+class CeilingError(Exception):
+    """A one-line, user-facing error (exit 2)."""
+
+
+def main(argv=None) -> int:
+    from symbolic.extract import ExtractError
+
+    cfg = parse(argv)
+    try:
+        r = run(cfg, argv)
+    except (CeilingError, ExtractError) as e:
+        print(f"error: {e}", file=sys.stderr)
+        return 2
+    for row in r["rows"]:
+        if row["state"] == "learned symbols":
+            pct = lambda v: "-" if v is None else f"{v:.1%}"
+            print(f"{row['objects']} objects: lookup ceiling {pct(row['ceiling_on_covered'])} on the "
+                  f"{pct(row['covered'])} of test transitions whose state was seen")
+    return 0
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())

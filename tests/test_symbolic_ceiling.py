@@ -101,3 +101,12 @@ def test_data_size_curve_learns_a_deterministic_rule_from_any_share():
     rows = ceil.data_size_curve(ds, keys, values, fit, test, mask.sum(1)[test], shares=(0.25, 1.0))
     assert [r["fit_transitions"] for r in rows] == [75, 300]
     assert all(r["exact"] == 1.0 and r["covered"] == 1.0 and r["operators"] >= 1 for r in rows)
+
+
+def test_bad_input_is_one_line_and_exit_2(tmp_path, capsys):
+    assert ceil.main(["--data", str(tmp_path / "nowhere")]) == 2
+    assert ceil.main(["--data", str(tmp_path), "--run", str(tmp_path / "norun")]) == 2
+    assert ceil.main(["--data", str(tmp_path), "--domain", str(tmp_path)]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 3 and all(line.startswith("error: ") for line in err)
+    assert "no checkpoint" in err[1] and "operators.json" in err[2]
