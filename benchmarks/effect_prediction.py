@@ -174,6 +174,11 @@ def summarise(runs: dict) -> dict:
                       "train_s": float(np.mean([r["train_s"] for r in rs])),
                       "epochs": float(np.mean([r["epochs"] for r in rs])),
                       "samples_per_s": float(np.mean([r["samples_per_s"] for r in rs]))}
+            seq = [r["sequence"] for r in rs if r.get("sequence", {}).get("k")]
+            if seq:  # position error after the longest action chain (paper Fig. 3)
+                row[m]["sequence_last"] = {"k": seq[0]["k"][-1], "mean": float(np.mean([q["model"][-1] for q in seq])),
+                                           "true_effects": seq[0]["true_effects"][-1],
+                                           "no_motion": seq[0]["no_motion"][-1]}
             counts = sorted({n for r in rs for n in r.get("by_objects", {})}, key=int)
             if counts:  # a mixed-count run scored on each count's test scenes
                 row[m]["by_objects"] = {n: {"mean": float(np.mean([r["by_objects"][n] for r in rs])),
@@ -222,6 +227,18 @@ def markdown(cfg: Config, table: dict, elapsed: float) -> str:
         lines.append(f"| {ds} objects | " + " | ".join(
             f"{row[m]['train_s']:.0f} s, {row[m]['epochs']:.0f} ep, {row[m]['samples_per_s']:.0f}/s"
             if m in row else "-" for m in MODELS) + " |")
+    seq_rows = {ds: row for ds, row in table.items() if any("sequence_last" in c for c in row.values())}
+    if seq_rows:
+        lines += ["", "Sequence prediction (paper Fig. 3): mean position error (cm) after the longest chain of actions "
+                      "rolled out with the predicted effects, mean over seeds; recorded effects = the same "
+                      "composition with the simulator's effects (the floor), no motion = predicting nothing moves:", "",
+                  "| dataset | actions | " + " | ".join(LABELS[m] for m in MODELS) + " | recorded effects | no motion |",
+                  "|---|---|" + "---|" * (len(MODELS) + 2)]
+        for ds, row in seq_rows.items():
+            first = next(c["sequence_last"] for c in row.values() if "sequence_last" in c)
+            lines.append(f"| {ds} objects | {first['k']} | " + " | ".join(
+                f"{row[m]['sequence_last']['mean']:.2f}" if "sequence_last" in row.get(m, {}) else "-" for m in MODELS)
+                + f" | {first['true_effects']:.2f} | {first['no_motion']:.2f} |")
     mixed = {ds: row for ds, row in table.items() if any("by_objects" in c for c in row.values())}
     for ds, row in mixed.items():
         counts = sorted({n for c in row.values() for n in c.get("by_objects", {})}, key=int)
