@@ -8,8 +8,9 @@ split is recomputed from the data, so the test episodes are those training never
 
 Writes RUN/eval/:
   metrics.json   effect error (per dim, summed, and the padded-slot variant; see
-                 learning.metrics; on mixed data also per object count), sequence prediction for 1..max-actions actions, symbol
-                 usage (codes and counts, relation densities)
+                 learning.metrics; on mixed data also per object count), sequence
+                 prediction for 1..max-actions actions, symbol usage (codes and counts,
+                 relation densities)
   metrics.md     the same as markdown tables
   sequence_error.png, symbols.png, relations.png (the latter two when the model has
                  object symbols / relation heads)
