@@ -12,8 +12,9 @@ most frequent post-state seen with it. Fit on the training and validation episod
 learning.data.load's split, scored on the test episodes whose key was seen ("covered"; a
 table cannot generalise, so coverage falls with the number of objects). Its exact match on
 the covered transitions estimates the share of transitions that are a deterministic function
-of the symbolic state: no operator set over the same symbols can do better there except by
-chance. The learned operators (DOMAIN_DIR/operators.json) are scored on the same transitions.
+of the symbolic state, i.e. what an operator set over the same symbols can reach there (it can
+do better only where the table's estimate is noisy, on keys seen a few times, by pooling
+similar states). The learned operators (DOMAIN_DIR/operators.json) are scored on the same transitions.
 
 The same table is fit on the simulator's own predicates (perception.predicates: long,
 on_table, upright per block; on(x, y) per pair), predicting the next state of those
@@ -42,7 +43,7 @@ import numpy as np
 
 from benchmarks.common import git_head, machine, machine_text
 
-OFFSET_M, NEAR_M = 0.075, 0.03  # perception's action offset along y; tolerance of offset_neighbour
+NEAR_M = 0.03  # tolerance of offset_neighbour (m)
 WELL_SEEN = 20  # a key fit on at least this many transitions has a well-estimated majority outcome
 
 
@@ -120,13 +121,14 @@ def truth_state(obj: np.ndarray, mask: np.ndarray):
     """-> bits (S, N, 3) long/on_table/upright, rel (S, 1, N, N) on(x, y), fine (S, 2, N, N)
     aligned_y, offset_neighbour: the simulator's predicates of every state."""
     from benchmarks.symbolic import ground_truth
+    from perception.world import OFFSET  # the action's offset unit along y (m)
 
     un, bi = ground_truth(obj, mask)
     bits = np.stack([un["long"], un["on_table"], un["upright"]], axis=-1)  # (S, N, 3)
     rel = bi["on(x,y)"][:, None]  # (S, 1, N, N)
     dx = obj[:, None, :, 2] - obj[:, :, None, 2]  # (S, N, N): x_j - x_i
     dy = obj[:, None, :, 3] - obj[:, :, None, 3]
-    near = (np.abs(dx) < NEAR_M) & (np.abs(np.abs(dy) - OFFSET_M) < NEAR_M)
+    near = (np.abs(dx) < NEAR_M) & (np.abs(np.abs(dy) - OFFSET) < NEAR_M)
     pair = mask[:, :, None] & mask[:, None, :] & ~np.eye(mask.shape[1], dtype=bool)[None]
     fine = np.stack([bi["aligned_y"], near & pair], axis=1)  # (S, 2, N, N)
     return bits, rel, fine
