@@ -27,7 +27,7 @@ import time
 
 import numpy as np
 
-from benchmarks.common import git_head, machine
+from benchmarks.common import git_head, machine, machine_text
 
 RESULTS = pathlib.Path(__file__).resolve().parent / "results"
 SEED_BASE = 10_000
@@ -106,8 +106,7 @@ def markdown(summary: dict, meta: dict) -> str:
         "# Planning: stacking goals planned and executed in the simulator",
         "",
         f"Command: `{meta['command']}`  ",
-        f"Machine: {meta['machine']['nproc']} cores, {meta['machine']['cpu_model']}, load average "
-        f"{meta['machine']['loadavg_1_5_15']}; code {meta['git_head']}; planner {meta['planner']}; "
+        f"Machine: {machine_text(meta['machine'])}; code {meta['git_head']}; planner {meta['planner']}; "
         f"learned domain with --goal-mode {meta.get('goal_mode')} --actions {meta.get('actions')} "
         f"--monitor {meta.get('monitor')}.",
         "",
@@ -126,6 +125,9 @@ def markdown(summary: dict, meta: dict) -> str:
 
 
 def main(argv=None) -> int:
+    from planning.execute import MONITORS
+    from planning.learned import ACTION_SETS, GOAL_MODES
+
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--run", help="trained model folder (model.pt)")
     p.add_argument("--domain", help="extracted domain folder (operators.json)")
@@ -134,11 +136,11 @@ def main(argv=None) -> int:
     p.add_argument("--problems", type=int, default=100, help="problems per object count")
     p.add_argument("--planner", default="fast-downward", choices=("fast-downward", "pyperplan"))
     p.add_argument("--timeout", type=float, default=30.0)
-    p.add_argument("--goal-mode", default="adjacent", choices=("adjacent", "relations", "relations+bits"),
+    p.add_argument("--goal-mode", default="adjacent", choices=GOAL_MODES,
                    help="which goal-scene literals form the learned goal (planning.learned)")
-    p.add_argument("--monitor", default="plan", choices=("plan", "state"),
+    p.add_argument("--monitor", default="plan", choices=MONITORS,
                    help="when to replan (planning.execute)")
-    p.add_argument("--actions", default="centred-first", choices=("centred-first", "all", "centred"),
+    p.add_argument("--actions", default="centred-first", choices=ACTION_SETS,
                    help="learned operators the planner may use (planning.learned.centred_only)")
     p.add_argument("--out", default=str(RESULTS), help="results folder")
     args = p.parse_args(argv)

@@ -40,7 +40,7 @@ are kept, rerun the same command to resume).
 """
 from __future__ import annotations
 
-import argparse
+import importlib
 import json
 import os
 import shutil
@@ -49,12 +49,15 @@ import time
 from dataclasses import asdict, dataclass
 from pathlib import Path
 
-from benchmarks.common import git_head, machine
+from benchmarks.common import git_head, machine, machine_text
+from learning.cli import Parser, write_text
+from learning.models import RELATIONS
 
 PROG = "benchmarks.reproduce"
 RESULTS = Path(__file__).resolve().parent / "results"
-STAGES = ("collect", "train", "evaluate", "extract", "planning")
-RELATIONS = ("dot", "pairwise")
+STAGE_MODULES = {"collect": "perception.collect", "train": "learning.train", "evaluate": "learning.evaluate",
+                 "extract": "symbolic.extract", "planning": "benchmarks.planning"}  # each has main(argv)
+STAGES = tuple(STAGE_MODULES)
 RECORD = "stages.json"
 
 
@@ -112,13 +115,8 @@ class StageFailed(Exception):
 # ------------------------------------------------------------------------------------------
 # Command line
 # ------------------------------------------------------------------------------------------
-class _Parser(argparse.ArgumentParser):
-    def error(self, message):  # one line, no usage block, exit 2
-        self.exit(2, f"{PROG}: error: {message}\n")
-
-
 def parse(argv=None) -> ReproduceConfig:
-    p = _Parser(prog=f"python -m {PROG}", description=__doc__.split("\n\n")[0],
+    p = Parser(prog=PROG, description=__doc__.split("\n\n")[0],
                 epilog="See the module docstring for stages, resuming and exit codes.")
     p.add_argument("--quick", action="store_true", help="the small preset (minutes)")
     p.add_argument("--out", help="output folder (default runs/reproduce, or runs/reproduce_quick with --quick)")
@@ -259,16 +257,7 @@ def _clear(cfg: ReproduceConfig, stage: str) -> None:
 
 def _call(stage: str, argv: list[str], log: Path):
     """Run one entry point in-process; its one-line errors become StageFailed."""
-    if stage == "planning":
-        import benchmarks.planning as mod
-    elif stage == "collect":
-        from perception import collect as mod
-    elif stage == "train":
-        from learning import train as mod
-    elif stage == "evaluate":
-        from learning import evaluate as mod
-    elif stage == "extract":
-        from symbolic import extract as mod
+    mod = importlib.import_module(STAGE_MODULES[stage])
     return _check(stage, mod, lambda: mod.main(argv), log)
 
 
@@ -304,10 +293,7 @@ def _load_record(cfg: ReproduceConfig) -> dict:
 
 
 def _save_record(cfg: ReproduceConfig, record: dict) -> None:
-    path = Path(cfg.out) / RECORD
-    tmp = path.with_name(path.name + ".tmp")
-    tmp.write_text(json.dumps({"config": _jsonable(asdict(cfg)), "stages": record}, indent=1) + "\n")
-    os.replace(tmp, path)
+    write_text(Path(cfg.out) / RECORD, json.dumps({"config": _jsonable(asdict(cfg)), "stages": record}, indent=1) + "\n")
 
 
 def _jsonable(d: dict) -> dict:
@@ -352,7 +338,7 @@ def run_stages(cfg: ReproduceConfig) -> dict:
         record[stage] = entry
         _save_record(cfg, record)
         print(f"{PROG}: {stage}: {'resuming' if resume else 'running'} "
-              f"{_module(stage)} {' '.join(argv)}", file=sys.stderr, flush=True)
+              f"{STAGE_MODULES[stage]} {' '.join(argv)}", file=sys.stderr, flush=True)
         start = time.perf_counter()
         try:
             result = _call(stage, argv, log)
@@ -370,11 +356,6 @@ def run_stages(cfg: ReproduceConfig) -> dict:
         _save_record(cfg, record)
         redo = True
     return record
-
-
-def _module(stage: str) -> str:
-    return {"collect": "perception.collect", "train": "learning.train", "evaluate": "learning.evaluate",
-            "extract": "symbolic.extract", "planning": "benchmarks.planning"}[stage]
 
 
 # ------------------------------------------------------------------------------------------
@@ -463,8 +444,7 @@ def markdown(s: dict) -> str:
         f"# Reproduce{' (quick)' if cfg['quick'] else ''}: collect -> train -> evaluate -> extract -> plan",
         "",
         f"Command: `{s['command']}`  ",
-        f"Output folder: `{cfg['out']}`; machine: {s['machine']['nproc']} cores, {s['machine']['cpu_model']}, "
-        f"load average {s['machine']['loadavg_1_5_15']} at the end; code {s['git_head']}.  ",
+        f"Output folder: `{cfg['out']}`; machine: {machine_text(s['machine'])} at the end; code {s['git_head']}.  ",
         f"Seeds: data {cfg['data_seed']}, model {cfg['model_seed']}, extraction {cfg['extract_seed']}; "
         f"planning problems 10000 + 1000 n + i.",
         "",
@@ -514,9 +494,7 @@ def write_summary(cfg: ReproduceConfig, summary: dict) -> list[Path]:
         folder.mkdir(parents=True, exist_ok=True)
         for ext, text in (("json", text_json), ("md", text_md)):
             path = folder / f"{name}.{ext}"
-            tmp = path.with_name(path.name + ".tmp")
-            tmp.write_text(text)
-            os.replace(tmp, path)
+            write_text(path, text)
             written.append(path)
     return written
 

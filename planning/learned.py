@@ -57,13 +57,14 @@ class LearnedAdapter:
         if model.config.frame != "state":
             raise ValueError("planning needs a model trained in the state frame (--frame state)")
         # operator sets to plan with, in order of preference; self.operators: the active one
-        centred = any((0, 0) in op.offsets for op in operators.operators)
-        if actions == "all" or (actions == "centred-first" and not centred):
+        if actions == "all":
             self.action_sets = [operators]
-        else:
+        elif actions == "centred":
             self.action_sets = [centred_only(operators)]  # raises when there is none
-        if actions == "centred-first" and centred:
-            self.action_sets.append(operators)
+        elif any((0, 0) in op.offsets for op in operators.operators):  # centred-first
+            self.action_sets = [centred_only(operators), operators]
+        else:  # centred-first without centred operators: all of them
+            self.action_sets = [operators]
         self.domains = [domain_problem(ops) for ops in self.action_sets]
         self.model, self.towers = model, towers
         self.operators, self.domain = self.action_sets[0], self.domains[0]

@@ -59,29 +59,32 @@ def true_atoms(state, problem: up.Problem) -> set[str]:
     return atoms
 
 
+def _apply_steps(sim, problem: up.Problem, steps):
+    """The state after `steps` ((name, args)) from the initial state, or (None, the first
+    step that does not apply)."""
+    state = sim.get_initial_state()
+    for name, args in steps:
+        act, params = problem.action(name), [problem.object(a) for a in args]
+        state = sim.apply(state, act, params) if sim.is_applicable(state, act, params) else None
+        if state is None:
+            return None, (name, args)
+    return state, None
+
+
 def plan_reaches_goal(problem: up.Problem, steps) -> bool:
     """Whether `steps` ((name, args)) apply one after another from the problem's initial
     state and end in a state where its goals hold."""
     with up.SequentialSimulator(problem) as sim:
-        state = sim.get_initial_state()
-        for name, args in steps:
-            act, params = problem.action(name), [problem.object(a) for a in args]
-            if not sim.is_applicable(state, act, params):
-                return False
-            state = sim.apply(state, act, params)
-            if state is None:
-                return False
-        return bool(sim.is_goal(state))
+        state, _ = _apply_steps(sim, problem, steps)
+        return state is not None and bool(sim.is_goal(state))
 
 
 def predicted_atoms(problem: up.Problem, plan_prefix) -> set[str]:
     """Atoms the domain predicts after applying `plan_prefix` ((name, args) steps) to the
     problem's initial state."""
     with up.SequentialSimulator(problem) as sim:
-        state = sim.get_initial_state()
-        for name, args in plan_prefix:
-            params = [problem.object(a) for a in args]
-            state = sim.apply(state, problem.action(name), params)
-            if state is None:
-                raise ValueError(f"plan step {name}{tuple(args)} is not applicable in the domain")
+        state, failed = _apply_steps(sim, problem, plan_prefix)
+        if state is None:
+            name, args = failed
+            raise ValueError(f"plan step {name}{tuple(args)} is not applicable in the domain")
         return true_atoms(state, problem)

@@ -48,6 +48,9 @@ class SolveConfig:
 
 
 def parse_args(argv=None) -> SolveConfig:
+    from planning.execute import MONITORS
+    from planning.learned import ACTION_SETS, GOAL_MODES
+
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     d = SolveConfig()
     p.add_argument("--run", default=d.run, help="trained model folder (model.pt)")
@@ -59,12 +62,12 @@ def parse_args(argv=None) -> SolveConfig:
     p.add_argument("--seed", type=int, default=d.seed)
     p.add_argument("--planner", choices=("fast-downward", "pyperplan"), default=d.planner)
     p.add_argument("--timeout", type=float, default=d.timeout)
-    p.add_argument("--goal-mode", choices=("adjacent", "relations", "relations+bits"), default=d.goal_mode)
-    p.add_argument("--actions", choices=("centred-first", "all", "centred"), default=d.actions,
+    p.add_argument("--goal-mode", choices=GOAL_MODES, default=d.goal_mode)
+    p.add_argument("--actions", choices=ACTION_SETS, default=d.actions,
                    help="centred-first: plan with the centred operators, else with all of them")
     p.add_argument("--execute", action="store_true")
     p.add_argument("--max-replans", type=int, default=d.max_replans)
-    p.add_argument("--monitor", choices=("plan", "state"), default=d.monitor,
+    p.add_argument("--monitor", choices=MONITORS, default=d.monitor,
                    help="replan when the rest of the plan fails from the observed state (plan) or on any mismatch (state)")
     p.add_argument("--render", action="store_true")
     p.add_argument("--out", default=d.out)
