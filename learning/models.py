@@ -40,6 +40,7 @@ import torch.nn as nn
 
 from .features import (ACTION_FEATURES, EFFECT_DIM, FRAMES, IN_FEATURES, action_rows,
                        object_inputs, offsets_onehot)
+from .transition import SymbolTransition
 
 KINDS = ("relational", "deepsym", "attentive")
 RELATIONS = ("dot", "pairwise")
@@ -65,6 +66,8 @@ class RelationalConfig(ModelConfig):
     d_value: int = 64              # output size of the aggregation MLP, per head in h_i
     relation: str = "dot"          # "dot": the paper's GumbelSigmoid(QK^T/sqrt(d)); "pairwise":
                                    # an MLP over (o_i, o_j, o_j - o_i) per ordered pair (ours)
+    transition: bool = False       # a symbolic transition head for --symbolic-weight (ours;
+                                   # learning.transition); training only, symbols unchanged
 
 
 @dataclass
@@ -173,6 +176,8 @@ class RelationalDeepSym(EffectModel):
             self.pair = mlp(3 * IN_FEATURES, c.hidden, c.layers, c.n_heads)
         self.value = mlp(c.n_bits + ACTION_FEATURES, c.hidden, c.layers, c.d_value)
         self.decoder = mlp(c.n_heads * c.d_value, c.hidden, c.layers, EFFECT_DIM)
+        if c.transition:
+            self.transition = SymbolTransition(c.n_bits, c.n_heads, ACTION_FEATURES, c.hidden, mlp)
 
     def symbol_logits(self, obj, mask, action):
         c = self.config
@@ -189,17 +194,28 @@ class RelationalDeepSym(EffectModel):
         rel = q @ k.transpose(-1, -2) / math.sqrt(c.d_qk)  # (B, H, N, N)
         return self.encoder(x), rel  # (B, N, n_bits), (B, H, N, N)
 
-    def forward(self, obj, mask, action, generator=None):
-        c = self.config
+    def sample_symbols(self, obj, mask, action, generator=None):
+        """Gumbel-sigmoid samples (eval: thresholded) of the symbols, zero on padded objects:
+        (object bits (B, N, n_bits), relations (B, H, N, N))."""
         m = mask.to(obj.dtype)  # (B, N)
         bit_logits, rel_logits = self.symbol_logits(obj, mask, action)
-        B, N = m.shape
         z = self.gs(bit_logits, generator) * m[..., None]  # (B, N, n_bits)
         pair = m[:, None, :, None] * m[:, None, None, :]  # (B, 1, N, N)
-        A = self.gs(rel_logits, generator) * pair  # (B, H, N, N)
+        return z, self.gs(rel_logits, generator) * pair  # (B, N, n_bits), (B, H, N, N)
+
+    def decode(self, z, A, mask, action):
+        B, N = mask.shape
         v = self.value(torch.cat([z, action_rows(action, mask)], dim=-1))  # (B, N, d_value)
-        h = torch.einsum("bhij,bjd->bihd", A, v).reshape(B, N, c.n_heads * c.d_value)  # (B, N, H*dv)
+        h = torch.einsum("bhij,bjd->bihd", A, v).reshape(B, N, -1)  # (B, N, H*dv)
         return self.decoder(h)  # (B, N, 6)
+
+    def forward(self, obj, mask, action, generator=None):
+        z, A = self.sample_symbols(obj, mask, action, generator)
+        return self.decode(z, A, mask, action)
+
+    def transition_logits(self, z, A, mask, action):
+        """The transition head's logits of the post-state symbols (learning.transition)."""
+        return self.transition(z, A, action_rows(action, mask), mask)
 
 
 class DeepSym(EffectModel):

@@ -18,7 +18,10 @@ The paper's schedule (Adam 1e-4, batch 128, 4000 epochs on a GPU) is --lr 1e-4
 Outputs in --out: model.pt (best validation error: model config, weights with the
 normalisation statistics, optimizer state, epoch, frame), last.pt (the same at the end of
 the latest epoch plus the generator state, for --resume), config.json, metrics.jsonl
-(one line per epoch: epoch, wall_s, train_loss, val_error_cm, lr, samples_per_s).
+(one line per epoch: epoch, wall_s, train_loss, val_error_cm, lr, samples_per_s, and
+transition_loss with --symbolic-weight).
+--symbolic-weight W (ours, relational only) adds W x a symbolic transition loss that asks
+the post-state symbols to follow from the pre-state ones (learning.transition).
 Same seed, same machine, same thread count -> same weights with --epochs (torch
 deterministic algorithms; one torch.Generator per run draws the initial weights, the
 batch order and the Gumbel noise).
@@ -41,6 +44,7 @@ from .cli import Parser, note, run_reporting, write_json
 from .features import FRAMES
 from .metrics import effect_errors, masked_mse
 from .models import KINDS, RELATIONS, build_model, init_weights, make_config
+from .transition import transition_loss
 
 PROG = "learning.train"
 DEFAULT_BUDGET_S = 600.0
@@ -67,6 +71,8 @@ class Config:
     warmup: float = 0.05           # fraction of training spent warming up
     min_lr_frac: float = 0.01      # final lr = lr * min_lr_frac (cosine decay)
     clip: float = 10.0             # gradient-norm clip
+    symbolic_weight: float = 0.0   # weight of the symbolic transition loss (ours,
+                                   # learning.transition); 0 = the paper's effect loss alone
     threads: int = 2               # torch CPU threads
     resume: bool = False           # continue from out/last.pt
     stop_after: Optional[int] = None  # stop this invocation at that epoch (schedule unchanged)
@@ -95,6 +101,8 @@ def parse(argv=None) -> Config:
     p.add_argument("--warmup", type=float, default=0.05)
     p.add_argument("--min-lr-frac", type=float, default=0.01)
     p.add_argument("--clip", type=float, default=10.0)
+    p.add_argument("--symbolic-weight", type=float, default=0.0,
+                   help="add this x the symbolic transition loss (relational only; learning.transition)")
     p.add_argument("--threads", type=int, default=2)
     p.add_argument("--resume", action="store_true")
     p.add_argument("--stop-after", type=int, help="stop at this epoch; --resume continues")
@@ -108,6 +116,10 @@ def parse(argv=None) -> Config:
         v = getattr(cfg, name)
         if v is not None and not v > 0:
             p.error(f"--{name.replace('_', '-')} must be positive")
+    if cfg.symbolic_weight < 0:
+        p.error("--symbolic-weight must be at least 0")
+    if cfg.symbolic_weight > 0 and cfg.model not in (None, "relational"):
+        p.error("--symbolic-weight needs --model relational")
     return cfg
 
 
@@ -122,7 +134,7 @@ def lr_at(cfg: Config, progress: float) -> float:
 
 def model_config(cfg: Config, data: dataio.Data):
     return make_config(cfg.model, frame=cfg.frame, n_bits=cfg.bits, n_heads=cfg.heads,
-                       relation=cfg.relation,
+                       relation=cfg.relation, transition=cfg.symbolic_weight > 0,
                        hidden=cfg.hidden, tau=cfg.tau, hard=not cfg.soft,
                        ground_z=data.ground_z, n_max=data.n_max)
 
@@ -147,6 +159,18 @@ def _rewrite_metrics(path: str, upto_epoch: int) -> None:
     with open(path + ".tmp", "w") as f:
         f.writelines(keep)
     os.replace(path + ".tmp", path)
+
+
+def effect_and_transition_loss(model, data: dataio.Data, b, gen, weight: float):
+    """The effect loss plus weight x the symbolic transition loss (learning.transition)."""
+    mask, action = data.mask[b], data.action[b]  # (B, N), (B, 4)
+    z, A = model.sample_symbols(data.obj_pre[b], mask, action, gen)  # (B, N, nb), (B, H, N, N)
+    pred = model.decode(z, A, mask, action)  # (B, N, 6)
+    effect_loss = masked_mse(pred, model.normalise_effect(data.effect[b]), mask)
+    z_post, A_post = model.sample_symbols(data.obj_post[b], mask, action, gen)
+    bit_logits, rel_logits = model.transition_logits(z, A, mask, action)
+    symbolic_loss = transition_loss(bit_logits, rel_logits, z_post, A_post, mask)
+    return effect_loss + weight * symbolic_loss, symbolic_loss
 
 
 def run(cfg: Config) -> dict:
@@ -220,14 +244,18 @@ def run(cfg: Config) -> dict:
     while not stop():
         t0 = time.perf_counter()
         model.train()
-        loss_sum, n_seen = 0.0, 0
+        loss_sum, symbolic_sum, n_seen = 0.0, 0.0, 0
         for b in dataio.batches(train_idx, cfg.batch_size, gen):
             lr = lr_at(cfg, progress())
             for group in opt.param_groups:
                 group["lr"] = lr
             mask = data.mask[b]  # (B, N)
-            pred = model(data.obj_pre[b], mask, data.action[b], generator=gen)  # (B, N, 6)
-            loss = masked_mse(pred, model.normalise_effect(data.effect[b]), mask)
+            if cfg.symbolic_weight > 0:
+                loss, symbolic_loss = effect_and_transition_loss(model, data, b, gen, cfg.symbolic_weight)
+                symbolic_sum += symbolic_loss.item() * len(b)
+            else:
+                pred = model(data.obj_pre[b], mask, data.action[b], generator=gen)  # (B, N, 6)
+                loss = masked_mse(pred, model.normalise_effect(data.effect[b]), mask)
             opt.zero_grad(set_to_none=True)
             loss.backward()
             torch.nn.utils.clip_grad_norm_(model.parameters(), cfg.clip)
@@ -252,6 +280,8 @@ def run(cfg: Config) -> dict:
         row = {"epoch": state["epoch"], "step": state["step"], "wall_s": round(state["elapsed"], 3),
                "train_loss": loss_sum / max(n_seen, 1), "val_error_cm": val, "lr": lr,
                "samples_per_s": n_seen / max(train_s, 1e-9)}
+        if cfg.symbolic_weight > 0:
+            row["transition_loss"] = symbolic_sum / max(n_seen, 1)
         with open(metrics_path, "a") as f:
             f.write(json.dumps(row) + "\n")
         bar.update(1)
