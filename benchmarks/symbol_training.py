@@ -1,0 +1,223 @@
+"""Does training the symbols to be predictable make the symbolic domain predict better?
+
+    python -m benchmarks.symbol_training --data data/main [--variant NAME=FLAGS ...]
+        [--seeds 0] [--epochs 65] [--threads 1] [--fresh-objects 5 6] [--fresh-dir DIR]
+        [--name symbol_training] [--out benchmarks/results]
+
+benchmarks.symbolic measures how often the learned operators predict the whole next symbolic
+state; benchmarks.symbolic_ceiling shows that with the paper's loss the operators already sit
+at what the symbols allow. This benchmark changes the symbols instead: each variant is a set
+of learning.train flags (comma-separated, e.g. ``sym1=--symbolic-weight=1`` or
+``small=--bits=2,--heads=2``); for every variant and seed it
+
+  1. trains Relational DeepSym, pair heads, state frame, a fixed number of epochs
+     (learning.train; the flags are added after the common ones),
+  2. evaluates the effect error on the test split (learning.evaluate),
+  3. extracts the operators with symbolic.extract's defaults (the full domain),
+  4. scores them with benchmarks.symbolic (test split for 2-4 objects, fresh 5- and
+     6-object transitions from the cache --fresh-dir),
+
+and tabulates effect error, exact match per object count and the domain's size.
+Every stage of every run is kept under OUT/raw/NAME/VARIANT/seedS/ and skipped when done,
+so an interrupted benchmark resumes. Writes OUT/NAME.json and OUT/NAME.md.
+Bad input: one line, exit 2.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import sys
+import time
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from benchmarks.common import git_head, machine, machine_text
+
+DEFAULT_VARIANTS = ["paper-loss=", "symbolic-1=--symbolic-weight=1"]
+COMMON_TRAIN = ["--model", "relational", "--relation", "pairwise", "--frame", "state", "--no-progress"]
+DEFAULT_FRESH = "benchmarks/results/raw/symbolic_fresh/n5-6_s500_seed9000"
+
+
+@dataclass
+class Config:
+    data: str = ""                        # transition data folder (2-4 objects)
+    variants: list = field(default_factory=lambda: list(DEFAULT_VARIANTS))  # NAME=FLAG,FLAG,...
+    seeds: list = field(default_factory=lambda: [0])  # training seeds
+    epochs: int = 65                      # fixed epochs (results do not depend on machine load)
+    threads: int = 1                      # torch threads per training run
+    fresh_objects: list = field(default_factory=lambda: [5, 6])  # fresh scene sizes (none: skip)
+    fresh_dir: str = DEFAULT_FRESH        # cached fresh transitions (benchmarks.symbolic)
+    name: str = "symbol_training"         # output name: OUT/NAME.json/.md, OUT/raw/NAME/
+    out: str = "benchmarks/results"       # results folder
+
+
+class BenchError(Exception):
+    pass
+
+
+def parse(argv=None) -> Config:
+    p = argparse.ArgumentParser(prog="python -m benchmarks.symbol_training", description=__doc__.split("\n")[0])
+    p.add_argument("--data", required=True, help="transition data folder")
+    p.add_argument("--variant", dest="variants", action="append",
+                   help="NAME=FLAGS: learning.train flags, comma-separated (repeatable; default: "
+                        + " ".join(DEFAULT_VARIANTS) + ")")
+    p.add_argument("--seeds", type=int, nargs="+", default=[0])
+    p.add_argument("--epochs", type=int, default=65)
+    p.add_argument("--threads", type=int, default=1)
+    p.add_argument("--fresh-objects", type=int, nargs="*", default=[5, 6])
+    p.add_argument("--fresh-dir", default=DEFAULT_FRESH)
+    p.add_argument("--name", default="symbol_training")
+    p.add_argument("--out", default="benchmarks/results")
+    a = p.parse_args(argv)
+    cfg = Config(**{**vars(a), "variants": a.variants or list(DEFAULT_VARIANTS)})
+    if cfg.epochs < 1 or cfg.threads < 1:
+        p.error("--epochs and --threads must be at least 1")
+    variant_flags(cfg.variants, p.error)
+    return cfg
+
+
+def variant_flags(variants: list, fail) -> dict:
+    """{name: [learning.train flags]} from NAME=FLAG,FLAG strings."""
+    out = {}
+    for v in variants:
+        name, sep, flags = v.partition("=")
+        if not sep or not name or "/" in name:
+            fail(f"--variant {v!r}: expected NAME=FLAGS (e.g. sym1=--symbolic-weight=1)")
+        if name in out:
+            fail(f"--variant {name!r} given twice")
+        out[name] = [f for f in flags.split(",") if f]
+    return out
+
+
+def _read(path: Path):
+    return json.loads(path.read_text()) if path.is_file() else None
+
+
+def one_run(cfg: Config, flags: list, seed: int, folder: Path) -> dict:
+    """Train -> evaluate -> extract -> score, each stage skipped when its output exists."""
+    from benchmarks import symbolic as bsym
+    from learning import evaluate as lev, train as ltrain
+    from symbolic import extract
+
+    run, domain, bench = folder / "run", folder / "domain", folder / "bench"
+    t0 = time.perf_counter()
+    done = _read(folder / "done.json")
+    if done is not None:
+        return done
+    summary = ltrain.main(["--data", cfg.data, *COMMON_TRAIN, "--seed", str(seed), "--out", str(run),
+                           "--epochs", str(cfg.epochs), "--threads", str(cfg.threads), "--resume", *flags])
+    if not summary.get("finished"):
+        raise BenchError(f"{run}: training did not finish")
+    ev = _read(run / "eval" / "metrics.json") or lev.main(["--run", str(run), "--no-plots",
+                                                             "--threads", str(cfg.threads)])
+    if _read(domain / "operators.json") is None:
+        if extract.main(["--run", str(run), "--data", cfg.data, "--out", str(domain), "--no-progress"]) != 0:
+            raise BenchError(f"{domain}: extraction failed")
+    sym = _read(bench / "symbolic.json")
+    if sym is None:
+        if bsym.main(["--run", str(run), "--domain", str(domain), "--data", cfg.data, "--out", str(bench),
+                      "--fresh-dir", cfg.fresh_dir, "--fresh-objects", *map(str, cfg.fresh_objects)]) != 0:
+            raise BenchError(f"{bench}: benchmarks.symbolic failed")
+        sym = _read(bench / "symbolic.json")
+    metrics = [json.loads(l) for l in open(run / "metrics.jsonl") if l.strip()]
+    done = {"seed": seed, "flags": flags, "effect_cm": ev["effect"]["sum_cm"], "train_s": summary["wall_s"],
+            "epochs": summary["epochs"], "transition_loss": metrics[-1].get("transition_loss"),
+            "exact": {str(r["objects"]): r["exact"] for r in sym["exact_match"] if r.get("n")},
+            "bits_exact": {str(r["objects"]): r["bits_exact"] for r in sym["exact_match"] if r.get("n")},
+            "rel_exact": {str(r["objects"]): r["rel_exact"] for r in sym["exact_match"] if r.get("n")},
+            "operators": sym["domain"].get("actions"), "grounding": sym["grounding"]["scores"]["best"],
+            "stage_s": time.perf_counter() - t0}
+    (folder / "done.json").write_text(json.dumps(done, indent=1) + "\n")
+    return done
+
+
+def summarise(runs: dict) -> dict:
+    table = {}
+    for name, rs in runs.items():
+        counts = sorted({n for r in rs for n in r["exact"]}, key=int)
+        mean = lambda key, n: float(np.mean([r[key][n] for r in rs if n in r[key]]))
+        table[name] = {"seeds": [r["seed"] for r in rs], "flags": rs[0]["flags"],
+                       "effect_cm": float(np.mean([r["effect_cm"] for r in rs])),
+                       "train_s": float(np.mean([r["train_s"] for r in rs])),
+                       "operators": float(np.mean([r["operators"] for r in rs])),
+                       "exact": {n: mean("exact", n) for n in counts},
+                       "exact_per_seed": {n: [r["exact"].get(n) for r in rs] for n in counts},
+                       "bits_exact": {n: mean("bits_exact", n) for n in counts},
+                       "rel_exact": {n: mean("rel_exact", n) for n in counts}}
+    return table
+
+
+def markdown(cfg: Config, table: dict, env: dict, argv) -> str:
+    counts = sorted({n for row in table.values() for n in row["exact"]}, key=int)
+    pct = lambda v: f"{100 * v:.1f}%"
+    lines = ["# Symbol training vs symbolic exact match", "",
+             f"Command: `python -m benchmarks.symbol_training {' '.join(argv or [])}`  ",
+             f"Machine: {machine_text(env)}; code {git_head('learning', 'symbolic', 'benchmarks')}.  ",
+             f"Relational DeepSym, pair heads, state frame, {cfg.epochs} epochs on `{cfg.data}`, seeds "
+             f"{', '.join(map(str, cfg.seeds))} (mean over seeds); operators by symbolic.extract's defaults; exact "
+             f"match of the whole symbolic state by benchmarks.symbolic (2-4 objects: test split; 5-6: fresh "
+             f"scenes). Effect error: test split, cm, state frame.", "",
+             "| variant | train flags | effect error (cm) | " + " | ".join(f"exact {n} obj" for n in counts)
+             + " | operators | train s |",
+             "|---|---|---|" + "---|" * len(counts) + "---|---|"]
+    for name, row in table.items():
+        lines.append(f"| {name} | `{' '.join(row['flags']) or '(paper loss)'}` | {row['effect_cm']:.2f} | "
+                     + " | ".join(pct(row["exact"][n]) if n in row["exact"] else "-" for n in counts)
+                     + f" | {row['operators']:.0f} | {row['train_s']:.0f} |")
+    lines += ["", "Bits only / relations only exact match:", "",
+              "| variant | " + " | ".join(f"{n} obj" for n in counts) + " |", "|---|" + "---|" * len(counts)]
+    for name, row in table.items():
+        lines.append(f"| {name} | " + " | ".join(
+            f"{pct(row['bits_exact'][n])} / {pct(row['rel_exact'][n])}" if n in row["bits_exact"] else "-"
+            for n in counts) + " |")
+    if len(cfg.seeds) > 1:
+        lines += ["", "Exact match per seed:", "", "| variant | objects | " + " | ".join(f"seed {s}" for s in cfg.seeds)
+                  + " |", "|---|---|" + "---|" * len(cfg.seeds)]
+        for name, row in table.items():
+            for n in counts:
+                lines.append(f"| {name} | {n} | " + " | ".join(pct(v) if v is not None else "-"
+                                                            for v in row["exact_per_seed"][n]) + " |")
+    return "\n".join(lines) + "\n"
+
+
+def run(cfg: Config, argv=None) -> dict:
+    if not os.path.isfile(os.path.join(cfg.data, "meta.json")):
+        raise BenchError(f"{cfg.data}: not a transition data folder (no meta.json)")
+    t0 = time.perf_counter()
+    env = machine()
+    raw = Path(cfg.out) / "raw" / cfg.name
+    flags = variant_flags(cfg.variants, lambda m: (_ for _ in ()).throw(BenchError(m)))
+    runs = {}
+    for name, fl in flags.items():
+        for seed in cfg.seeds:
+            print(f"benchmarks.symbol_training: {name}, seed {seed}", file=sys.stderr)
+            runs.setdefault(name, []).append(one_run(cfg, fl, seed, raw / name / f"seed{seed}"))
+    table = summarise(runs)
+    result = {"benchmark": "symbol_training", "config": asdict(cfg), "machine": env,
+              "git_head": git_head("learning", "symbolic", "benchmarks"), "table": table, "runs": runs,
+              "seconds": time.perf_counter() - t0}
+    out = Path(cfg.out)
+    out.mkdir(parents=True, exist_ok=True)
+    (out / f"{cfg.name}.json").write_text(json.dumps(result, indent=1) + "\n")
+    (out / f"{cfg.name}.md").write_text(markdown(cfg, table, env, argv))
+    return result
+
+
+def main(argv=None) -> int:
+    cfg = parse(argv)
+    try:
+        r = run(cfg, argv)
+    except BenchError as e:
+        print(f"error: {e}", file=sys.stderr)
+        return 2
+    for name, row in r["table"].items():
+        print(f"{name}: effect {row['effect_cm']:.2f} cm, exact "
+              + " / ".join(f"{100 * v:.1f}%" for v in row["exact"].values()))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,42 @@
+"""benchmarks.symbol_training: train -> evaluate -> extract -> score per variant, resumable."""
+import json
+
+import pytest
+
+from benchmarks import symbol_training as st
+from learning_fixtures import make_transitions, write_dataset
+
+FAST = "--hidden=32,--batch-size=64"
+
+
+def test_variants_are_scored_and_a_rerun_reuses_every_stage(tmp_path, capsys):
+    data = write_dataset(make_transitions(30, 4, (2, 3), seed=11), tmp_path / "data")
+    argv = ["--data", str(data), "--epochs", "1", "--fresh-objects", "--out", str(tmp_path / "out"),
+            "--variant", f"paper-loss={FAST}", "--variant", f"sym={FAST},--symbolic-weight=1"]
+    assert st.main(argv) == 0, capsys.readouterr().err
+    r = json.loads((tmp_path / "out" / "symbol_training.json").read_text())
+    assert set(r["table"]) == {"paper-loss", "sym"}
+    for name, row in r["table"].items():
+        assert set(row["exact"]) == {"2", "3"} and all(0 <= v <= 1 for v in row["exact"].values())
+        assert row["effect_cm"] > 0 and row["operators"] >= 1
+    assert r["runs"]["sym"][0]["transition_loss"] > 0 and r["runs"]["paper-loss"][0]["transition_loss"] is None
+    model = tmp_path / "out" / "raw" / "symbol_training" / "sym" / "seed0" / "run" / "model.pt"
+    before = model.stat().st_mtime_ns
+    assert st.main(argv) == 0
+    assert model.stat().st_mtime_ns == before  # finished runs are not trained again
+    assert json.loads((tmp_path / "out" / "symbol_training.json").read_text())["table"] == r["table"]
+    assert "| sym |" in (tmp_path / "out" / "symbol_training.md").read_text()
+
+
+@pytest.mark.parametrize("variant", ["no-equals-sign", "=--bits=2"])
+def test_bad_variant_is_a_one_line_error(tmp_path, capsys, variant):
+    with pytest.raises(SystemExit) as e:
+        st.main(["--data", str(tmp_path), "--variant", variant])
+    assert e.value.code == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert "NAME=FLAGS" in err[-1]
+
+
+def test_missing_data_is_a_one_line_error(tmp_path, capsys):
+    assert st.main(["--data", str(tmp_path / "nope")]) == 2
+    assert "no meta.json" in capsys.readouterr().err
