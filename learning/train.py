@@ -44,7 +44,7 @@ from .cli import Parser, note, run_reporting, write_json
 from .features import FRAMES
 from .metrics import effect_errors, masked_mse
 from .models import KINDS, RELATIONS, build_model, init_weights, make_config
-from .transition import transition_loss
+from .transition import TARGETS, transition_loss
 
 PROG = "learning.train"
 DEFAULT_BUDGET_S = 600.0
@@ -73,6 +73,8 @@ class Config:
     clip: float = 10.0             # gradient-norm clip
     symbolic_weight: float = 0.0   # weight of the symbolic transition loss (ours,
                                    # learning.transition); 0 = the paper's effect loss alone
+    symbolic_targets: str = "frozen"  # "frozen": post-state symbols as constants; "trained":
+                                      # gradients reach them too (learning.transition)
     threads: int = 2               # torch CPU threads
     resume: bool = False           # continue from out/last.pt
     stop_after: Optional[int] = None  # stop this invocation at that epoch (schedule unchanged)
@@ -103,6 +105,8 @@ def parse(argv=None) -> Config:
     p.add_argument("--clip", type=float, default=10.0)
     p.add_argument("--symbolic-weight", type=float, default=0.0,
                    help="add this x the symbolic transition loss (relational only; learning.transition)")
+    p.add_argument("--symbolic-targets", choices=TARGETS, default="frozen",
+                   help="post-state symbols as constants (frozen) or trained through the loss too")
     p.add_argument("--threads", type=int, default=2)
     p.add_argument("--resume", action="store_true")
     p.add_argument("--stop-after", type=int, help="stop at this epoch; --resume continues")
@@ -161,13 +165,20 @@ def _rewrite_metrics(path: str, upto_epoch: int) -> None:
     os.replace(path + ".tmp", path)
 
 
-def effect_and_transition_loss(model, data: dataio.Data, b, gen, weight: float):
+def effect_and_transition_loss(model, data: dataio.Data, b, gen, weight: float, targets: str = "frozen"):
     """The effect loss plus weight x the symbolic transition loss (learning.transition)."""
     mask, action = data.mask[b], data.action[b]  # (B, N), (B, 4)
     z, A = model.sample_symbols(data.obj_pre[b], mask, action, gen)  # (B, N, nb), (B, H, N, N)
     pred = model.decode(z, A, mask, action)  # (B, N, 6)
     effect_loss = masked_mse(pred, model.normalise_effect(data.effect[b]), mask)
-    z_post, A_post = model.sample_symbols(data.obj_post[b], mask, action, gen)
+    if targets == "trained":  # Gumbel samples with straight-through gradients
+        z_post, A_post = model.sample_symbols(data.obj_post[b], mask, action, gen)
+    else:  # stop-gradient targets: the post-state's deterministic symbols
+        with torch.no_grad():
+            post_bit_logits, post_rel_logits = model.symbol_logits(data.obj_post[b], mask, action)
+        m = mask.to(post_bit_logits.dtype)  # (B, N)
+        z_post = (post_bit_logits > 0).to(m.dtype) * m[..., None]  # (B, N, nb)
+        A_post = (post_rel_logits > 0).to(m.dtype) * (m[:, None, :, None] * m[:, None, None, :])  # (B, H, N, N)
     bit_logits, rel_logits = model.transition_logits(z, A, mask, action)
     symbolic_loss = transition_loss(bit_logits, rel_logits, z_post, A_post, mask)
     return effect_loss + weight * symbolic_loss, symbolic_loss
@@ -251,7 +262,8 @@ def run(cfg: Config) -> dict:
                 group["lr"] = lr
             mask = data.mask[b]  # (B, N)
             if cfg.symbolic_weight > 0:
-                loss, symbolic_loss = effect_and_transition_loss(model, data, b, gen, cfg.symbolic_weight)
+                loss, symbolic_loss = effect_and_transition_loss(model, data, b, gen, cfg.symbolic_weight,
+                                                                 cfg.symbolic_targets)
                 symbolic_sum += symbolic_loss.item() * len(b)
             else:
                 pred = model(data.obj_pre[b], mask, data.action[b], generator=gen)  # (B, N, 6)

@@ -6,13 +6,17 @@ built from them has to assume (symbolic/). With `--symbolic-weight W > 0` learni
 adds W x this head's loss to the effect loss:
 
     z, A   = symbols of the pre-state (Gumbel samples, as the effect decoder sees them)
-    z', A' = symbols of the post-state, encoded by the same encoder and relation heads
+    z', A' = the post-state's deterministic symbols (logit > 0) from the same encoder and
+             relation heads, as constants (stop-gradient)
     loss   = BCE(transition(z, A, action) -> logits of (z', A'), targets z', A')
 
-Gradients reach the encoder through both sides: the pre-state symbols learn to carry what
-the next symbols depend on, and the post-state symbols learn to be what the pre-state ones
-can tell. Constant symbols would be trivially predictable; the effect loss, which needs
-informative symbols on the same states, is what keeps them from collapsing.
+The gradient reaches the encoder through the pre-state side only: the pre-state symbols
+learn to carry what the next symbols depend on (where a block stands, how it is aligned),
+so that fewer symbolic states lead to different successors. The targets are constants, as
+in self-predictive representation learning (BYOL, SPR): letting the gradient flow into them
+too (`--symbolic-targets trained`) rewards symbols that never change, and it does here: on
+data/dev (12 epochs, weight 1) all four object bits became constant and the effect error
+rose from 1.98 to 2.20 cm.
 
 The head is one round of relational message passing over the learned relations, so a
 third object's symbols (a block riding on the lifted one) can inform the prediction:
@@ -28,6 +32,8 @@ from __future__ import annotations
 import torch
 import torch.nn as nn
 import torch.nn.functional as F
+
+TARGETS = ("frozen", "trained")  # post-state symbols: constants, or trained through the loss
 
 
 class SymbolTransition(nn.Module):
@@ -58,8 +64,7 @@ class SymbolTransition(nn.Module):
 def transition_loss(pred_bits, pred_rel, post_bits, post_rel, mask) -> torch.Tensor:
     """Mean binary cross-entropy over the real objects' bits and the real pairs' relations.
 
-    The targets are the post-state's sampled symbols; they carry straight-through
-    gradients, so the post-state encoding is trained too (see the module docstring)."""
+    The targets are the post-state's symbols as 0/1 constants (see the module docstring)."""
     m = mask.to(pred_bits.dtype)  # (B, N)
     pair = (m[:, None, :, None] * m[:, None, None, :]).expand_as(pred_rel)  # (B, H, N, N)
     bits_m = m.unsqueeze(-1).expand_as(pred_bits)  # (B, N, nb)

@@ -1,4 +1,5 @@
 """The symbolic transition head (learning.transition) and `learning.train --symbolic-weight`."""
+import dataclasses
 import json
 
 import pytest
@@ -89,6 +90,19 @@ def test_cli_trains_resumes_and_checkpoint_rebuilds(data_dir, tmp_path):
     train.main(["--data", str(data_dir), *FAST, "--out", str(tmp_path / "plain"), "--epochs", "1"])
     plain, _ = checkpoint.load_model(str(tmp_path / "plain" / "model.pt"))
     assert not plain.config.transition and not hasattr(plain, "transition")
+
+
+def test_trained_targets_get_gradients_frozen_ones_do_not(data_dir):
+    d = dataio.load([str(data_dir)])
+    idx = torch.arange(32)
+    for targets, reaches in (("frozen", False), ("trained", True)):
+        model = _model(hidden=32).train()
+        model.set_normaliser(dataio.normaliser(d, "state", idx=idx))
+        post = d.obj_post.clone().requires_grad_(True)  # the target side's input features
+        d_post = dataclasses.replace(d, obj_post=post)
+        _, loss = effect_and_transition_loss(model, d_post, idx, torch.Generator().manual_seed(0), 1.0, targets)
+        grad = torch.autograd.grad(loss, post, allow_unused=True)[0]
+        assert (grad is not None and grad.abs().sum() > 0) == reaches, targets
 
 
 @pytest.mark.parametrize("argv,match", [(["--symbolic-weight", "-1"], "at least 0"),
