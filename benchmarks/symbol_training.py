@@ -134,6 +134,13 @@ def one_run(cfg: Config, flags: list, seed: int, folder: Path) -> dict:
     return done
 
 
+def constant_symbols(best: dict) -> tuple:
+    """(object bits, relation heads between distinct objects) that never change over the
+    grounding states: what a collapsed symbol looks like (benchmarks.symbolic's grounding)."""
+    const = lambda k: best[k]["reads_as"].startswith("constant")
+    return (sum(const(k) for k in best if k.startswith("b")), sum(const(k) for k in best if k.endswith("(x,y)")))
+
+
 def summarise(runs: dict) -> dict:
     table = {}
     for name, rs in runs.items():
@@ -143,6 +150,8 @@ def summarise(runs: dict) -> dict:
                        "effect_cm": float(np.mean([r["effect_cm"] for r in rs])),
                        "train_s": float(np.mean([r["train_s"] for r in rs])),
                        "operators": float(np.mean([r["operators"] for r in rs])),
+                       "constant_bits": float(np.mean([constant_symbols(r["grounding"])[0] for r in rs])),
+                       "constant_relations": float(np.mean([constant_symbols(r["grounding"])[1] for r in rs])),
                        "exact": {n: mean("exact", n) for n in counts},
                        "exact_per_seed": {n: [r["exact"].get(n) for r in rs] for n in counts},
                        "bits_exact": {n: mean("bits_exact", n) for n in counts},
@@ -159,14 +168,17 @@ def markdown(cfg: Config, table: dict, env: dict, argv) -> str:
              f"Relational DeepSym, pair heads, state frame, {cfg.epochs} epochs on `{cfg.data}`, seeds "
              f"{', '.join(map(str, cfg.seeds))} (mean over seeds); operators by symbolic.extract's defaults; exact "
              f"match of the whole symbolic state by benchmarks.symbolic (2-4 objects: test split; 5-6: fresh "
-             f"scenes). Effect error: test split, cm, state frame.", "",
+             f"scenes). Effect error: test split, cm, state frame. Constant bits / heads: object bits and "
+             f"relation heads (between distinct objects) that take one value on every state benchmarks.symbolic "
+             f"grounds, i.e. symbols that carry nothing; a constant symbol is trivially predicted.", "",
              "| variant | train flags | effect error (cm) | " + " | ".join(f"exact {n} obj" for n in counts)
-             + " | operators | train s |",
-             "|---|---|---|" + "---|" * len(counts) + "---|---|"]
+             + " | constant bits / heads | operators | train s |",
+             "|---|---|---|" + "---|" * len(counts) + "---|---|---|"]
     for name, row in table.items():
         lines.append(f"| {name} | `{' '.join(row['flags']) or '(paper loss)'}` | {row['effect_cm']:.2f} | "
                      + " | ".join(pct(row["exact"][n]) if n in row["exact"] else "-" for n in counts)
-                     + f" | {row['operators']:.0f} | {row['train_s']:.0f} |")
+                     + f" | {row['constant_bits']:g} / {row['constant_relations']:g} | {row['operators']:.0f} | "
+                     f"{row['train_s']:.0f} |")
     lines += ["", "Bits only / relations only exact match:", "",
               "| variant | " + " | ".join(f"{n} obj" for n in counts) + " |", "|---|" + "---|" * len(counts)]
     for name, row in table.items():
@@ -207,6 +219,7 @@ def run(cfg: Config, argv=None) -> dict:
 
 
 def main(argv=None) -> int:
+    argv = sys.argv[1:] if argv is None else list(argv)
     cfg = parse(argv)
     try:
         r = run(cfg, argv)
