@@ -92,6 +92,10 @@ def variant_flags(variants: list, fail) -> dict:
     return out
 
 
+def _raise(message: str):
+    raise BenchError(message)
+
+
 def _read(path: Path):
     return json.loads(path.read_text()) if path.is_file() else None
 
@@ -201,7 +205,7 @@ def run(cfg: Config, argv=None) -> dict:
     t0 = time.perf_counter()
     env = machine()
     raw = Path(cfg.out) / "raw" / cfg.name
-    flags = variant_flags(cfg.variants, lambda m: (_ for _ in ()).throw(BenchError(m)))
+    flags = variant_flags(cfg.variants, _raise)
     runs = {}
     for name, fl in flags.items():
         for seed in cfg.seeds:

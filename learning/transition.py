@@ -10,13 +10,16 @@ adds W x this head's loss to the effect loss:
              relation heads, as constants (stop-gradient)
     loss   = BCE(transition(z, A, action) -> logits of (z', A'), targets z', A')
 
-The gradient reaches the encoder through the pre-state side only: the pre-state symbols
-learn to carry what the next symbols depend on (where a block stands, how it is aligned),
-so that fewer symbolic states lead to different successors. The targets are constants, as
-in self-predictive representation learning (BYOL, SPR): letting the gradient flow into them
-too (`--symbolic-targets trained`) rewards symbols that never change, and it does here: on
-data/dev (12 epochs, weight 1) all four object bits became constant and the effect error
-rose from 1.98 to 2.20 cm.
+With frozen targets (the default) the gradient reaches the encoder through the pre-state
+side only: the pre-state symbols learn to carry what the next symbols depend on, and the
+targets are constants, as in self-predictive representation learning (BYOL, SPR). With
+`--symbolic-targets trained` the post-state symbols are Gumbel samples with
+straight-through gradients, so they also learn to be what the pre-state can tell. That
+rewards symbols that never change, and some do collapse. Measured (benchmarks.symbol_training,
+README): on data/main (65 epochs, 2 seeds) frozen targets at weight 1 raise the operators'
+exact match by 3-4 points and trained targets at weight 0.3 by 4-9 points, with one
+relation head constant. On the smaller data/dev, trained targets at weight 0.3 and 1 made
+all four object bits constant, and frozen targets lowered the exact match.
 
 The head is one round of relational message passing over the learned relations, so a
 third object's symbols (a block riding on the lifted one) can inform the prediction:
