@@ -194,14 +194,17 @@ class RelationalDeepSym(EffectModel):
         rel = q @ k.transpose(-1, -2) / math.sqrt(c.d_qk)  # (B, H, N, N)
         return self.encoder(x), rel  # (B, N, n_bits), (B, H, N, N)
 
-    def sample_symbols(self, obj, mask, action, generator=None):
-        """Gumbel-sigmoid samples (eval: thresholded) of the symbols, zero on padded objects:
-        (object bits (B, N, n_bits), relations (B, H, N, N))."""
+    def sample_symbols(self, obj, mask, action, generator=None, deterministic=False):
+        """Gumbel-sigmoid samples of the symbols (no noise in eval mode or with
+        `deterministic`), zero on padded objects: (bits (B, N, n_bits), relations (B, H, N, N))."""
+        c = self.config
+        noisy = self.training and not deterministic
+        gs = lambda logits: gumbel_sigmoid(logits, c.tau, c.hard, noisy, generator)
         m = mask.to(obj.dtype)  # (B, N)
         bit_logits, rel_logits = self.symbol_logits(obj, mask, action)
-        z = self.gs(bit_logits, generator) * m[..., None]  # (B, N, n_bits)
+        z = gs(bit_logits) * m[..., None]  # (B, N, n_bits)
         pair = m[:, None, :, None] * m[:, None, None, :]  # (B, 1, N, N)
-        return z, self.gs(rel_logits, generator) * pair  # (B, N, n_bits), (B, H, N, N)
+        return z, gs(rel_logits) * pair  # (B, N, n_bits), (B, H, N, N)
 
     def decode(self, z, A, mask, action):
         B, N = mask.shape

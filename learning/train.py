@@ -165,23 +165,23 @@ def _rewrite_metrics(path: str, upto_epoch: int) -> None:
     os.replace(path + ".tmp", path)
 
 
-def effect_and_transition_loss(model, data: dataio.Data, b, gen, weight: float, targets: str = "frozen"):
-    """The effect loss plus weight x the symbolic transition loss (learning.transition)."""
+def batch_loss(model, data: dataio.Data, b, gen, weight: float = 0.0, targets: str = "frozen"):
+    """-> (the effect loss plus weight x the symbolic transition loss, the transition loss
+    or None when weight is 0) of the samples b (learning.transition)."""
     mask, action = data.mask[b], data.action[b]  # (B, N), (B, 4)
+    target = model.normalise_effect(data.effect[b])  # (B, N, 6)
+    if weight == 0:  # any model kind
+        return masked_mse(model(data.obj_pre[b], mask, action, generator=gen), target, mask), None
     z, A = model.sample_symbols(data.obj_pre[b], mask, action, gen)  # (B, N, nb), (B, H, N, N)
-    pred = model.decode(z, A, mask, action)  # (B, N, 6)
-    effect_loss = masked_mse(pred, model.normalise_effect(data.effect[b]), mask)
+    loss = masked_mse(model.decode(z, A, mask, action), target, mask)  # what forward computes
     if targets == "trained":  # Gumbel samples with straight-through gradients
         z_post, A_post = model.sample_symbols(data.obj_post[b], mask, action, gen)
     else:  # stop-gradient targets: the post-state's deterministic symbols
         with torch.no_grad():
-            post_bit_logits, post_rel_logits = model.symbol_logits(data.obj_post[b], mask, action)
-        m = mask.to(post_bit_logits.dtype)  # (B, N)
-        z_post = (post_bit_logits > 0).to(m.dtype) * m[..., None]  # (B, N, nb)
-        A_post = (post_rel_logits > 0).to(m.dtype) * (m[:, None, :, None] * m[:, None, None, :])  # (B, H, N, N)
+            z_post, A_post = model.sample_symbols(data.obj_post[b], mask, action, deterministic=True)
     bit_logits, rel_logits = model.transition_logits(z, A, mask, action)
     symbolic_loss = transition_loss(bit_logits, rel_logits, z_post, A_post, mask)
-    return effect_loss + weight * symbolic_loss, symbolic_loss
+    return loss + weight * symbolic_loss, symbolic_loss
 
 
 def run(cfg: Config) -> dict:
@@ -260,14 +260,9 @@ def run(cfg: Config) -> dict:
             lr = lr_at(cfg, progress())
             for group in opt.param_groups:
                 group["lr"] = lr
-            mask = data.mask[b]  # (B, N)
-            if cfg.symbolic_weight > 0:
-                loss, symbolic_loss = effect_and_transition_loss(model, data, b, gen, cfg.symbolic_weight,
-                                                                 cfg.symbolic_targets)
+            loss, symbolic_loss = batch_loss(model, data, b, gen, cfg.symbolic_weight, cfg.symbolic_targets)
+            if symbolic_loss is not None:
                 symbolic_sum += symbolic_loss.item() * len(b)
-            else:
-                pred = model(data.obj_pre[b], mask, data.action[b], generator=gen)  # (B, N, 6)
-                loss = masked_mse(pred, model.normalise_effect(data.effect[b]), mask)
             opt.zero_grad(set_to_none=True)
             loss.backward()
             torch.nn.utils.clip_grad_norm_(model.parameters(), cfg.clip)

@@ -8,7 +8,7 @@ import torch
 from learning import checkpoint, data as dataio, train
 from learning.models import build_model, init_weights, make_config
 from learning.symbols import encode
-from learning.train import effect_and_transition_loss
+from learning.train import batch_loss
 from learning.transition import transition_loss
 from learning_fixtures import make_transitions, write_dataset
 from test_learning_cli import FAST, _same, _state
@@ -53,7 +53,7 @@ def test_joint_training_makes_post_symbols_predictable():
     symbolic = []
     for _ in range(150):
         model.train()
-        loss, symbolic_loss = effect_and_transition_loss(model, d, idx, g, 1.0)
+        loss, symbolic_loss = batch_loss(model, d, idx, g, 1.0)
         opt.zero_grad()
         loss.backward()
         opt.step()
@@ -100,7 +100,7 @@ def test_trained_targets_get_gradients_frozen_ones_do_not(data_dir):
         model.set_normaliser(dataio.normaliser(d, "state", idx=idx))
         post = d.obj_post.clone().requires_grad_(True)  # the target side's input features
         d_post = dataclasses.replace(d, obj_post=post)
-        _, loss = effect_and_transition_loss(model, d_post, idx, torch.Generator().manual_seed(0), 1.0, targets)
+        _, loss = batch_loss(model, d_post, idx, torch.Generator().manual_seed(0), 1.0, targets)
         grad = torch.autograd.grad(loss, post, allow_unused=True)[0]
         assert (grad is not None and grad.abs().sum() > 0) == reaches, targets
 
