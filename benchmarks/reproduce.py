@@ -81,6 +81,8 @@ class ReproduceConfig:
     relation: str = "pairwise"  # relation heads: "pairwise" (a pair MLP, ours) | "dot" (the paper's q.k)
     bits: int = 4  # object-symbol bits
     heads: int = 4  # relation heads
+    symbolic_weight: float = 0.0  # weight of the transition loss (learning.transition; 0: the paper's loss)
+    symbolic_targets: str = "frozen"  # its post-state targets: "frozen" | "trained"
     epochs: int | None = None  # fixed number of epochs (deterministic); None: use time_budget
     time_budget: float | None = 420.0  # seconds of training when epochs is None
     threads: int = 1  # torch threads (training and evaluation); 1: more on shared cores oversubscribes
@@ -134,6 +136,8 @@ def parse(argv=None) -> ReproduceConfig:
     p.add_argument("--epochs", type=int, help="fixed epochs (replaces the time budget)")
     p.add_argument("--time-budget", type=float, help="seconds of training (replaces --epochs)")
     p.add_argument("--threads", type=int)
+    p.add_argument("--symbolic-weight", type=float, help="transition-loss weight of learning.train (default 0)")
+    p.add_argument("--symbolic-targets", choices=("frozen", "trained"), help="its targets (default frozen)")
     p.add_argument("--min-support", type=int)
     p.add_argument("--plan-objects", type=int, nargs="+", help="object counts of the planning problems")
     p.add_argument("--problems", type=int, help="planning problems per object count")
@@ -175,6 +179,8 @@ def validate(cfg: ReproduceConfig) -> None:
             raise BadInput(f"--{name.replace('_', '-')} must be non-negative, got {getattr(cfg, name)}")
     if cfg.epochs is None and cfg.time_budget is None:
         raise BadInput("give --epochs or --time-budget")
+    if cfg.symbolic_weight < 0:
+        raise BadInput(f"--symbolic-weight must not be negative, got {cfg.symbolic_weight}")
     if cfg.relation not in RELATIONS:
         raise BadInput(f"--relation must be one of {', '.join(RELATIONS)}, got {cfg.relation!r}")
     for name in ("objects", "plan_objects"):
@@ -208,6 +214,8 @@ def stage_argv(cfg: ReproduceConfig) -> dict[str, list[str]]:
              "--relation", cfg.relation, "--seed", str(cfg.model_seed), "--bits", str(cfg.bits),
              "--heads", str(cfg.heads), "--threads", str(cfg.threads)]
     train += ["--epochs", str(cfg.epochs)] if cfg.epochs is not None else ["--time-budget", str(cfg.time_budget)]
+    if cfg.symbolic_weight > 0:  # only then: folders made with the paper's loss keep their recorded arguments
+        train += ["--symbolic-weight", str(cfg.symbolic_weight), "--symbolic-targets", cfg.symbolic_targets]
     return {
         "collect": ["--objects", *map(str, cfg.objects), "--samples", str(cfg.samples), "--workers",
                     str(cfg.workers), "--seed", str(cfg.data_seed), "--shard-size", str(cfg.shard_size),

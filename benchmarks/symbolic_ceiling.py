@@ -181,6 +181,38 @@ def bystander_stability(obj_pre, obj_post, pre_bits, post_bits, action, mask) ->
     return rows
 
 
+def error_breakdown(pred_bits, pred_rel, post_bits, post_rel, obj_pre, obj_post, action, mask, objects) -> list:
+    """Where the operators' wrong predictions are wrong, per object count: wrong relation atoms
+    by the roles of their two objects (the ?x-?y pair, ?x or ?y with another object, two
+    others), wrong bits by role, and how many wrong transitions had a bystander (neither ?x nor
+    ?y) move more than 2 cm (riding along, pushed, fallen)."""
+    S, N = mask.shape
+    idx = np.arange(N)[None, :]
+    involved = (idx == action[:, :1]) | (idx == action[:, 2:3])  # (S, N) ?x or ?y
+    bystander = mask & ~involved
+    moved = np.linalg.norm(obj_post[..., 2:5] - obj_pre[..., 2:5], axis=-1) > 0.02  # (S, N)
+    rel_wrong = (pred_rel != post_rel).any(1)  # (S, N, N)
+    bit_wrong = (pred_bits != post_bits).any(-1) & mask  # (S, N)
+    wrong = rel_wrong.any((1, 2)) | bit_wrong.any(1)  # (S,)
+    n_inv = involved[:, :, None].astype(int) + involved[:, None, :]  # (S, N, N): 2 x-y, 1 with other, 0 others
+    bystander_moved = (bystander & moved).any(1)  # (S,)
+    rows = []
+    for n in sorted(set(objects.tolist())):
+        sel = objects == n
+        atoms = {k: int((rel_wrong & (n_inv == v))[sel].sum()) for k, v in (("xy", 2), ("x_or_y_other", 1), ("others", 0))}
+        rows.append({"objects": int(n), "n": int(sel.sum()), "wrong": rate(wrong[sel]),
+                     "wrong_atoms": atoms, "wrong_bits_involved": int((bit_wrong & involved)[sel].sum()),
+                     "wrong_bits_bystander": int((bit_wrong & bystander)[sel].sum()),
+                     "wrong_only_bystanders": int((wrong & ~(rel_wrong & (n_inv > 0)).any((1, 2))
+                                                   & ~(bit_wrong & involved).any(1))[sel].sum()),
+                     "bystander_moved": rate(bystander_moved[sel]),
+                     "wrong_when_bystander_moved": rate(wrong[sel & bystander_moved]),
+                     "wrong_when_no_bystander_moved": rate(wrong[sel & ~bystander_moved]),
+                     "wrong_transitions": int(wrong[sel].sum()),
+                     "wrong_with_bystander_moved": int((wrong & bystander_moved)[sel].sum())})
+    return rows
+
+
 # ------------------------------------------------------------------------------------------
 def rate(a: np.ndarray):
     return float(a.mean()) if a.size else None
@@ -213,6 +245,11 @@ def run(cfg: Config, argv=None) -> dict:
         from symbolic.operators import OperatorSet
         ops = OperatorSet.load(Path(cfg.domain) / "operators.json")
         op_exact = match_rows(ops, ds.subset(test_idx))["exact"]
+        from symbolic.operators import predict
+        test = ds.subset(test_idx)
+        pred_bits, pred_rel, _ = predict(ops, test.pre_bits, test.pre_rel, test.action, test.mask)
+        errors = error_breakdown(pred_bits, pred_rel, test.post_bits, test.post_rel, obj_pre[test_idx],
+                                 obj_post[test_idx], action[test_idx], mask[test_idx], objects)
 
     print("ground-truth predicates", file=sys.stderr)
     t_bits, t_rel, t_fine = truth_state(obj_pre, mask)
@@ -249,7 +286,7 @@ def run(cfg: Config, argv=None) -> dict:
               + " ".join(argv if argv is not None else sys.argv[1:]), "config": asdict(cfg), "run": run_dir,
               "machine": machine(), "git_head": git_head(), "fit_transitions": int(len(fit_idx)),
               "test_transitions": int(len(test_idx)), "rows": rows, "data_size_curve": curve,
-              "bystanders": stability, "seconds": time.perf_counter() - t0}
+              "bystanders": stability, "errors": errors if ops is not None else None, "seconds": time.perf_counter() - t0}
     out = Path(cfg.out)
     out.mkdir(parents=True, exist_ok=True)
     (out / "symbolic_ceiling.json").write_text(json.dumps(result, indent=1) + "\n")
@@ -295,6 +332,21 @@ def markdown(r: dict) -> str:
     for b in r["bystanders"]:
         span = f">= {cm(b['from_m'])}" if b["to_m"] is None else f"{cm(b['from_m'])} - {cm(b['to_m'])}"
         lines.append(f"| {span} | {b['objects']} | {pct(b['share'])} | {pct(b['bit_change_rate'])} |")
+    if r.get("errors"):
+        lines += ["", "Where the learned operators are wrong (test transitions): wrong relation atoms by the roles of "
+                      "their two objects, wrong bits, and the wrong transitions in which a bystander (neither ?x nor ?y) "
+                      "moved more than 2 cm:", "",
+                  "| objects | wrong | wrong atoms: ?x-?y / ?x or ?y with another / two others | wrong bits: ?x, ?y / "
+                  "others | wrong with errors only among others | a bystander moved > 2 cm | wrong when one did "
+                  "| wrong when none did | wrong transitions with a bystander moved |",
+                  "|---|---|---|---|---|---|---|---|---|"]
+        for e in r["errors"]:
+            a = e["wrong_atoms"]
+            lines.append(f"| {e['objects']} | {pct(e['wrong'])} | {a['xy']} / {a['x_or_y_other']} / {a['others']} | "
+                         f"{e['wrong_bits_involved']} / {e['wrong_bits_bystander']} | {e['wrong_only_bystanders']} | "
+                         f"{pct(e['bystander_moved'])} | {pct(e['wrong_when_bystander_moved'])} | "
+                         f"{pct(e['wrong_when_no_bystander_moved'])} | {e['wrong_with_bystander_moved']} of "
+                         f"{e['wrong_transitions']} |")
     return "\n".join(lines) + "\n"
 
 

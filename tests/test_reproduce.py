@@ -82,6 +82,7 @@ def test_quick_pipeline(tmp_path):
     (["--relation", "softmax"], "invalid choice"),
     (["--plan-objects", "1", "3"], "--plan-objects takes distinct object counts in 2..8"),
     (["--epochs", "10", "--time-budget", "5"], "not both"),
+    (["--symbolic-weight", "-1"], "--symbolic-weight must not be negative"),
 ])
 def test_bad_input_exits_2_with_one_line(argv, message, tmp_path, capsys):
     from benchmarks import reproduce
@@ -119,3 +120,13 @@ def test_a_stage_made_with_other_arguments_is_refused(tmp_path, capsys):
     err = capsys.readouterr().err.strip()
     assert "collect stage was run with other arguments" in err and "--force" in err
     assert len(err.splitlines()) == 1 and sorted(p.name for p in out.iterdir()) == ["stages.json"]
+
+
+def test_transition_loss_reaches_the_training_stage_only_when_asked():
+    from benchmarks import reproduce
+
+    plain = reproduce.stage_argv(reproduce.parse(["--quick"]))["train"]
+    assert "--symbolic-weight" not in plain  # folders made before the option keep their recorded arguments
+    weighted = reproduce.stage_argv(reproduce.parse(["--quick", "--symbolic-weight", "0.3",
+                                                     "--symbolic-targets", "trained"]))["train"]
+    assert weighted[len(plain):] == ["--symbolic-weight", "0.3", "--symbolic-targets", "trained"]

@@ -110,3 +110,23 @@ def test_bad_input_is_one_line_and_exit_2(tmp_path, capsys):
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 3 and all(line.startswith("error: ") for line in err)
     assert "no checkpoint" in err[1] and "operators.json" in err[2]
+
+
+def test_error_breakdown_sorts_wrong_atoms_by_role():
+    S, N = 2, 3
+    mask = np.ones((S, N), bool)
+    action = np.array([[0, 0, 1, 0], [0, 0, 1, 0]])  # ?x = 0, ?y = 1, object 2 is a bystander
+    bits = np.zeros((S, N, 1), bool)
+    post_rel = np.zeros((S, 1, N, N), bool)
+    pred_rel = post_rel.copy()
+    pred_rel[0, 0, 0, 1] = True   # transition 0: the ?x-?y atom wrong
+    pred_rel[0, 0, 2, 0] = True   # ... and one between the bystander and ?x
+    pred_rel[1, 0, 2, 2] = True   # transition 1: only the bystander's own atom wrong
+    obj = np.zeros((S, N, 9))
+    obj_post = obj.copy()
+    obj_post[1, 2, 2] = 0.05      # the bystander moved 5 cm in transition 1
+    rows = ceil.error_breakdown(bits, pred_rel, bits, post_rel, obj, obj_post, action, mask, mask.sum(1))
+    (row,) = rows
+    assert row["wrong"] == 1.0 and row["wrong_atoms"] == {"xy": 1, "x_or_y_other": 1, "others": 1}
+    assert row["wrong_only_bystanders"] == 1 and row["bystander_moved"] == 0.5
+    assert row["wrong_when_bystander_moved"] == 1.0 and row["wrong_with_bystander_moved"] == 1
