@@ -1,7 +1,7 @@
 """Does training the symbols to be predictable make the symbolic domain predict better?
 
     python -m benchmarks.symbol_training --data data/main [--variant NAME=FLAGS ...]
-        [--seeds 0] [--epochs 65] [--threads 1] [--fresh-objects 5 6] [--fresh-dir DIR]
+        [--seeds 0] [--variant-seeds NAME=S,S ...] [--epochs 65] [--threads 1] [--fresh-objects 5 6] [--fresh-dir DIR]
         [--name symbol_training] [--out benchmarks/results]
 
 benchmarks.symbolic measures how often the learned operators predict the whole next symbolic
@@ -46,6 +46,7 @@ class Config:
     data: str = ""                        # transition data folder (2-4 objects)
     variants: list = field(default_factory=lambda: list(DEFAULT_VARIANTS))  # NAME=FLAG,FLAG,...
     seeds: list = field(default_factory=lambda: [0])  # training seeds
+    variant_seeds: list = field(default_factory=list)  # NAME=S,S,...: other seeds for one variant
     epochs: int = 65                      # fixed epochs (results do not depend on machine load)
     threads: int = 1                      # torch threads per training run
     fresh_objects: list = field(default_factory=lambda: [5, 6])  # fresh scene sizes (none: skip)
@@ -65,6 +66,8 @@ def parse(argv=None) -> Config:
                    help="NAME=FLAGS: learning.train flags, comma-separated (repeatable; default: "
                         + " ".join(DEFAULT_VARIANTS) + ")")
     p.add_argument("--seeds", type=int, nargs="+", default=[0])
+    p.add_argument("--variant-seeds", action="append", default=[],
+                   help="NAME=S,S,...: train variant NAME with these seeds instead of --seeds (repeatable)")
     p.add_argument("--epochs", type=int, default=65)
     p.add_argument("--threads", type=int, default=1)
     p.add_argument("--fresh-objects", type=int, nargs="*", default=[5, 6])
@@ -75,7 +78,7 @@ def parse(argv=None) -> Config:
     cfg = Config(**{**vars(a), "variants": a.variants or list(DEFAULT_VARIANTS)})
     if cfg.epochs < 1 or cfg.threads < 1:
         p.error("--epochs and --threads must be at least 1")
-    variant_flags(cfg.variants, p.error)
+    variant_seeds(cfg, variant_flags(cfg.variants, p.error), p.error)
     return cfg
 
 
@@ -90,6 +93,22 @@ def variant_flags(variants: list, fail) -> dict:
             fail(f"--variant {name!r} given twice")
         out[name] = [f for f in flags.split(",") if f]
     return out
+
+
+def variant_seeds(cfg: Config, flags: dict, fail) -> dict:
+    """{name: seeds}: --seeds, or the --variant-seeds entry of that variant."""
+    seeds = {name: list(cfg.seeds) for name in flags}
+    for v in cfg.variant_seeds:
+        name, sep, values = v.partition("=")
+        if not sep or name not in flags:
+            fail(f"--variant-seeds {v!r}: expected NAME=S,S with NAME one of the variants ({', '.join(flags)})")
+        try:
+            seeds[name] = [int(x) for x in values.split(",") if x]
+        except ValueError:
+            fail(f"--variant-seeds {v!r}: seeds must be integers")
+        if not seeds[name]:
+            fail(f"--variant-seeds {v!r}: no seeds")
+    return seeds
 
 
 def _raise(message: str):
@@ -166,11 +185,15 @@ def summarise(runs: dict) -> dict:
 def markdown(cfg: Config, table: dict, env: dict, argv) -> str:
     counts = sorted({n for row in table.values() for n in row["exact"]}, key=int)
     pct = lambda v: f"{100 * v:.1f}%"
+    all_seeds = sorted({s for row in table.values() for s in row["seeds"]})
+    same = all(row["seeds"] == all_seeds for row in table.values())
+    seed_text = ", ".join(map(str, all_seeds)) if same else "; ".join(
+        f"{name}: {', '.join(map(str, row['seeds']))}" for name, row in table.items())
     lines = ["# Symbol training vs symbolic exact match", "",
              f"Command: `python -m benchmarks.symbol_training {' '.join(argv or [])}`  ",
              f"Machine: {machine_text(env)}; code {git_head('learning', 'symbolic', 'benchmarks')}.  ",
              f"Relational DeepSym, pair heads, state frame, {cfg.epochs} epochs on `{cfg.data}`, seeds "
-             f"{', '.join(map(str, cfg.seeds))} (mean over seeds); operators by symbolic.extract's defaults; exact "
+             f"{seed_text} (mean over seeds); operators by symbolic.extract's defaults; exact "
              f"match of the whole symbolic state by benchmarks.symbolic (2-4 objects: test split; 5-6: fresh "
              f"scenes). Effect error: test split, cm, state frame. Constant bits / heads: object bits and "
              f"relation heads (between distinct objects) that take one value on every state benchmarks.symbolic "
@@ -189,13 +212,14 @@ def markdown(cfg: Config, table: dict, env: dict, argv) -> str:
         lines.append(f"| {name} | " + " | ".join(
             f"{pct(row['bits_exact'][n])} / {pct(row['rel_exact'][n])}" if n in row["bits_exact"] else "-"
             for n in counts) + " |")
-    if len(cfg.seeds) > 1:
-        lines += ["", "Exact match per seed:", "", "| variant | objects | " + " | ".join(f"seed {s}" for s in cfg.seeds)
-                  + " |", "|---|---|" + "---|" * len(cfg.seeds)]
+    if len(all_seeds) > 1:
+        lines += ["", "Exact match per seed:", "", "| variant | objects | " + " | ".join(f"seed {s}" for s in all_seeds)
+                  + " |", "|---|---|" + "---|" * len(all_seeds)]
         for name, row in table.items():
             for n in counts:
-                lines.append(f"| {name} | {n} | " + " | ".join(pct(v) if v is not None else "-"
-                                                            for v in row["exact_per_seed"][n]) + " |")
+                by_seed = dict(zip(row["seeds"], row["exact_per_seed"][n]))
+                lines.append(f"| {name} | {n} | " + " | ".join(pct(by_seed[s]) if by_seed.get(s) is not None else "-"
+                                                            for s in all_seeds) + " |")
     return "\n".join(lines) + "\n"
 
 
@@ -207,8 +231,9 @@ def run(cfg: Config, argv=None) -> dict:
     raw = Path(cfg.out) / "raw" / cfg.name
     flags = variant_flags(cfg.variants, _raise)
     runs = {}
+    seeds = variant_seeds(cfg, flags, _raise)
     for name, fl in flags.items():
-        for seed in cfg.seeds:
+        for seed in seeds[name]:
             print(f"benchmarks.symbol_training: {name}, seed {seed}", file=sys.stderr)
             runs.setdefault(name, []).append(one_run(cfg, fl, seed, raw / name / f"seed{seed}"))
     table = summarise(runs)

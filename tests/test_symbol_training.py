@@ -12,20 +12,24 @@ FAST = "--hidden=32,--batch-size=64"
 def test_variants_are_scored_and_a_rerun_reuses_every_stage(tmp_path, capsys):
     data = write_dataset(make_transitions(30, 4, (2, 3), seed=11), tmp_path / "data")
     argv = ["--data", str(data), "--epochs", "1", "--fresh-objects", "--out", str(tmp_path / "out"),
-            "--variant", f"paper-loss={FAST}", "--variant", f"sym={FAST},--symbolic-weight=1"]
+            "--variant", f"paper-loss={FAST}", "--variant", f"sym={FAST},--symbolic-weight=1",
+            "--variant-seeds", "sym=0,1"]
     assert st.main(argv) == 0, capsys.readouterr().err
     r = json.loads((tmp_path / "out" / "symbol_training.json").read_text())
     assert set(r["table"]) == {"paper-loss", "sym"}
     for name, row in r["table"].items():
         assert set(row["exact"]) == {"2", "3"} and all(0 <= v <= 1 for v in row["exact"].values())
         assert row["effect_cm"] > 0 and row["operators"] >= 1
+    assert r["table"]["paper-loss"]["seeds"] == [0] and r["table"]["sym"]["seeds"] == [0, 1]
     assert r["runs"]["sym"][0]["transition_loss"] > 0 and r["runs"]["paper-loss"][0]["transition_loss"] is None
     model = tmp_path / "out" / "raw" / "symbol_training" / "sym" / "seed0" / "run" / "model.pt"
     before = model.stat().st_mtime_ns
     assert st.main(argv) == 0
     assert model.stat().st_mtime_ns == before  # finished runs are not trained again
     assert json.loads((tmp_path / "out" / "symbol_training.json").read_text())["table"] == r["table"]
-    assert "| sym |" in (tmp_path / "out" / "symbol_training.md").read_text()
+    md = (tmp_path / "out" / "symbol_training.md").read_text()
+    assert "| sym |" in md and "| paper-loss | 2 | " in md and "seed 1 |" in md
+    assert md.split("| paper-loss | 2 | ")[1].split("\n")[0].endswith("| - |")  # no seed 1 for paper-loss
 
 
 @pytest.mark.parametrize("variant", ["no-equals-sign", "=--bits=2"])
@@ -35,6 +39,12 @@ def test_bad_variant_is_a_one_line_error(tmp_path, capsys, variant):
     assert e.value.code == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert "NAME=FLAGS" in err[-1]
+
+
+def test_variant_seeds_must_name_a_variant(tmp_path, capsys):
+    with pytest.raises(SystemExit) as e:
+        st.main(["--data", str(tmp_path), "--variant", "a=", "--variant-seeds", "b=1"])
+    assert e.value.code == 2 and "one of the variants (a)" in capsys.readouterr().err
 
 
 def test_missing_data_is_a_one_line_error(tmp_path, capsys):
