@@ -183,8 +183,8 @@ def bystander_stability(obj_pre, obj_post, pre_bits, post_bits, action, mask) ->
 
 def error_breakdown(pred_bits, pred_rel, post_bits, post_rel, obj_pre, obj_post, action, mask, objects) -> list:
     """Where the operators' wrong predictions are wrong, per object count: wrong relation atoms
-    by the roles of their two objects (the ?x-?y pair, ?x or ?y with another object, two
-    others), wrong bits by role, and how many wrong transitions had a bystander (neither ?x nor
+    by the roles of their two objects (among ?x and ?y, one of them with another object,
+    among the others; an object's self-relation r(o, o) counts with o), wrong bits by role, and how many wrong transitions had a bystander (neither ?x nor
     ?y) move more than 2 cm (riding along, pushed, fallen)."""
     S, N = mask.shape
     idx = np.arange(N)[None, :]
@@ -336,7 +336,8 @@ def markdown(r: dict) -> str:
         lines += ["", "Where the learned operators are wrong (test transitions): wrong relation atoms by the roles of "
                       "their two objects, wrong bits, and the wrong transitions in which a bystander (neither ?x nor ?y) "
                       "moved more than 2 cm:", "",
-                  "| objects | wrong | wrong atoms: ?x-?y / ?x or ?y with another / two others | wrong bits: ?x, ?y / "
+                  "| objects | wrong | wrong atoms among ?x and ?y / between one of them and another object / among the "
+                  "others (self-relations included) | wrong bits: ?x, ?y / "
                   "others | wrong with errors only among others | a bystander moved > 2 cm | wrong when one did "
                   "| wrong when none did | wrong transitions with a bystander moved |",
                   "|---|---|---|---|---|---|---|---|---|"]
