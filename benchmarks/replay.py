@@ -116,8 +116,13 @@ def replay_all(pre, action, noise_m: float, replays: int, seed: int, world_confi
     seeds = np.random.SeedSequence([seed, int(round(noise_m * 1e6))]).generate_state(S * replays)
     tasks = [(pre[s], action[s], noise_m, int(seeds[s * replays + r])) for s in range(S) for r in range(replays)]
     if workers == 1:
+        global _WORLD
         _init_world(world_config)
-        results = [replay_one(t) for t in tasks]
+        try:
+            results = [replay_one(t) for t in tasks]
+        finally:
+            _WORLD.close()
+            _WORLD = None
     else:
         with ProcessPoolExecutor(workers, initializer=_init_world, initargs=(world_config,)) as pool:
             results = list(pool.map(replay_one, tasks, chunksize=8))

@@ -21,11 +21,13 @@ on_table, upright per block; on(x, y) per pair), predicting the next state of th
 predicates, once from them alone and once with two finer relations added to the key:
 aligned_y(x, y) and offset_neighbour(x, y) (y's centre one action offset, 7.5 cm, from x's
 along y, within 3 cm, and within 3 cm in x). They tell how much of the remaining
-non-determinism lies in the physics at this granularity rather than in the learned symbols.
+non-determinism lies in the physics at this granularity rather than in the learned symbols
+(benchmarks.replay measures the physics' own repeatability directly).
 Then the learned operators' exact match as a function of the amount of data (operators
 learned from 1/8, 1/4, 1/2 and all of the fit transitions: data_size_curve). Last, for the
 objects an action neither grasps nor releases on: how far they moved and how often one of
-their bits changed (bystander_stability).
+their bits changed (bystander_stability). With --domain, where the operators' wrong
+predictions are wrong (error_breakdown: atoms by the roles of their objects).
 
 Writes OUT/symbolic_ceiling.json and .md. Bad input: one line, exit 2.
 """
@@ -184,8 +186,9 @@ def bystander_stability(obj_pre, obj_post, pre_bits, post_bits, action, mask) ->
 def error_breakdown(pred_bits, pred_rel, post_bits, post_rel, obj_pre, obj_post, action, mask, objects) -> list:
     """Where the operators' wrong predictions are wrong, per object count: wrong relation atoms
     by the roles of their two objects (among ?x and ?y, one of them with another object,
-    among the others; an object's self-relation r(o, o) counts with o), wrong bits by role, and how many wrong transitions had a bystander (neither ?x nor
-    ?y) move more than 2 cm (riding along, pushed, fallen)."""
+    among the others; an object's self-relation r(o, o) counts with o), wrong bits by role,
+    and how many wrong transitions had a bystander (neither ?x nor ?y) move more than 2 cm
+    (riding along, pushed, fallen)."""
     S, N = mask.shape
     idx = np.arange(N)[None, :]
     involved = (idx == action[:, :1]) | (idx == action[:, 2:3])  # (S, N) ?x or ?y
@@ -244,9 +247,9 @@ def run(cfg: Config, argv=None) -> dict:
     if cfg.domain:
         from symbolic.operators import OperatorSet
         ops = OperatorSet.load(Path(cfg.domain) / "operators.json")
-        op_exact = match_rows(ops, ds.subset(test_idx))["exact"]
         from symbolic.operators import predict
         test = ds.subset(test_idx)
+        op_exact = match_rows(ops, test)["exact"]
         pred_bits, pred_rel, _ = predict(ops, test.pre_bits, test.pre_rel, test.action, test.mask)
         errors = error_breakdown(pred_bits, pred_rel, test.post_bits, test.post_rel, obj_pre[test_idx],
                                  obj_post[test_idx], action[test_idx], mask[test_idx], objects)
