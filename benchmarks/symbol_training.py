@@ -204,7 +204,7 @@ def markdown(cfg: Config, table: dict, env: dict, argv) -> str:
     for name, row in table.items():
         lines.append(f"| {name} | `{' '.join(row['flags']) or '(paper loss)'}` | {row['effect_cm']:.2f} | "
                      + " | ".join(pct(row["exact"][n]) if n in row["exact"] else "-" for n in counts)
-                     + f" | {row['constant_bits']:g} / {row['constant_relations']:g} | {row['operators']:.0f} | "
+                     + f" | {row['constant_bits']:.3g} / {row['constant_relations']:.3g} | {row['operators']:.0f} | "
                      f"{row['train_s']:.0f} |")
     lines += ["", "Bits only / relations only exact match:", "",
               "| variant | " + " | ".join(f"{n} obj" for n in counts) + " |", "|---|" + "---|" * len(counts)]
