@@ -199,13 +199,14 @@ def run(cfg: Config, argv=None) -> dict:
         from symbolic.operators import OperatorSet
         ops = OperatorSet.load(Path(cfg.domain) / "operators.json")
     sources = [(cfg.data, "test split")] + ([(cfg.fresh_dir, "fresh scenes")] if cfg.fresh_dir else [])
+    for source, _ in sources:
+        if not Path(source).is_dir():
+            raise ReplayError(f"{source}: no such data folder")
     rng = np.random.default_rng(cfg.seed)
     raw = Path(cfg.out) / "raw" / cfg.name
     raw.mkdir(parents=True, exist_ok=True)
     rows = []
     for source, kind in sources:
-        if not Path(source).is_dir():
-            raise ReplayError(f"{source}: no such data folder")
         try:
             d = load_data(source)
             pool = (load_split([source]).split["test"].numpy() if kind == "test split" else np.arange(len(d)))

@@ -38,9 +38,11 @@ def test_replays_from_another_symbolic_state_or_invalid_are_not_counted():
 
 
 def test_bad_input_is_one_line(tmp_path, capsys):
-    assert replay.main(["--data", str(tmp_path / "none")]) == 2
+    out = tmp_path / "out"
+    assert replay.main(["--data", str(tmp_path / "none"), "--out", str(out)]) == 2
     err = capsys.readouterr().err.strip()
     assert "no such data folder" in err and len(err.splitlines()) == 1
+    assert not out.exists()  # nothing written
     with pytest.raises(SystemExit):
         replay.main(["--data", str(tmp_path), "--replays", "0"])
 
