@@ -10,7 +10,8 @@ simulator with monitoring and replanning, in the learned domain and in the refer
 domain over true predicates. Reported per object count and domain: physical success rate,
 plan-found rate, plan length vs the minimum number of moves, replans, planning time
 (median, p95 of the first planning round: the preferred operators and, when they
-find no plan, the fallback). Problem seeds start at 10_000, away from the
+find no plan, the fallback). Problem seeds start at 10_000 (10_000 + 1000 n + index, index
+0..99 unless --first moves them), away from the
 collection seeds. The learned domain is used as `planning.solve` uses it: --goal-mode
 (adjacent), --actions (centred-first), --monitor (plan); benchmarks.planning_ablation
 switches them one at a time. Writes benchmarks/results/planning.json and planning.md; finished
@@ -134,6 +135,9 @@ def main(argv=None) -> int:
     p.add_argument("--reference-only", action="store_true", help="only the reference domain")
     p.add_argument("--objects", type=int, nargs="+", default=[2, 3, 4, 5, 6])
     p.add_argument("--problems", type=int, default=100, help="problems per object count")
+    p.add_argument("--first", type=int, default=0,
+                   help="index of the first problem: problems FIRST..FIRST+N-1 per object count (the "
+                        "benchmark's are 0..99; e.g. 100.. is a disjoint set to choose a model on)")
     p.add_argument("--planner", default="fast-downward", choices=("fast-downward", "pyperplan"))
     p.add_argument("--timeout", type=float, default=30.0)
     p.add_argument("--goal-mode", default="adjacent", choices=GOAL_MODES,
@@ -146,6 +150,9 @@ def main(argv=None) -> int:
     args = p.parse_args(argv)
     if args.problems <= 0 or any(n < 2 or n > 8 for n in args.objects):
         print("error: --problems must be positive and --objects in 2..8", file=sys.stderr)
+        return 2
+    if not 0 <= args.first <= 1000 - args.problems:  # seeds 10000 + 1000 n + index stay apart per count
+        print(f"error: --first must be in 0..{1000 - args.problems} (problems FIRST..FIRST+N-1 < 1000)", file=sys.stderr)
         return 2
     learned = None
     domains = ["reference"]
@@ -176,7 +183,7 @@ def main(argv=None) -> int:
             done[key(row)] = row
     from tqdm import tqdm
 
-    todo = [(d, n, i) for n in args.objects for i in range(args.problems) for d in domains]
+    todo = [(d, n, i) for n in args.objects for i in range(args.first, args.first + args.problems) for d in domains]
     from perception.world import TabletopWorld
 
     with raw.open("a") as log, TabletopWorld() as goal_world, TabletopWorld() as world:
@@ -196,7 +203,7 @@ def main(argv=None) -> int:
         "command": "python -m benchmarks.planning " + " ".join(argv if argv is not None else sys.argv[1:]),
         "machine": machine(), "git_head": git_head(),
         "planner": args.planner, "run": args.run, "domain": args.domain, "goal_mode": args.goal_mode,
-        "actions": args.actions, "monitor": args.monitor,
+        "actions": args.actions, "monitor": args.monitor, "problem_indices": [args.first, args.first + args.problems - 1],
     }
     (out / "planning.json").write_text(json.dumps({"meta": meta, "summary": summary}, indent=1))
     (out / "planning.md").write_text(markdown(summary, meta))

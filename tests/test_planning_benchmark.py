@@ -1,0 +1,28 @@
+"""benchmarks.planning: which problems it runs (--first), and its bad input."""
+import json
+
+import pytest
+
+from benchmarks import planning as bench
+
+
+def test_problem_sets_are_disjoint_per_count_and_index():
+    seeds = {bench.make_problem(n, i)[0] for n in (2, 3) for i in (0, 99, 100, 999)}
+    assert len(seeds) == 8
+
+
+@pytest.mark.parametrize("argv", [["--first", "-1"], ["--first", "950", "--problems", "60"]])
+def test_bad_first_is_a_one_line_error(argv, tmp_path, capsys):
+    assert bench.main(["--reference-only", "--out", str(tmp_path), *argv]) == 2
+    err = capsys.readouterr().err.strip()
+    assert "--first must be in" in err and len(err.splitlines()) == 1
+
+
+@pytest.mark.sim
+def test_first_moves_the_problems(tmp_path):
+    assert bench.main(["--reference-only", "--problems", "1", "--objects", "2", "--first", "100",
+                       "--timeout", "20", "--out", str(tmp_path)]) == 0
+    (row,) = [json.loads(l) for l in (tmp_path / "raw" / "planning.jsonl").read_text().splitlines()]
+    assert row["index"] == 100 and row["seed"] == bench.make_problem(2, 100)[0] == 10_000 + 2000 + 100
+    meta = json.loads((tmp_path / "planning.json").read_text())["meta"]
+    assert meta["problem_indices"] == [100, 100]
