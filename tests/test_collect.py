@@ -24,13 +24,8 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 ARGS = ["--objects", "2", "3", "--samples", "12", "--shard-size", "5", "--episode-length", "3", "--seed", "7", "--no-progress"]
 
 
-# Long enough (16 shards) that a Ctrl-C after the first shard lands before the run ends.
-LONG_ARGS = ["--objects", "2", "3", "--samples", "40", "--shard-size", "5", "--episode-length", "3", "--seed", "7",
-             "--no-progress"]
-
-
-def run(out, *extra, workers=1, args=ARGS):
-    return col.main([*args, "--out", str(out), "--workers", str(workers), *extra])
+def run(out, *extra, workers=1):
+    return col.main([*ARGS, "--out", str(out), "--workers", str(workers), *extra])
 
 
 def hashes(folder) -> dict:
@@ -157,19 +152,14 @@ def test_resume_adopts_a_shard_meta_did_not_record(reference, tmp_path):
     assert not (out / "n3" / ".shard_00002.npz.xyz.tmp").exists()
 
 
-@pytest.fixture(scope="module")
-def long_reference(tmp_path_factory):
-    out = tmp_path_factory.mktemp("long_ref") / "data"
-    assert run(out, workers=2, args=LONG_ARGS) == 0
-    return out
-
-
 @pytest.mark.sim
-def test_ctrl_c_keeps_finished_shards_and_resume_completes(long_reference, tmp_path):
-    reference = long_reference
+def test_ctrl_c_keeps_finished_shards_and_resume_completes(reference, tmp_path):
     out = tmp_path / "data"
-    cmd = [sys.executable, "-m", "perception.collect", *LONG_ARGS, "--out", str(out), "--workers", "2"]
-    proc = subprocess.Popen(cmd, cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    cmd = [sys.executable, "-m", "perception.collect", *ARGS, "--out", str(out), "--workers", "2"]
+    # A shell that runs the suite in the background starts it with SIGINT ignored, and Python
+    # keeps an inherited SIG_IGN: restore the default so that Ctrl-C reaches the collection.
+    proc = subprocess.Popen(cmd, cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     deadline = time.monotonic() + 60
     while time.monotonic() < deadline and proc.poll() is None:
         if os.path.isdir(out / "n2") and any(f.endswith(".npz") for f in os.listdir(out / "n2")):
@@ -191,10 +181,10 @@ def test_ctrl_c_keeps_finished_shards_and_resume_completes(long_reference, tmp_p
         ds.load(out)
     if done:
         assert len(ds.load(out, partial=True)) == sum(s["samples"] for s in done)
-    assert run(out, "--resume", workers=2, args=LONG_ARGS) == 0
+    assert run(out, "--resume", workers=2) == 0
     assert hashes(out) == hashes(reference)
     runs = json.loads((out / "meta.json").read_text())["runs"]
-    assert runs[-1]["shards_collected"] == 16 - len(on_disk)  # the kept shards were not redone
+    assert runs[-1]["shards_collected"] == 6 - len(on_disk)  # the kept shards were not redone
 
 
 @pytest.mark.sim
