@@ -124,7 +124,8 @@ def match_rows(ops, ds, ignore_offsets: bool = False) -> dict:
     """Per transition of a SymbolicDataset: which parts of the predicted post-state match.
 
     -> dict of (S,) bool arrays: exact, bits, rel, fired, unchanged (post == pre, the
-    'nothing changes' baseline), and (S,) int objects (real objects per transition)."""
+    'nothing changes' baseline), (S,) int objects (real objects per transition), and the
+    predicted post-state itself: predicted_bits (S, N, B), predicted_rel (S, H, N, N)."""
     from symbolic.operators import predict
 
     b, r, fired = predict(ops, ds.pre_bits, ds.pre_rel, ds.action, ds.mask, ignore_offsets)
@@ -132,7 +133,7 @@ def match_rows(ops, ds, ignore_offsets: bool = False) -> dict:
     rel_ok = (r == ds.post_rel).all(axis=(1, 2, 3))
     unchanged = (ds.pre_bits == ds.post_bits).all(axis=(1, 2)) & (ds.pre_rel == ds.post_rel).all(axis=(1, 2, 3))
     return {"exact": bits_ok & rel_ok, "bits": bits_ok, "rel": rel_ok, "fired": fired >= 0,
-            "unchanged": unchanged, "objects": ds.mask.sum(axis=1)}
+            "unchanged": unchanged, "objects": ds.mask.sum(axis=1), "predicted_bits": b, "predicted_rel": r}
 
 
 def summarise_rows(rows: dict, select=None) -> dict:

@@ -247,11 +247,11 @@ def run(cfg: Config, argv=None) -> dict:
     if cfg.domain:
         from symbolic.operators import OperatorSet
         ops = OperatorSet.load(Path(cfg.domain) / "operators.json")
-        from symbolic.operators import predict
         test = ds.subset(test_idx)
-        op_exact = match_rows(ops, test)["exact"]
-        pred_bits, pred_rel, _ = predict(ops, test.pre_bits, test.pre_rel, test.action, test.mask)
-        errors = error_breakdown(pred_bits, pred_rel, test.post_bits, test.post_rel, obj_pre[test_idx],
+        matched = match_rows(ops, test)
+        op_exact = matched["exact"]
+        errors = error_breakdown(matched["predicted_bits"], matched["predicted_rel"], test.post_bits,
+                                 test.post_rel, obj_pre[test_idx],
                                  obj_post[test_idx], action[test_idx], mask[test_idx], objects)
 
     print("ground-truth predicates", file=sys.stderr)

@@ -143,8 +143,10 @@ class EffectModel(nn.Module):
         x = (x - self.in_mean) / self.in_std  # (B, N, 9)
         return x * mask.unsqueeze(-1).to(x.dtype)  # (B, N, 9)
 
-    def gs(self, logits, generator):
-        return gumbel_sigmoid(logits, self.config.tau, self.config.hard, self.training, generator)
+    def gs(self, logits, generator, noisy: bool | None = None):
+        """Gumbel-sigmoid of the logits; noise in training mode unless `noisy` says otherwise."""
+        noisy = self.training if noisy is None else noisy
+        return gumbel_sigmoid(logits, self.config.tau, self.config.hard, noisy, generator)
 
     def normalise_effect(self, effect):
         return (effect - self.eff_mean) / self.eff_std
@@ -197,14 +199,12 @@ class RelationalDeepSym(EffectModel):
     def sample_symbols(self, obj, mask, action, generator=None, deterministic=False):
         """Gumbel-sigmoid samples of the symbols (no noise in eval mode or with
         `deterministic`), zero on padded objects: (bits (B, N, n_bits), relations (B, H, N, N))."""
-        c = self.config
         noisy = self.training and not deterministic
-        gs = lambda logits: gumbel_sigmoid(logits, c.tau, c.hard, noisy, generator)
         m = mask.to(obj.dtype)  # (B, N)
         bit_logits, rel_logits = self.symbol_logits(obj, mask, action)
-        z = gs(bit_logits) * m[..., None]  # (B, N, n_bits)
+        z = self.gs(bit_logits, generator, noisy) * m[..., None]  # (B, N, n_bits)
         pair = m[:, None, :, None] * m[:, None, None, :]  # (B, 1, N, N)
-        return z, gs(rel_logits) * pair  # (B, N, n_bits), (B, H, N, N)
+        return z, self.gs(rel_logits, generator, noisy) * pair  # (B, N, n_bits), (B, H, N, N)
 
     def decode(self, z, A, mask, action):
         B, N = mask.shape

@@ -16,10 +16,11 @@ targets are constants, as in self-predictive representation learning (BYOL, SPR)
 `--symbolic-targets trained` the post-state symbols are Gumbel samples with
 straight-through gradients, so they also learn to be what the pre-state can tell. That
 rewards symbols that never change, and some do collapse. Measured (benchmarks.symbol_training,
-README): on data/main (65 epochs, 2 seeds) frozen targets at weight 1 raise the operators'
-exact match by 3-4 points and trained targets at weight 0.3 by 4-9 points, with one
-relation head constant. On the smaller data/dev, trained targets at weight 0.3 and 1 made
-all four object bits constant, and frozen targets lowered the exact match.
+README): on data/main (65 epochs) frozen targets at weight 1 raise the operators' exact
+match by 3-4 points, trained targets at weight 0.3 by 4-8 points (few constant symbols),
+and at weights 0.5 and 1 by up to 13, with most object bits constant and a higher effect
+error. On the smaller data/dev, trained targets at weight 0.3 and 1 made all four object
+bits constant, and frozen targets lowered the exact match.
 
 The head is one round of relational message passing over the learned relations, so a
 third object's symbols (a block riding on the lifted one) can inform the prediction:
