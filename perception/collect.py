@@ -41,7 +41,9 @@ from perception import dataset as ds
 from perception.world import FEATURES, MAX_OBJECTS, TABLE_TOP_Z, Action, LONG, TabletopWorld, WorldConfig, sample_layout
 
 # The options that fix a dataset's content; `--resume` must agree with the stored ones.
-IDENTITY = ("objects", "samples", "seed", "fidelity", "episode_length", "shard_size")
+IDENTITY = ("objects", "samples", "seed", "fidelity", "episode_length", "shard_size", "table_share", "stacked_share")
+# Identity options added later: a stored run without them was collected with these values.
+IDENTITY_DEFAULTS = {"table_share": 0.0, "stacked_share": 0.0}
 MAX_SHARD_SIZE = 100_000
 PROGRESS_EVERY = 20  # samples between a worker's progress messages
 
@@ -60,6 +62,10 @@ class CollectConfig:
     fidelity: str = "fast"  # world fidelity: "fast" (kinematic arm) or "full" (motor-controlled)
     episode_length: int = 8  # actions per episode before the scene is reset
     shard_size: int = 1000  # samples per shard (the unit of work, of resuming and of files)
+    # Share of actions that are table placements (Action.put_down; 0: the paper's action set
+    # alone) and share of episodes that start from random piles (world.sample_piles).
+    table_share: float = 0.0
+    stacked_share: float = 0.0
     progress: bool = True  # show a tqdm progress bar over samples (stderr)
 
     def counts(self) -> dict[int, int]:
@@ -84,6 +90,8 @@ class ShardTask:
     seed: int
     fidelity: str
     episode_length: int
+    table_share: float = 0.0
+    stacked_share: float = 0.0
 
     @property
     def file(self) -> str:
@@ -136,14 +144,17 @@ def collect_shard(task: ShardTask, progress=None) -> dict:
         while kept < task.samples:
             for attempt in range(100):  # a random layout may (rarely) not fit: draw again
                 try:
-                    world.reset(n, rng)
+                    # No generator call for the start kind when every episode starts flat, so that
+                    # datasets of the paper's action set keep their bytes.
+                    stacked = task.stacked_share > 0.0 and rng.random() < task.stacked_share
+                    world.reset(n, rng, stacked=stacked)
                     break
                 except ValueError:
                     if attempt == 99:
                         raise
             episode = ds.episode_id(n, task.index, local_episode)
             for step in range(K):
-                action = Action.random(n, rng)
+                action = Action.random(n, rng, task.table_share)
                 result = world.execute(action)
                 interactions += 1
                 sim_steps += result.sim_steps
@@ -222,7 +233,8 @@ def _plan(config: CollectConfig) -> list[ShardTask]:
     for n, samples in config.counts().items():
         for i in range(math.ceil(samples / config.shard_size)):
             size = min(config.shard_size, samples - i * config.shard_size)
-            tasks.append(ShardTask(config.out, n, i, size, config.seed, config.fidelity, config.episode_length))
+            tasks.append(ShardTask(config.out, n, i, size, config.seed, config.fidelity, config.episode_length,
+                                   config.table_share, config.stacked_share))
     return tasks
 
 
@@ -348,9 +360,9 @@ def _resumable_entries(config: CollectConfig, stored: dict, tasks: list[ShardTas
     """Validate the shards on disk of a run being resumed; -> {file: entry} of finished ones."""
     stored_identity = stored.get("config", {})
     for key, value in config.identity().items():
-        if stored_identity.get(key) != value:
+        if stored_identity.get(key, IDENTITY_DEFAULTS.get(key)) != value:
             raise CollectError(
-                f"cannot resume {config.out}: --{key.replace('_', '-')} is {value!r}, the stored run has {stored_identity.get(key)!r}"
+                f"cannot resume {config.out}: --{key.replace('_', '-')} is {value!r}, the stored run has {stored_identity.get(key, IDENTITY_DEFAULTS.get(key))!r}"
             )
     ds.remove_temporaries(config.out)
     recorded = {e["file"]: e for e in stored["shards"] if e.get("done")}
@@ -563,6 +575,10 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--fidelity", choices=("fast", "full"), default=None, help=f"world fidelity (default {d.fidelity})")
     p.add_argument("--episode-length", type=int, default=None, help=f"actions per episode (default {d.episode_length})")
     p.add_argument("--shard-size", type=int, default=None, help=f"samples per shard (default {d.shard_size})")
+    p.add_argument("--table-share", type=float, default=None,
+                   help=f"share of actions that are table placements (default {d.table_share}: the paper's action set)")
+    p.add_argument("--stacked-share", type=float, default=None,
+                   help=f"share of episodes that start from random piles (default {d.stacked_share}: flat starts)")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     return p
 
@@ -578,6 +594,8 @@ def config_from_args(argv=None) -> CollectConfig:
         for k in IDENTITY:
             if values[k] is None and k in stored:
                 values[k] = stored[k]
+            elif values[k] is None and stored and k in IDENTITY_DEFAULTS:
+                values[k] = IDENTITY_DEFAULTS[k]
     defaults = CollectConfig()
     for k in IDENTITY:
         if values[k] is None:
@@ -594,7 +612,8 @@ def config_from_args(argv=None) -> CollectConfig:
     return CollectConfig(objects=tuple(sorted(objects)), samples=samples, workers=args.workers,
                          seed=values["seed"], out=args.out, resume=args.resume, force=args.force,
                          fidelity=values["fidelity"], episode_length=values["episode_length"],
-                         shard_size=values["shard_size"], progress=not args.no_progress)
+                         shard_size=values["shard_size"], table_share=float(values["table_share"]),
+                         stacked_share=float(values["stacked_share"]), progress=not args.no_progress)
 
 
 def _validate(config: CollectConfig) -> None:
@@ -623,6 +642,10 @@ def _validate(config: CollectConfig) -> None:
         raise CollectError(f"--episode-length must be at least 1, got {config.episode_length}")
     if not 1 <= config.shard_size <= MAX_SHARD_SIZE:
         raise CollectError(f"--shard-size must be in 1..{MAX_SHARD_SIZE}, got {config.shard_size}")
+    for name in ("table_share", "stacked_share"):
+        value = getattr(config, name)
+        if not (isinstance(value, (int, float)) and 0.0 <= value <= 1.0):
+            raise CollectError(f"--{name.replace('_', '-')} must be in 0..1, got {value}")
     if math.ceil(max(counts.values()) / config.shard_size) > ds.MAX_SHARDS:
         raise CollectError(f"--samples {max(counts.values())} needs more than {ds.MAX_SHARDS} shards; raise --shard-size")
 

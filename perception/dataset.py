@@ -13,6 +13,7 @@ deflate-compressed `.npy` members of a zip file (readable with `numpy.load`):
     obj_pre   (S, n, 9) float32  object features before the action (`FEATURES`, world frame, m)
     obj_post  (S, n, 9) float32  object features after the action, settled
     action    (S, 4)    int64    grasp_obj, grasp_offset, target_obj, release_offset
+                                 (target_obj == grasp_obj: a table placement, release offset 0)
     effect    (S, n, 6) float32  lift dx, dy, dz, release dx, dy, dz (m)
     carry     (S, 3)    float32  palm displacement from the end of the lift to the hover pose (m)
     grasp_ok  (S,)      bool     both fingers held the grasped block
@@ -149,8 +150,11 @@ def _check_arrays(arrays: dict, where: str, n_objects: int | None = None) -> tup
         if not np.isfinite(arrays[name]).all():
             raise DatasetError(f"{where}: {name} has non-finite values")
     action = arrays["action"]
-    if S and ((action[:, [0, 2]] < 0).any() or (action[:, [0, 2]] >= n).any() or (action[:, 0] == action[:, 2]).any()):
-        raise DatasetError(f"{where}: action object indices out of range 0..{n - 1} or grasp == target")
+    if S and ((action[:, [0, 2]] < 0).any() or (action[:, [0, 2]] >= n).any()):
+        raise DatasetError(f"{where}: action object indices out of range 0..{n - 1}")
+    # grasp == target is the table placement (perception.world.Action.put_down): release offset 0
+    if S and (action[action[:, 0] == action[:, 2], 3] != 0).any():
+        raise DatasetError(f"{where}: a table placement (grasp == target) with a release offset other than 0")
     if S and not np.isin(action[:, [1, 3]], (-1, 0, 1)).all():
         raise DatasetError(f"{where}: action offsets must be -1, 0 or 1")
     return S, n

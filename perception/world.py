@@ -41,8 +41,10 @@ TABLE_TOP_Z = 0.70
 TABLE_CENTER_XY = (0.70, 0.0)
 TABLE_HALF_XY = (0.55, 0.75)
 ROBOT_BASE = (0.0, 0.0, TABLE_TOP_Z)
-# Where random scenes place blocks (x range, y range), in front of the robot.
+# Where random scenes place blocks (x range, y range), in front of the robot; scenes that do
+# not fit there (e.g. 10 long blocks) and table placements may use the wider area.
 WORKSPACE = ((0.50, 0.95), (-0.45, 0.45))
+WIDE_WORKSPACE = ((0.45, 1.00), (-0.60, 0.60))
 HOME_PALM = (0.45, 0.0, TABLE_TOP_Z + 0.45)  # where the gripper waits between actions
 
 SHORT, LONG = 0, 1
@@ -53,17 +55,35 @@ OFFSET = 0.075  # metres per unit of grasp/release offset, along y
 
 FEATURES = ("short", "long", "x", "y", "z", "qx", "qy", "qz", "qw")
 N_FEATURES = len(FEATURES)
-MAX_OBJECTS = 8
+MAX_OBJECTS = 10
+TABLE_MARGIN = 0.03  # m: a table placement keeps at least this clear of every other block
+TABLE_GRID = 0.01  # m: spacing of the candidate spots of a table placement
+
+
+class TableFullError(ValueError):
+    """No spot on the table is free for a table placement."""
 
 
 @dataclass(frozen=True)
 class Action:
-    """The paper's pick-and-place action; offsets are in units of OFFSET along y."""
+    """One skill call; offsets are in units of OFFSET along y.
+
+    The paper's pick-and-place: grasp `grasp_obj` at `grasp_offset`, release it on
+    `target_obj` at `release_offset`. The table placement (ours, `Action.put_down`) is written
+    with `target_obj == grasp_obj` and `release_offset == 0`: release on the table at the free
+    spot nearest to the object's own place (`free_table_spot`). That encoding keeps every
+    index valid, and a model's per-object action row then marks the grasped object as its
+    own target, which no pick-and-place does.
+    """
 
     grasp_obj: int
     grasp_offset: int
     target_obj: int
     release_offset: int
+
+    @property
+    def to_table(self) -> bool:
+        return self.grasp_obj == self.target_obj
 
     def as_array(self) -> np.ndarray:
         return np.array(
@@ -71,7 +91,16 @@ class Action:
         )
 
     @staticmethod
-    def random(n_objects: int, rng: np.random.Generator) -> "Action":
+    def put_down(grasp_obj: int, grasp_offset: int = 0) -> "Action":
+        return Action(int(grasp_obj), int(grasp_offset), int(grasp_obj), 0)
+
+    @staticmethod
+    def random(n_objects: int, rng: np.random.Generator, table_share: float = 0.0) -> "Action":
+        """A uniform pick-and-place, or with probability `table_share` a table placement of a
+        uniform object at a uniform grasp offset. `table_share == 0` draws exactly what the
+        paper's action set alone drew before (same generator calls)."""
+        if table_share > 0.0 and rng.random() < table_share:
+            return Action.put_down(int(rng.integers(n_objects)), int(rng.integers(-1, 2)))
         grasp, target = rng.choice(n_objects, size=2, replace=False)
         offsets = rng.integers(-1, 2, size=2)
         return Action(int(grasp), int(offsets[0]), int(target), int(offsets[1]))
@@ -157,12 +186,13 @@ class TabletopWorld:
             self.bodies.append(body)
         self.arm.reset_home(HOME_PALM)
 
-    def reset(self, n_objects: int, rng: np.random.Generator, types=None) -> None:
-        """A random scene: random types (unless given) and non-overlapping poses, all on the table."""
+    def reset(self, n_objects: int, rng: np.random.Generator, types=None, stacked: bool = False) -> None:
+        """A random scene: random types (unless given) and non-overlapping poses, all on the
+        table, or with `stacked` in random piles (`sample_piles`)."""
         if not 1 <= n_objects <= MAX_OBJECTS:
             raise ValueError(f"n_objects must be in 1..{MAX_OBJECTS}, got {n_objects}")
         types = rng.integers(0, 2, size=n_objects) if types is None else np.asarray(types)
-        positions = sample_layout(types, rng)
+        positions = sample_piles(types, rng) if stacked else sample_layout(types, rng)
         self.place(types, positions)
         self.settle()
 
@@ -266,10 +296,12 @@ class TabletopWorld:
     # --- the action ------------------------------------------------------------------------
     def execute(self, action: Action) -> StepResult:
         n = len(self.bodies)
-        if not (0 <= action.grasp_obj < n and 0 <= action.target_obj < n) or action.grasp_obj == action.target_obj:
+        if not (0 <= action.grasp_obj < n and 0 <= action.target_obj < n):
             raise ValueError(f"invalid action {action} for {n} objects")
         if action.grasp_offset not in (-1, 0, 1) or action.release_offset not in (-1, 0, 1):
             raise ValueError(f"offsets must be in {{-1, 0, 1}}: {action}")
+        if action.to_table and action.release_offset != 0:
+            raise ValueError(f"a table placement has release offset 0: {action}")
         cfg, cid = self.config, self._cid
         fast = cfg.fidelity == "fast"
         steps_before = self.sim_steps
@@ -312,9 +344,12 @@ class TabletopWorld:
         after_lift = self.positions()
         lift = after_lift - pre[:, 2:5]
 
-        # 4. carry to the hover pose above the target.
-        target_xy = after_lift[action.target_obj, :2] + (0.0, action.release_offset * OFFSET)
+        # 4. carry to the hover pose above the target (the table placement: above a free spot).
         riders = [b for i, b in enumerate(self.bodies) if b != held and lift[i, 2] > 0.5 * cfg.lift_height]
+        if action.to_table:
+            target_xy = self.free_table_spot(action.grasp_obj, exclude=[held, *riders], origin=pre[action.grasp_obj, 2:4])
+        else:
+            target_xy = after_lift[action.target_obj, :2] + (0.0, action.release_offset * OFFSET)
         palm_start = self.arm.palm_position()
         if grasp_ok:
             hmin, hmax = pb.getAABB(held, **cid)
@@ -349,6 +384,36 @@ class TabletopWorld:
         effect = np.concatenate([lift, release], axis=1)
         valid = self.all_on_table() and bool(np.all(np.abs(effect) < 1.0))
         return StepResult(pre, post, effect, carry, bool(grasp_ok), valid, self.sim_steps - steps_before)
+
+    def free_table_spot(self, index: int, exclude=(), origin=None, margin: float = TABLE_MARGIN) -> np.ndarray:
+        """(x, y) for the centre of block `index` on the table: of the spots on a TABLE_GRID
+        grid over the workspace where its footprint (as it is oriented now) keeps `margin`
+        clear of every other block's bounding box (blocks in `exclude` aside), the one
+        nearest to `origin` (default: where the block is now); ties go to the lower x, then
+        y. Deterministic; TableFullError when no spot is free."""
+        body = self.bodies[index]
+        amin, amax = pb.getAABB(body, **self._cid)
+        half = 0.5 * (np.array(amax[:2]) - np.array(amin[:2]))
+        here = 0.5 * (np.array(amin[:2]) + np.array(amax[:2])) if origin is None else np.asarray(origin, float)[:2]
+        (x0, x1), (y0, y1) = WIDE_WORKSPACE
+        xs = np.arange(x0, x1 + 1e-9, TABLE_GRID)
+        ys = np.arange(y0 + half[1], y1 - half[1] + 1e-9, TABLE_GRID)
+        gx, gy = np.meshgrid(xs, ys, indexing="ij")
+        spots = np.stack([gx.ravel(), gy.ravel()], axis=1)  # (G, 2)
+        free = np.ones(len(spots), bool)
+        skip = set(exclude) | {body}
+        for other in self.bodies:
+            if other in skip:
+                continue
+            omin, omax = pb.getAABB(other, **self._cid)
+            lo, hi = np.array(omin[:2]) - half - margin, np.array(omax[:2]) + half + margin
+            free &= ~np.all((spots > lo) & (spots < hi), axis=1)
+        if not free.any():
+            raise TableFullError(f"no free spot on the table for o{index} (every spot is within {margin * 100:.0f} cm of a block)")
+        spots = spots[free]
+        d = np.round(np.linalg.norm(spots - here, axis=1), 6)
+        best = np.lexsort((spots[:, 1], spots[:, 0], d))[0]
+        return spots[best]
 
     def _attach(self, held: int) -> int:
         """Fix the held block to the palm in its current relative pose."""
@@ -463,15 +528,54 @@ class TabletopWorld:
         self.close()
 
 
+def sample_piles(types, rng: np.random.Generator, p_new: float = 0.3, max_tries: int = 100) -> np.ndarray:
+    """Random piles: the first block starts a pile; each later block starts a new pile with
+    probability `p_new`, else goes on top of a uniformly chosen pile, centred on its top
+    block (1 mm of air per level, so nothing overlaps before settling). The piles' bases are
+    laid out on the table like `sample_layout`'s blocks, as wide as their widest block.
+    -> base positions (N, 3) in the order of `types`."""
+    types = [int(t) for t in types]
+    for _ in range(max_tries):
+        piles: list[list[int]] = []
+        for i in range(len(types)):
+            if not piles or rng.random() < p_new:
+                piles.append([i])
+            else:
+                piles[int(rng.integers(len(piles)))].append(i)
+        widest = [LONG if any(types[i] == LONG for i in pile) else SHORT for pile in piles]
+        try:
+            bases = sample_layout(widest, rng)
+        except ValueError:
+            continue
+        positions = np.zeros((len(types), 3))
+        for pile, base in zip(piles, bases):
+            z = TABLE_TOP_Z
+            for i in pile:
+                half = BLOCK_HALF[types[i]][2]
+                positions[i] = (base[0], base[1], z + half)
+                z += 2 * half + 0.001
+        return positions
+    raise ValueError(f"{len(types)} blocks in piles do not fit on the table workspace")
+
+
 def sample_layout(types, rng: np.random.Generator, max_tries: int = 2000) -> np.ndarray:
-    """Random non-overlapping base positions (on the table top) for blocks of `types`."""
+    """Random non-overlapping base positions (on the table top) for blocks of `types`, in
+    WORKSPACE, or where they do not fit there, in WIDE_WORKSPACE (the same generator goes
+    on, so every scene that fits in WORKSPACE is what it always was)."""
+    try:
+        return _layout(types, rng, WORKSPACE, max_tries)
+    except ValueError:
+        return _layout(types, rng, WIDE_WORKSPACE, max_tries)
+
+
+def _layout(types, rng: np.random.Generator, area, max_tries: int) -> np.ndarray:
     positions: list[np.ndarray] = []
     margin = 0.04
     for kind in types:
         half = np.array(BLOCK_HALF[int(kind)])
         for _ in range(max_tries):
-            x = rng.uniform(WORKSPACE[0][0], WORKSPACE[0][1])
-            y = rng.uniform(WORKSPACE[1][0] + half[1], WORKSPACE[1][1] - half[1])
+            x = rng.uniform(area[0][0], area[0][1])
+            y = rng.uniform(area[1][0] + half[1], area[1][1] - half[1])
             ok = all(
                 abs(x - p[0]) > half[0] + h[0] + margin or abs(y - p[1]) > half[1] + h[1] + margin
                 for p, h in positions

@@ -1,10 +1,14 @@
 """Learning lifted operators from a symbolic dataset with decision trees.
 
-The robot's one action is lifted over the grasped object ``?x``, the object released on ``?y``
-and the discrete offsets (g, r). For every group of action kinds (g, r) (each kind alone, or
+The robot's pick-and-place is lifted over the grasped object ``?x``, the object released on ``?y``
+and the discrete offsets (g, r). The table placement (``perception.world.Action.put_down``,
+stored as ?x == ?y) is its own action kind (g, TABLE_R) and becomes one-argument operators
+``put-down-g<g>-leaf<k>(?x)``: they are learned by the same trees with ?y bound to ?x, and
+every ?y in what they learned is then read as ?x (``symbols.merge_y_into_x``); kinds of the
+two skills are never merged. For every group of action kinds (g, r) (each kind alone, or
 kinds merged because they behave alike, see ``LearnConfig.merge_kinds``) three trees are fit:
 
-1. **Operator tree** on features of the bound objects (transitions with ?x == ?y are skipped): bits of ``?x`` and ``?y``, relations
+1. **Operator tree** on features of the bound objects: bits of ``?x`` and ``?y``, relations
    ``r_h(?x,?y)``, ``r_h(?y,?x)``, ``r_h(?x,?x)``, ``r_h(?y,?y)``, and existential features
    about the other objects, ``exists ?z: r_h(?z,?x)`` (and ``r_h(?x,?z)``, ``r_h(?z,?y)``,
    ``r_h(?y,?z)``), optionally with a bit of ``?z`` on or off in the body. Its class is the set
@@ -57,10 +61,27 @@ import numpy as np
 
 from .dataset import SymbolicDataset
 from .symbols import (BOUND_VARS, W, X, Y, Z, ExistsLiteral, ForallEffect, Literal, bit,
-                      condition_from_json, evaluate_all, make_predicates, rel, sort_literals)
+                      condition_from_json, evaluate_all, make_predicates, merge_y_into_x, rel,
+                      sort_literals)
 
 FORMAT = "symbolic-operators/1"
 Kind = tuple[int, int]
+TABLE_R = 2  # the "release offset" of a table placement's kind (g, TABLE_R)
+
+
+def action_kinds(action: np.ndarray) -> np.ndarray:
+    """(S, 4) actions -> (S, 2) kinds (g, r); a table placement (x == y) is (g, TABLE_R)."""
+    action = np.asarray(action, dtype=np.int64)
+    r = np.where(action[:, 0] == action[:, 2], TABLE_R, action[:, 3])
+    return np.stack([action[:, 1], r], axis=1)
+
+
+def kind_code(g, r):
+    return np.asarray(g) * 10 + np.asarray(r)
+
+
+def is_table_kind(kind: Kind) -> bool:
+    return int(kind[1]) == TABLE_R
 
 
 # ------------------------------------------------------------------------------------------
@@ -131,8 +152,17 @@ class Operator:
     def offset(self) -> Kind:
         return self.offsets[0]
 
+    @property
+    def to_table(self) -> bool:
+        """A table placement: one parameter, ?x."""
+        return bool(self.offsets) and is_table_kind(self.offsets[0])
+
+    @property
+    def parameters(self) -> tuple[str, ...]:
+        return (X,) if self.to_table else BOUND_VARS
+
     def to_json(self) -> dict:
-        return {"name": self.name, "parameters": list(BOUND_VARS),
+        return {"name": self.name, "parameters": list(self.parameters),
                 "offsets": [list(k) for k in self.offsets],
                 "preconditions": [c.to_json() for c in self.preconditions],
                 "effects": [e.pddl() for e in self.effects],
@@ -241,7 +271,20 @@ def offset_tag(v: int) -> str:
 
 
 def operator_name(kind: Kind, leaf: int) -> str:
+    if is_table_kind(kind):
+        return f"put-down-g{offset_tag(kind[0])}-leaf{leaf}"
     return f"pick-place-g{offset_tag(kind[0])}-r{offset_tag(kind[1])}-leaf{leaf}"
+
+
+def one_argument(op: "Operator") -> "Operator":
+    """A table-placement operator as learned with ?y bound to ?x, written over ?x alone."""
+    return replace(
+        op,
+        preconditions=sort_literals(set(merge_y_into_x(c) for c in op.preconditions)),
+        effects=sort_literals(set(merge_y_into_x(e) for e in op.effects)),
+        lifted_effects=tuple(dict.fromkeys(merge_y_into_x(le) for le in op.lifted_effects)),
+        outcomes=tuple(replace(o, effects=sort_literals(set(merge_y_into_x(e) for e in o.effects)))
+                       for o in op.outcomes))
 
 
 # ------------------------------------------------------------------------------------------
@@ -587,20 +630,18 @@ def _representative(kinds: Sequence[Kind], counts: Mapping[Kind, int]) -> Kind:
 
 def learn_operators(ds: SymbolicDataset, config: LearnConfig = LearnConfig(),
                     progress: bool = False) -> OperatorSet:
-    """Learn an OperatorSet from a symbolic dataset (transitions with ?x == ?y are skipped)."""
+    """Learn an OperatorSet from a symbolic dataset (pick-and-place and table placements)."""
     cfg = config
-    keep = np.flatnonzero(ds.action[:, 0] != ds.action[:, 2])
-    skipped = ds.n_samples - len(keep)
-    if len(keep) == 0:
-        raise ValueError(f"{ds.source}: no transition with ?x != ?y to learn from")
-    ds = ds.subset(keep)
+    skipped = 0
+    if ds.n_samples == 0:
+        raise ValueError(f"{ds.source}: no transition to learn from")
     B, H = ds.n_bits, ds.n_heads
     specs = bound_feature_specs(B, H, cfg)
     rows = np.arange(ds.n_samples)
     F = _columns(specs, ds.pre_bits, ds.pre_rel, rows,
                  {X: ds.action[:, 0], Y: ds.action[:, 2]}, ds.mask)
     others = _others_changed(ds)
-    kind_arr = ds.action[:, [1, 3]]
+    kind_arr = action_kinds(ds.action)
     counts = Counter(map(tuple, kind_arr.tolist()))
     kinds = sorted(counts)
     idx = {k: np.flatnonzero((kind_arr == k).all(1)) for k in kinds}
@@ -627,6 +668,8 @@ def learn_operators(ds: SymbolicDataset, config: LearnConfig = LearnConfig(),
         own = {k: exact_match(single[k], part[k], ignore_offsets=True) for k in kinds}
         for k in sorted(kinds, key=lambda k: (-counts[k], k)):
             for gi, grp in enumerate(groups):
+                if is_table_kind(grp[0]) != is_table_kind(k):
+                    continue  # a put-down and a pick-and-place never share operators
                 pooled = model(tuple(grp) + (k,))
                 if all(exact_match(pooled, part[m], ignore_offsets=True)
                        >= own[m] - cfg.merge_tolerance for m in grp + [k]):
@@ -647,8 +690,8 @@ def learn_operators(ds: SymbolicDataset, config: LearnConfig = LearnConfig(),
         grp = sorted(grp, key=lambda k: (k != _representative(grp, counts), k))
         group_tuples.append(tuple(grp))
         for op in ops:
-            operators.append(replace(op, name=operator_name(grp[0], op.leaf), offsets=tuple(grp),
-                                     group=gi))
+            op = replace(op, name=operator_name(grp[0], op.leaf), offsets=tuple(grp), group=gi)
+            operators.append(one_argument(op) if op.to_table else op)
     bar.close()
     names = [op.name for op in operators]
     assert len(set(names)) == len(names), "duplicate operator names"
@@ -694,12 +737,13 @@ def predict(ops, pre_bits: np.ndarray, pre_rel: np.ndarray, action: np.ndarray,
     if mask is None:
         mask = np.ones((S, N), dtype=bool)
     mask = np.asarray(mask, dtype=bool)
-    xs, g, ys, r = action.T
+    xs, _, ys, _ = action.T
+    g, r = action_kinds(action).T
     fired = np.full(S, -1)
     for k, op in enumerate(ops):
-        cand = (fired < 0) & (xs != ys)
+        cand = (fired < 0) & ((xs == ys) == op.to_table)
         if not ignore_offsets:
-            cand &= np.isin(g * 3 + r, [a * 3 + b for a, b in op.offsets])
+            cand &= np.isin(kind_code(g, r), [kind_code(a, b) for a, b in op.offsets])
         rows = np.flatnonzero(cand)
         if rows.size:
             ok = evaluate_all(op.preconditions, pre_bits, pre_rel, rows, {X: xs[rows], Y: ys[rows]}, mask)

@@ -62,11 +62,17 @@ def domain_problem(ops: OperatorSet, name: str = DOMAIN_NAME):
         fluents[p.name] = f
     z, w = ups.Variable("z", block), ups.Variable("w", block)
     for op in ops.operators:
-        act = ups.InstantaneousAction(op.name, x=block, y=block)
-        x, y = act.parameters
+        if op.to_table:  # put-down(?x): one parameter
+            act = ups.InstantaneousAction(op.name, x=block)
+            (x,) = act.parameters
+            y = x
+        else:
+            act = ups.InstantaneousAction(op.name, x=block, y=block)
+            x, y = act.parameters
         terms = {X: x, Y: y, Z: z, W: w}
         lit = lambda l, t=terms: _literal(ups, fluents, l, t)
-        act.add_precondition(ups.Not(ups.Equals(x, y)))
+        if not op.to_table:
+            act.add_precondition(ups.Not(ups.Equals(x, y)))
         for c in op.preconditions:
             if isinstance(c, ExistsLiteral):
                 v = terms[c.var]
@@ -82,7 +88,7 @@ def domain_problem(ops: OperatorSet, name: str = DOMAIN_NAME):
             vs = [terms[v] for v in le.vars]
             cond = []
             for i, v in enumerate(le.vars):
-                cond += [ups.Not(ups.Equals(terms[v], terms[o])) for o in (X, Y) + le.vars[:i]]
+                cond += [ups.Not(ups.Equals(terms[v], terms[o])) for o in le.bound + le.vars[:i]]
             cond += [lit(c) for c in le.condition]
             for e in le.effects:
                 act.add_effect(lit(e.atom), e.positive, condition=ups.And(*cond), forall=vs)
@@ -189,8 +195,9 @@ def prob_domain_text(ops: OperatorSet, name: str = DOMAIN_NAME) -> str:
     lines.append(" )")
     for op in ops.operators:
         lines += _action_comment(op)
-        pre = ["(not (= ?x ?y))"] + [c.pddl(TYPE) for c in op.preconditions]
-        lines += [f" (:action {op.name}", f"  :parameters (?x - {TYPE} ?y - {TYPE})",
+        pre = ([] if op.to_table else ["(not (= ?x ?y))"]) + [c.pddl(TYPE) for c in op.preconditions]
+        params = " ".join(f"{v} - {TYPE}" for v in op.parameters)
+        lines += [f" (:action {op.name}", f"  :parameters ({params})",
                   f"  :precondition (and {' '.join(pre)})"]
         lifted = [le.pddl(TYPE) for le in op.lifted_effects]
         branches = []
@@ -365,7 +372,11 @@ def plan_to_actions(ops: OperatorSet, plan: PlanResult, objects: Sequence[str]) 
     """Planned steps as robot actions [x index, g, y index, r] (offsets: the operator's first)."""
     index = {o: i for i, o in enumerate(objects)}
     out = []
-    for name, (x, y) in plan.actions:
-        g, r = ops.by_name(name).offset
-        out.append((index[x], g, index[y], r))
+    for name, args in plan.actions:
+        op = ops.by_name(name)
+        g, r = op.offset
+        if op.to_table:  # put-down(?x): perception.world.Action.put_down
+            out.append((index[args[0]], g, index[args[0]], 0))
+        else:
+            out.append((index[args[0]], g, index[args[1]], r))
     return out

@@ -266,11 +266,12 @@ class ForallEffect:
     effects: tuple[Literal, ...]
     support: int = 0
     probability: float = 1.0
+    bound: tuple[str, ...] = BOUND_VARS  # the operator's parameters (just ?x for a put-down)
 
     def distinctness(self) -> list[str]:
         parts: list[str] = []
         for i, v in enumerate(self.vars):
-            parts += _distinct_pddl(v, BOUND_VARS + self.vars[:i])
+            parts += _distinct_pddl(v, self.bound + self.vars[:i])
         return parts
 
     def pddl(self, typed: str | None = None) -> str:
@@ -283,16 +284,37 @@ class ForallEffect:
     __str__ = pddl
 
     def to_json(self) -> dict:
-        return {"forall": list(self.vars), "when": [c.pddl() for c in self.condition],
-                "effects": [e.pddl() for e in self.effects], "support": int(self.support),
-                "probability": float(self.probability)}
+        out = {"forall": list(self.vars), "when": [c.pddl() for c in self.condition],
+               "effects": [e.pddl() for e in self.effects], "support": int(self.support),
+               "probability": float(self.probability)}
+        if self.bound != BOUND_VARS:
+            out["bound"] = list(self.bound)
+        return out
 
     @staticmethod
     def from_json(d: Mapping) -> "ForallEffect":
         return ForallEffect(tuple(d["forall"]), tuple(Literal.from_pddl(s) for s in d["when"]),
                             tuple(Literal.from_pddl(s) for s in d["effects"]),
-                            int(d.get("support", 0)), float(d.get("probability", 1.0)))
+                            int(d.get("support", 0)), float(d.get("probability", 1.0)),
+                            tuple(d.get("bound", BOUND_VARS)))
 
 
 def sort_literals(lits: Iterable) -> tuple:
     return tuple(sorted(lits, key=lambda l: l.sort_key()))
+
+
+def merge_y_into_x(c):
+    """A condition or effect of a one-argument operator (the table placement, learned with
+    ?y bound to ?x itself): ?y becomes ?x and duplicate distinctness goes."""
+    to_x = {Y: X}
+    if isinstance(c, Literal):
+        return c.substitute(to_x)
+    if isinstance(c, ExistsLiteral):
+        body = tuple(dict.fromkeys(b.substitute(to_x) for b in c.body))
+        distinct = tuple(dict.fromkeys(X if d == Y else d for d in c.distinct_from))
+        return ExistsLiteral(c.var, body, c.positive, distinct)
+    if isinstance(c, ForallEffect):
+        return ForallEffect(c.vars, sort_literals(set(merge_y_into_x(l) for l in c.condition)),
+                            sort_literals(set(merge_y_into_x(l) for l in c.effects)),
+                            c.support, c.probability, (X,))
+    raise TypeError(f"not a condition or effect: {c!r}")

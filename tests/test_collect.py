@@ -225,6 +225,8 @@ def test_killed_worker_loses_no_finished_shard(reference, tmp_path, monkeypatch)
         (["--shard-size", "0"], "--shard-size"),
         (["--fidelity", "slow"], "invalid choice"),
         (["--resume", "--force"], "not allowed with"),
+        (["--table-share", "1.5"], "--table-share must be in 0..1"),
+        (["--stacked-share", "-0.1"], "--stacked-share must be in 0..1"),
     ],
 )
 def test_bad_arguments(tmp_path, extra, expect):
@@ -286,3 +288,26 @@ def test_samples_per_object_count(tmp_path):
     tasks = col._plan(dataclasses.replace(cfg, shard_size=20))
     assert [(t.objects, t.index, t.samples) for t in tasks] == [(2, 0, 20), (2, 1, 20), (2, 2, 10), (4, 0, 20), (4, 1, 10)]
     assert "one value or one per object count" in error_of(["--objects", "2", "3", "4", "--samples", "1", "2", "--out", "x"])
+
+
+@pytest.mark.sim
+def test_table_placements_and_stacked_starts_are_collected(tmp_path):
+    out = tmp_path / "rearrange"
+    argv = ["--objects", "3", "--samples", "40", "--shard-size", "20", "--seed", "3", "--no-progress",
+            "--table-share", "0.5", "--stacked-share", "1", "--out", str(out)]
+    assert col.main(argv) == 0
+    d = ds.load(out)
+    table = d.action[:, 0] == d.action[:, 2]
+    assert 5 < table.sum() < 35 and (d.action[table, 3] == 0).all()
+    from perception import predicates
+
+    first = d.step == 0
+    stacked = [max(predicates.stack_heights(f.astype(np.float64))) > 1 for f in d.obj_pre[first]]
+    assert np.mean(stacked) > 0.5  # episodes start from piles (a pile of one block per block is rare)
+    ok = table & d.grasp_ok
+    post_on_table = [predicates.on_table(d.obj_post[s].astype(np.float64))[d.action[s, 0]] for s in np.flatnonzero(ok)]
+    assert np.mean(post_on_table) > 0.9  # a successful table placement leaves the block on the table
+    meta = json.loads((out / "meta.json").read_text())
+    assert meta["config"]["table_share"] == 0.5 and meta["config"]["stacked_share"] == 1.0
+    msg = error_of([*argv[:-2], "--table-share", "0.2", "--out", str(out), "--resume"])
+    assert "--table-share is 0.2" in msg
