@@ -24,8 +24,6 @@ import argparse
 import json
 import pathlib
 import sys
-import time
-
 import numpy as np
 
 from benchmarks.common import git_head, machine, machine_text
@@ -36,48 +34,25 @@ SEED_BASE = 10_000
 
 def make_problem(n_objects: int, index: int):
     from planning import goals
+    from planning.episode import random_towers
 
     seed = SEED_BASE + 1000 * n_objects + index
     scene = goals.random_scene(n_objects, seed)
-    rng = np.random.default_rng(seed)
-    order = [int(i) for i in rng.permutation(n_objects)]
-    if n_objects >= 4 and index % 2 == 1:
-        cut = int(rng.integers(2, n_objects - 1))
-        towers = [tuple(order[:cut]), tuple(order[cut:])]
-    else:
-        height = int(rng.integers(2, n_objects + 1))
-        towers = [tuple(order[:height])]
+    towers = random_towers(n_objects, np.random.default_rng(seed), two_towers=index % 2 == 1)
     return seed, scene, towers
 
 
 def run_one(worlds, domain: str, n_objects: int, index: int, learned, planner: str, timeout: float,
             goal_mode: str = "adjacent", actions: str = "centred-first", monitor: str = "plan") -> dict:
-    """One problem; `worlds` = (goal world, execution world), reused across problems."""
-    from planning import execute, goals
+    """One problem, run as `planning.solve --execute` runs it (planning.episode)."""
+    from planning import goals
+    from planning.episode import run_problem
 
-    goal_world, world = worlds
     seed, scene, towers = make_problem(n_objects, index)
-    goal_features = goals.build_goal_scene(goal_world, scene, towers, seed=seed)
-    world.place(scene.types, scene.positions)
-    world.settle()
-    initial = world.observe()
-    if domain == "reference":
-        adapter = execute.ReferenceAdapter(towers)
-    else:
-        from planning.learned import LearnedAdapter
-
-        adapter = LearnedAdapter(learned[0], learned[1], goal_features, towers, goal_mode, actions)
-    start = time.perf_counter()
-    report = execute.run(world, adapter, towers, planner, timeout, monitor=monitor)
-    return {
-        "domain": domain, "objects": n_objects, "index": index, "seed": seed,
-        "towers": [list(t) for t in towers], "status": report.status, "success": report.success,
-        "symbolic_success": report.symbolic_success, "plan_found": bool(report.plans),
-        "plan_length": len(report.plans[0]) if report.plans else None,
-        "executed_steps": len(report.steps), "min_moves": goals.min_moves(initial, towers),
-        "replans": report.replans, "first_planning_s": report.planning_seconds[0] if report.planning_seconds else None,
-        "wall_s": time.perf_counter() - start,
-    }
+    row = run_problem(worlds, domain, scene, goals.Goal(towers=towers), seed, learned, planner, timeout,
+                      goal_mode, actions, monitor)
+    row.update(index=index, towers=[list(t) for t in towers])
+    return row
 
 
 def summarise(rows: list[dict]) -> dict:
@@ -148,8 +123,10 @@ def main(argv=None) -> int:
                    help="learned operators the planner may use (planning.learned.centred_only)")
     p.add_argument("--out", default=str(RESULTS), help="results folder")
     args = p.parse_args(argv)
-    if args.problems <= 0 or any(n < 2 or n > 8 for n in args.objects):
-        print("error: --problems must be positive and --objects in 2..8", file=sys.stderr)
+    from perception.world import MAX_OBJECTS
+
+    if args.problems <= 0 or any(n < 2 or n > MAX_OBJECTS for n in args.objects):
+        print(f"error: --problems must be positive and --objects in 2..{MAX_OBJECTS}", file=sys.stderr)
         return 2
     if not 0 <= args.first <= 1000 - args.problems:  # seeds 10000 + 1000 n + index stay apart per count
         print(f"error: --first must be in 0..{1000 - args.problems} (problems FIRST..FIRST+N-1 < 1000)", file=sys.stderr)
@@ -160,10 +137,10 @@ def main(argv=None) -> int:
         if not args.run or not args.domain:
             print("error: give --run and --domain, or --reference-only", file=sys.stderr)
             return 2
-        from planning.solve import SolveConfig, _load_learned
+        from planning.solve import SolveConfig, load_learned
 
         try:
-            learned = _load_learned(SolveConfig(run=args.run, domain=args.domain))
+            learned = load_learned(SolveConfig(run=args.run, domain=args.domain))
         except ValueError as err:
             print(f"error: {err}", file=sys.stderr)
             return 2

@@ -16,8 +16,9 @@ that step (unified-planning's SequentialSimulator applied to the plan). On a mis
 reaches the goal from the observed state (in the same domain): if so execution goes on, as
 an atom that changed and that no later step or goal needs is no reason to stop. Otherwise
 (always, with `monitor="state"`) the loop replans from the observed scene, at most
-`max_replans` times. Success is physical:
-`planning.goals.towers_stand` on the final poses.
+`max_replans` times. Success is physical: `planning.goals.Goal.reached` on the final poses
+(the towers stand, or every block rests as in the goal scene). A table placement that finds
+no free spot (`perception.world.TableFullError`) ends the run, not reached.
 """
 
 from __future__ import annotations
@@ -27,9 +28,8 @@ from dataclasses import asdict, dataclass, field
 
 import numpy as np
 
-from perception.world import OFFSET, Action, TabletopWorld
-from perception import predicates
-from planning.goals import towers_stand
+from perception.world import Action, TableFullError, TabletopWorld
+from planning.goals import Goal
 from planning.planner import plan, plan_reaches_goal, predicted_atoms, pretty
 
 MONITORS = ("plan", "state")
@@ -49,7 +49,7 @@ class StepRecord:
 @dataclass
 class ExecutionReport:
     status: str  # "reached", "no-plan", "planner-failed", "not-reached"
-    success: bool  # physical: the towers stand
+    success: bool  # physical: the towers stand, or the blocks rest as in the goal scene
     symbolic_success: bool  # the observed atoms contain the goal atoms
     plans: list = field(default_factory=list)  # every plan found, as strings
     replans: int = 0
@@ -79,11 +79,21 @@ def plan_preferred(adapter, features, planner: str = "fast-downward", timeout: f
     return problem, result, seconds, fallback
 
 
-def run(world: TabletopWorld, adapter, towers, planner: str = "fast-downward", timeout: float = 30.0,
-        max_replans: int = 3, max_steps: int = 40, on_step=None, monitor: str = "plan") -> ExecutionReport:
-    """Plan from the world's current scene to the goal, execute, monitor and replan."""
+def run(world: TabletopWorld, adapter, goal, goal_features: np.ndarray | None = None,
+        planner: str = "fast-downward", timeout: float = 30.0, max_replans: int = 3, max_steps: int = 40,
+        on_step=None, monitor: str = "plan") -> ExecutionReport:
+    """Plan from the world's current scene to the goal, execute, monitor and replan.
+
+    `goal`: a `planning.goals.Goal` (or towers, as index tuples); `goal_features`: the
+    settled goal configuration, needed to judge a goal scene (unused for towers)."""
     if monitor not in MONITORS:
         raise ValueError(f"unknown monitor {monitor!r}; expected one of {MONITORS}")
+    goal = Goal.of(goal)
+    if goal_features is not None and (isinstance(goal_features, str) or np.ndim(goal_features) != 2):
+        raise TypeError("run(world, adapter, goal, goal_features, planner, ...): goal_features is the (N, 9) "
+                        "goal configuration or None")
+    if goal.scene is not None and goal_features is None:
+        raise ValueError("a goal scene needs its features (goal_features) to judge success")
     report = ExecutionReport(status="not-reached", success=False, symbolic_success=False)
     features = world.observe()
     executed = 0
@@ -105,14 +115,21 @@ def run(world: TabletopWorld, adapter, towers, planner: str = "fast-downward", t
             report.status, report.message = "planner-failed", f"invalid plan: {err}"
             break
         exec_start = exec_start or time.perf_counter()
-        mismatch = False
+        mismatch = table_full = False
         for k, step in enumerate(result.actions):
             if executed >= max_steps:
                 report.message = f"stopped after {max_steps} executed actions"
                 break
             predicted = predictions[k]
             action = adapter.to_action(step, features)
-            outcome = world.execute(action)
+            try:
+                outcome = world.execute(action)
+            except TableFullError as err:
+                # the world raises before the gripper lets go: the block stays held in the air
+                # and the scene is no longer one the loop can go on from
+                report.message = f"step {steps_text[k]} stopped: the table is full ({err})"
+                table_full = True
+                break
             executed += 1
             features = world.observe()
             observed = adapter.atoms(features)
@@ -128,62 +145,54 @@ def run(world: TabletopWorld, adapter, towers, planner: str = "fast-downward", t
             if not still_valid:
                 mismatch = True
                 break
-        if not mismatch or executed >= max_steps or attempt == max_replans:
+        if table_full or not mismatch or executed >= max_steps or attempt == max_replans:
             break
         report.replans += 1
     if exec_start is not None:
         report.execution_seconds = time.perf_counter() - exec_start
+    features = world.observe()
     report.symbolic_success = adapter.goal_holds(adapter.atoms(features))
-    report.success = towers_stand(features, towers)
+    report.success = goal.reached(features, goal_features)
     if report.success:  # physics is the judge, whatever the symbols or a last replan said
         report.status = "reached"
     return report
 
 
-def free_side(features: np.ndarray, held: int, target: int) -> int:
-    """+1 or -1: the side of `target` (along y, one OFFSET away) where `held` can land on
-    the table without touching another object; +1 if both are taken."""
-    lo, hi = predicates.aabbs(features)
-    half_held = (hi[held] - lo[held])[:2] / 2
-    for side in (1, -1):
-        centre = features[target, 2:4] + (0.0, side * OFFSET)
-        spot_lo, spot_hi = centre - half_held - 0.01, centre + half_held + 0.01
-        blocked = any(
-            np.all(lo[j, :2] < spot_hi) and np.all(hi[j, :2] > spot_lo)
-            for j in range(len(features)) if j not in (held, target)
-        )
-        if not blocked:
-            return side
-    return 1
-
-
 class ReferenceAdapter:
-    """The hand-written domain over true predicates (planning.reference)."""
+    """The hand-written domain over true predicates (planning.reference): `stack` and
+    `put-down`, the goal from the towers or from the goal scene's features."""
 
-    def __init__(self, towers):
+    def __init__(self, goal, goal_features: np.ndarray | None = None):
         from planning import reference
 
         self._reference = reference
-        self.towers = towers
-        self.goal_atoms = set()
-        for tower in towers:
-            self.goal_atoms.add(f"on-table(o{tower[0]})")
-            for below, above in zip(tower[:-1], tower[1:]):
-                self.goal_atoms.add(f"on(o{above}, o{below})")
+        self.goal = Goal.of(goal)
+        self.towers = self.goal.towers
+        if self.goal.scene is not None:
+            if goal_features is None:
+                raise ValueError("the reference domain needs the goal scene's features")
+            self.goal_features = np.asarray(goal_features)
+        else:
+            self.goal_features = None  # towers: the goal does not depend on where they stand
+        self.goal_atoms = reference.goal_atoms(self.towers, self.goal_features)
 
     def goal_holds(self, atoms: set[str]) -> bool:
         return self.goal_atoms <= atoms
 
     def problem(self, features, fallback: int = 0):
-        """One action set (stack, put-beside): no fallback."""
-        return self._reference.reference_problem(features, self.towers) if fallback == 0 else None
+        """One action set (stack, put-down): no fallback."""
+        if fallback != 0:
+            return None
+        return self._reference.reference_problem(features, self.towers, goal_features=self.goal_features)
 
     def atoms(self, features):
         return self._reference.observed_atoms(features)
 
     def to_action(self, step, features):
         name, args = step
-        x, y = (int(a[1:]) for a in args)
+        if name == "put-down":
+            return Action.put_down(int(args[0][1:]), 0)
         if name == "stack":
+            x, y = (int(a[1:]) for a in args)
             return Action(x, 0, y, 0)
-        return Action(x, 0, y, free_side(features, x, y))
+        raise ValueError(f"the reference domain has no action {name!r}")

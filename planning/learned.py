@@ -6,14 +6,22 @@ relation atoms `r<h>(a, b)`. The goal is never written by hand: the goal configu
 built and settled in a separate simulator, encoded the same way, and the goal literals are
 taken from it:
 
+Tower goals (`goal.towers`):
+
 - `adjacent` (default): for each block of a goal tower and the block right below it, the
   atom of every relation head in both directions, positive or negated, as it is in the goal
-  scene. A tower is a chain of such pairs, and the atoms do not depend on where on the
-  table it stands. Pairs two or more levels apart are left out: the operators were fit on
-  2-4 object scenes where such pairs are rare, and asking for them made every 4-high tower
-  unsolvable in the default domain.
-- `relations`: every ordered pair of objects in the same goal tower, every head.
+  scene; and for each tower's bottom block b and every other object o, the atoms r_h(b, o)
+  as they are in the goal scene, where b rests on the table: what pins the bottom to the
+  table (a one-block tower is that pin alone). A tower is a chain of such pairs, and the
+  atoms do not depend on where on the table it stands. Pairs two or more levels apart are
+  left out: the operators were fit on 2-4 object scenes where such pairs are rare, and
+  asking for them made every 4-high tower unsolvable in the default domain.
+- `relations`: every ordered pair of objects in the same goal tower, every head (and the pins).
 - `relations+bits`: those and every bit of every tower object, positive or negated.
+
+Goal scenes (`goal.scene`, a whole configuration): every relation atom between every ordered
+pair of objects, as it is in the encoded goal scene (bits are left out: they describe the
+objects, not the configuration).
 """
 
 from __future__ import annotations
@@ -41,14 +49,17 @@ def centred_only(operators):
     """
     from dataclasses import replace
 
-    keep = tuple(replace(op, offsets=((0, 0),)) for op in operators.operators if (0, 0) in op.offsets)
+    from symbolic.operators import TABLE_R
+
+    centred = ((0, 0), (0, TABLE_R))  # the centred pick-and-place, the centred put-down
+    keep = tuple(replace(op, offsets=(k,)) for op in operators.operators for k in centred if k in op.offsets)
     if not keep:
         raise ValueError("the domain has no operator for the centred action (g=0, r=0)")
     return replace(operators, operators=keep)
 
 
 class LearnedAdapter:
-    def __init__(self, model, operators, goal_features: np.ndarray, towers, goal_mode: str = "adjacent",
+    def __init__(self, model, operators, goal_features: np.ndarray, goal, goal_mode: str = "adjacent",
                  actions: str = "centred-first"):
         if goal_mode not in GOAL_MODES:
             raise ValueError(f"unknown goal mode {goal_mode!r}; expected one of {GOAL_MODES}")
@@ -66,7 +77,9 @@ class LearnedAdapter:
         else:  # centred-first without centred operators: all of them
             self.action_sets = [operators]
         self.domains = [domain_problem(ops) for ops in self.action_sets]
-        self.model, self.towers = model, towers
+        from planning.goals import Goal
+
+        self.model, self.goal = model, Goal.of(goal)
         self.operators, self.domain = self.action_sets[0], self.domains[0]
         n_bits = sum(1 for f in self.domain.fluents if f.arity == 1)
         n_heads = sum(1 for f in self.domain.fluents if f.arity == 2)
@@ -76,7 +89,7 @@ class LearnedAdapter:
                 f"the domain has {n_bits} bits and {n_heads} relation heads but the model gives "
                 f"{bits.shape[1]} and {rel.shape[0]}: domain and model do not match"
             )
-        self.goal_literals = self._goal_literals(bits, rel, towers, goal_mode)
+        self.goal_literals = self._goal_literals(bits, rel, tuple(self.goal.towers), goal_mode)
 
     def encode(self, features: np.ndarray):
         from learning.symbols import encode
@@ -92,7 +105,20 @@ class LearnedAdapter:
         def add(atom: str, value: bool):
             literals.append(atom if value else f"(not {atom})")
 
+        N = bits.shape[0]
+        if not towers:  # a goal scene: the whole relational configuration
+            for a in range(N):
+                for b in range(N):
+                    if a != b:
+                        for h in range(rel.shape[0]):
+                            add(f"(r{h} o{a} o{b})", bool(rel[h, a, b]))
+            return literals
         for tower in towers:
+            bottom = tower[0]
+            for o in range(N):
+                if o != bottom and not (len(tower) > 1 and o == tower[1]):  # (bottom, next): below
+                    for h in range(rel.shape[0]):
+                        add(f"(r{h} o{bottom} o{o})", bool(rel[h, bottom, o]))
             adjacent = {(a, b) for a, b in zip(tower[:-1], tower[1:])}
             adjacent |= {(b, a) for a, b in adjacent}
             for a in tower:
@@ -103,7 +129,7 @@ class LearnedAdapter:
                 if goal_mode == "relations+bits":
                     for k in range(bits.shape[1]):
                         add(f"(b{k} o{a})", bool(bits[a, k]))
-        return literals
+        return list(dict.fromkeys(literals))  # pins and tower pairs may name the same atom
 
     # --- the adapter interface of planning.execute ----------------------------------------
     def atoms(self, features) -> set[str]:
@@ -133,6 +159,9 @@ class LearnedAdapter:
 
     def to_action(self, step, features) -> Action:
         name, args = step
-        grasp_offset, release_offset = self.operators.by_name(name).offset
+        op = self.operators.by_name(name)
+        grasp_offset, release_offset = op.offset
+        if op.to_table:  # put-down(?x)
+            return Action.put_down(int(args[0][1:]), int(grasp_offset))
         x, y = (int(a[1:]) for a in args)
         return Action(x, int(grasp_offset), y, int(release_offset))

@@ -1,9 +1,15 @@
-"""Solve a stacking goal with the learned domain (or the reference one) and execute it.
+"""Solve a stacking or rearrangement goal with the learned domain (or the reference one) and execute it.
 
     python -m planning.solve --run runs/rel --domain domains/rel --objects 4 --seed 0 \
         --goal "o2 o0 o3" --execute --render --out plans/demo
+    python -m planning.solve --reference --objects 5 --start stacked --seed 1 --goal "o3 o1" --execute
+    python -m planning.solve --reference --scene start.json --goal-scene goal.json --execute
 
 Without --run and --domain, the embedded default model and domain (default_model/) are used.
+The start is --scene FILE, or a random scene of --objects blocks (--start flat: all on the
+table; stacked: random piles). The goal is towers (--goal, bottom first, repeatable; a
+one-block tower puts that block on the table) or --goal-scene FILE (the JSON of --scene,
+the same blocks: reached when every block rests on what it rests on there).
 
 Writes to --out: config.json, problem.pddl, plan.txt, report.json and, with --render,
 initial.png, goal.png, final.png and execution.gif.
@@ -16,6 +22,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import os
 import pathlib
 import sys
@@ -33,8 +40,10 @@ class SolveConfig:
     domain: str | None = None  # extracted domain folder (holds operators.json); default: default_model/domain
     reference: bool = False  # plan with the hand-written domain over true predicates instead
     objects: int = 4  # blocks in a random scene (ignored with --scene)
+    start: str = "flat"  # random scene: all blocks on the table ("flat") or random piles ("stacked")
     scene: str | None = None  # JSON scene file: {"types": [...], "positions": [[x, y, z], ...]}
     goal: list = field(default_factory=list)  # towers, bottom first, e.g. "o2 o0 o3"; repeatable
+    goal_scene: str | None = None  # JSON goal scene (the format of --scene) instead of --goal towers
     seed: int = 0  # seed of the random scene and of the goal towers' spots
     planner: str = "fast-downward"  # or "pyperplan"
     timeout: float = 30.0  # planner time limit per call (s)
@@ -49,6 +58,7 @@ class SolveConfig:
 
 def parse_args(argv=None) -> SolveConfig:
     from planning.execute import MONITORS
+    from planning.goals import STARTS
     from planning.learned import ACTION_SETS, GOAL_MODES
 
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -57,8 +67,12 @@ def parse_args(argv=None) -> SolveConfig:
     p.add_argument("--domain", default=d.domain, help="extracted domain folder (operators.json)")
     p.add_argument("--reference", action="store_true", help="use the reference domain over true predicates")
     p.add_argument("--objects", type=int, default=d.objects)
+    p.add_argument("--start", choices=STARTS, default=d.start,
+                   help="random scene: every block on the table (flat) or random piles (stacked); ignored with --scene")
     p.add_argument("--scene", default=d.scene, help="JSON scene file instead of a random scene")
     p.add_argument("--goal", action="append", default=[], help='a tower, bottom first: "o2 o0 o3" (repeatable)')
+    p.add_argument("--goal-scene", default=d.goal_scene,
+                   help="JSON goal scene (the format of --scene, the same blocks) instead of --goal")
     p.add_argument("--seed", type=int, default=d.seed)
     p.add_argument("--planner", choices=("fast-downward", "pyperplan"), default=d.planner)
     p.add_argument("--timeout", type=float, default=d.timeout)
@@ -75,13 +89,26 @@ def parse_args(argv=None) -> SolveConfig:
     return SolveConfig(**{k: getattr(a, k) for k in SolveConfig.__dataclass_fields__})
 
 
+def _check_numbers(cfg: SolveConfig) -> None:
+    """ValueError (one line) for a planner time limit or replan count that cannot work."""
+    try:
+        timeout = float(cfg.timeout)
+    except (TypeError, ValueError):
+        raise ValueError(f"--timeout must be a number of seconds, got {cfg.timeout!r}") from None
+    if not math.isfinite(timeout) or timeout <= 0:
+        raise ValueError(f"--timeout must be a finite number of seconds > 0, got {cfg.timeout}")
+    if isinstance(cfg.max_replans, bool) or not isinstance(cfg.max_replans, int) or cfg.max_replans < 0:
+        raise ValueError(f"--max-replans must be an integer >= 0, got {cfg.max_replans}")
+
+
 def _write_json(path: pathlib.Path, data) -> None:
     tmp = path.with_name(path.name + ".tmp")
     tmp.write_text(json.dumps(data, indent=1, default=str))
     os.replace(tmp, path)
 
 
-def _load_learned(cfg: SolveConfig):
+def load_learned(cfg: SolveConfig):
+    """(model, OperatorSet) of --run / --domain, or of the embedded default; ValueError names the problem."""
     from learning.checkpoint import load_model
     from symbolic.operators import OperatorSet
 
@@ -109,9 +136,19 @@ def solve(cfg: SolveConfig) -> int:
     try:
         if cfg.planner not in PLANNERS:
             raise ValueError(f"unknown planner {cfg.planner!r}")
-        scene = goals.load_scene(cfg.scene) if cfg.scene else goals.random_scene(cfg.objects, cfg.seed)
-        towers = goals.parse_goal(cfg.goal, len(scene.types))
-        learned = None if cfg.reference else _load_learned(cfg)
+        _check_numbers(cfg)
+        if cfg.goal and cfg.goal_scene:
+            raise ValueError("give --goal towers or --goal-scene, not both")
+        if not cfg.goal and not cfg.goal_scene:
+            raise ValueError("no goal: give --goal towers (bottom first) or --goal-scene FILE")
+        scene = (goals.load_scene(cfg.scene) if cfg.scene
+                 else goals.random_scene(cfg.objects, cfg.seed, cfg.start))
+        if cfg.goal_scene:
+            goal = goals.Goal(scene=goals.load_scene(cfg.goal_scene, "goal scene"))  # placed below
+        else:
+            goal = goals.Goal(towers=tuple(goals.parse_goal(cfg.goal, len(scene.types))))
+        towers = list(goal.towers)
+        learned = None if cfg.reference else load_learned(cfg)
         out.mkdir(parents=True, exist_ok=True)
     except (ValueError, OSError) as err:
         print(f"error: {err}", file=sys.stderr)
@@ -125,7 +162,10 @@ def solve(cfg: SolveConfig) -> int:
 
     with TabletopWorld() as goal_world:
         try:
-            goal_features = goals.build_goal_scene(goal_world, scene, towers, seed=cfg.seed)
+            if goal.scene is not None:
+                goal_features = goals.load_goal_scene(goal.scene, scene, goal_world)
+            else:
+                goal_features = goals.build_goal_scene(goal_world, scene, towers, seed=cfg.seed)
         except goals.GoalError as err:
             print(f"error: {err}", file=sys.stderr)
             return EXIT_BAD_INPUT
@@ -137,11 +177,11 @@ def solve(cfg: SolveConfig) -> int:
         initial = world.observe()
         try:
             if learned is None:
-                adapter = execute.ReferenceAdapter(towers)
+                adapter = execute.ReferenceAdapter(goal, goal_features)
             else:
                 from planning.learned import LearnedAdapter
 
-                adapter = LearnedAdapter(learned[0], learned[1], goal_features, towers, cfg.goal_mode,
+                adapter = LearnedAdapter(learned[0], learned[1], goal_features, goal, cfg.goal_mode,
                                          cfg.actions)
         except ValueError as err:
             print(f"error: {err}", file=sys.stderr)
@@ -158,17 +198,25 @@ def solve(cfg: SolveConfig) -> int:
         else:
             write_problem(adapter.problem(initial), out / "problem.pddl")  # the first, preferred one
             start = time.perf_counter()
-            rep = execute.run(world, adapter, towers, cfg.planner, cfg.timeout, cfg.max_replans, monitor=cfg.monitor,
+            rep = execute.run(world, adapter, goal, goal_features, cfg.planner, cfg.timeout, cfg.max_replans,
+                              monitor=cfg.monitor,
                               on_step=(lambda w: frames.append(render(w))) if cfg.render else None)
             report = rep.to_json()
             report["wall_seconds"] = time.perf_counter() - start
-            report["min_moves"] = goals.min_moves(initial, towers)
+            report["min_moves"] = goal.min_moves(initial, goal_features)
             code = {"reached": EXIT_REACHED, "no-plan": EXIT_NO_PLAN, "planner-failed": EXIT_PLANNER}.get(
                 rep.status, EXIT_NOT_REACHED)
+        report["goal"] = goal.to_json()
         report["towers"] = [[f"o{i}" for i in t] for t in towers]
         report["scene"] = scene.to_json()
+        if goal.scene is not None:
+            report["goal_scene"] = goal.scene.to_json()
+        report["goal_positions"] = np.round(goal_features[:, 2:5], 4).tolist()
         final = world.observe()
         report["final_positions"] = np.round(final[:, 2:5], 4).tolist()
+        if cfg.execute:
+            report["distances"] = goal.distances(final, goal_features)
+            report["within_5cm"] = report["distances"]["within_5cm"]
         if cfg.render:
             import imageio.v3 as iio
 

@@ -30,16 +30,32 @@ def test_adjacent_goal_names_only_neighbouring_pairs(default):
     heads = ops.n_heads
     adjacent = LearnedAdapter(model, ops, goal_features, towers, "adjacent").goal_literals
     every_pair = LearnedAdapter(model, ops, goal_features, towers, "relations").goal_literals
-    assert len(adjacent) == 3 * 2 * heads  # 3 neighbouring pairs, both directions, every head
+    # 3 neighbouring pairs, both directions, and the bottom o0 pinned to the table: its
+    # relations to o2 and o3 (to o1 it has them already), every head
+    assert len(adjacent) == 3 * 2 * heads + 2 * heads
     assert len(every_pair) == 4 * 3 * heads and set(adjacent) <= set(every_pair)
-    assert not any(" o0 o2)" in l or " o0 o3)" in l or " o1 o3)" in l for l in adjacent)
+    assert any(" o0 o3)" in l for l in adjacent)
+    assert not any(" o2 o0)" in l or " o3 o0)" in l or " o1 o3)" in l for l in adjacent)
+
+
+def test_one_block_tower_pins_it_to_the_table(default):
+    model, ops, goal_features, _ = default
+    literals = LearnedAdapter(model, ops, goal_features, [(2,)]).goal_literals
+    assert len(literals) == 3 * ops.n_heads and all(" o2 o" in l for l in literals)
+
+
+def test_goal_scene_asks_for_every_pair(default):
+    model, ops, goal_features, _ = default
+    scene = goals.Scene((0, 0, 0, 0), tuple(map(tuple, goal_features[:, 2:5])))
+    literals = LearnedAdapter(model, ops, goal_features, goals.Goal(scene=scene)).goal_literals
+    assert len(literals) == 4 * 3 * ops.n_heads
 
 
 def test_centred_first_plans_with_centred_operators_then_all(default):
     model, ops, goal_features, towers = default
     adapter = LearnedAdapter(model, ops, goal_features, towers, actions="centred-first")
     first, second = adapter.action_sets
-    assert all(op.offsets == ((0, 0),) for op in first) and len(first) < len(second) == len(ops)
+    assert all(op.offsets in (((0, 0),), ((0, 2),)) for op in first) and len(first) < len(second) == len(ops)
     adapter.problem(goal_features, fallback=1)
     assert adapter.operators is second  # the set that planned is the one to_action executes
     assert adapter.problem(goal_features, fallback=2) is None

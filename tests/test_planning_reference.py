@@ -15,8 +15,9 @@ def test_parse_goal_and_its_errors():
         goals.parse_goal(["o1 o7"], 4)
     with pytest.raises(goals.GoalError, match="twice"):
         goals.parse_goal(["o1 o2", "o3 o1"], 4)
-    with pytest.raises(goals.GoalError, match="nothing to stack"):
-        goals.parse_goal(["o1"], 4)
+    assert goals.parse_goal(["o1"], 4) == [(1,)]  # a one-block tower: o1 on the table
+    with pytest.raises(goals.GoalError, match="no goal"):
+        goals.parse_goal([], 4)
 
 
 def test_scene_json_round_trip_and_errors():
@@ -62,4 +63,4 @@ def test_reference_domain_unstacks_before_restacking():
         world.settle()
         report = execute.run(world, execute.ReferenceAdapter(towers), towers)
     assert report.success, report.to_json()
-    assert report.plans[0][0].startswith("put-beside(o1")
+    assert report.plans[0][0] == "put-down(o1)"

@@ -1,0 +1,251 @@
+"""Rearrangement benchmark: stacked starts, any goal configuration, 2-10 objects.
+
+    python -m benchmarks.rearrangement [--run R --domain D] [--objects 2 .. 10] [--problems 20]
+        [--families flat-towers stacked-towers stacked-piles random-k1 .. random-k5] [--workers 2]
+    python -m benchmarks.rearrangement --quick --out /tmp/rb     # a few problems, seconds
+
+Problem families (start -> goal):
+    flat-towers     random flat scene -> one or two random towers (as benchmarks.planning)
+    stacked-towers  random piles (perception.world.sample_piles) -> one or two random towers
+    stacked-piles   random piles -> another random pile configuration of the same blocks,
+                    as a goal scene (the whole configuration: who rests on whom)
+    random-k<k>     random flat scene -> the scene that k random actions of the rearrangement
+                    data's action set (pick-and-place, table placements with p = 0.25) make
+                    from it, as a goal scene (the authors' later protocol, k = 1..5)
+
+Every problem is planned and executed by `planning.episode.run_problem` (what
+`planning.solve --execute` does) in the learned domain (default: the embedded default
+model) and in the reference domain over true predicates (stack, put-down). Success is
+physical: towers standing, or the final scene's resting relations (on, on the table) equal
+to the goal scene's; `within_5cm` (every object's share within 5 cm of its goal position,
+the authors' criterion) is reported beside it. Per family and object count: success, plan
+found, plan length of the learned domain over the reference's on the problems both
+solved, replans, first planning time median / p95.
+
+Problem seeds: 50_000 + 10_000 * family + 1000 * N + index, disjoint from the collection's
+(100-300) and benchmarks.planning's (10_000-18_999). Finished problems are appended to
+<out>/raw/<name>.jsonl, so an interrupted run resumes; a row counts only for the model,
+domain and options it was made with.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import multiprocessing as mp
+import pathlib
+import sys
+
+import numpy as np
+
+from benchmarks.common import git_head, machine, machine_text
+
+RESULTS = pathlib.Path(__file__).resolve().parent / "results"
+FAMILIES = ("flat-towers", "stacked-towers", "stacked-piles") + tuple(f"random-k{k}" for k in range(1, 6))
+SEED_BASE = 50_000
+QUICK = dict(objects=[3], problems=1, families=["flat-towers", "stacked-towers", "stacked-piles", "random-k2"])
+
+
+def problem(family: str, n: int, index: int):
+    """-> (seed, start Scene, Goal, goal seed) of one problem; deterministic."""
+    from planning import goals
+
+    seed = SEED_BASE + 10_000 * FAMILIES.index(family) + 1000 * n + index
+    start = "stacked" if family.startswith("stacked") else "flat"
+    scene = goals.random_scene(n, seed, start=start)
+    rng = np.random.default_rng(seed)
+    if family.endswith("towers"):
+        from planning.episode import random_towers
+
+        return seed, scene, goals.Goal(towers=random_towers(n, rng, two_towers=index % 2 == 1)), None
+    return seed, scene, None, seed + 500  # a goal scene, built in the goal world
+
+
+def _goal_scene(world, family: str, scene, goal_seed: int):
+    from planning.episode import piles_goal_scene, random_actions_goal_scene
+
+    if family == "stacked-piles":
+        return piles_goal_scene(world, scene, goal_seed)
+    return random_actions_goal_scene(world, scene, int(family.removeprefix("random-k")), goal_seed)
+
+
+_WORKER = {}
+
+
+def _init_worker(learned_paths, options):
+    from perception.world import TabletopWorld
+
+    learned = None
+    if learned_paths is not None:
+        from planning.solve import SolveConfig, load_learned
+
+        learned = load_learned(SolveConfig(run=learned_paths[0], domain=learned_paths[1]))
+    _WORKER.update(learned=learned, options=options, worlds=(TabletopWorld(), TabletopWorld()))
+
+
+def _run(task):
+    from planning import goals
+    from planning.episode import run_problem
+
+    family, n, index, domain = task
+    w = _WORKER
+    seed, scene, goal, goal_seed = problem(family, n, index)
+    if goal is None:
+        goal = goals.Goal(scene=_goal_scene(w["worlds"][0], family, scene, goal_seed))
+    row = run_problem(w["worlds"], domain, scene, goal, seed, w["learned"] if domain == "learned" else None,
+                      **w["options"])
+    row.update(family=family, index=index)
+    return row
+
+
+def summarise(rows: list[dict]) -> dict:
+    out = {}
+    by = {(r["family"], r["objects"], r["index"], r["domain"]): r for r in rows}
+    for family in [f for f in FAMILIES if any(r["family"] == f for r in rows)]:
+        for n in sorted({r["objects"] for r in rows if r["family"] == family}):
+            for domain in ("learned", "reference"):
+                sel = [r for r in rows if (r["family"], r["objects"], r["domain"]) == (family, n, domain)]
+                if not sel:
+                    continue
+                times = [r["first_planning_s"] for r in sel if r["first_planning_s"] is not None]
+                ratios = []
+                for r in sel:
+                    ref = by.get((family, n, r["index"], "reference"))
+                    if r["success"] and ref and ref["success"] and ref["executed_steps"]:
+                        ratios.append(r["executed_steps"] / ref["executed_steps"])
+                out[f"{family}/{n}/{domain}"] = {
+                    "family": family, "objects": n, "domain": domain, "problems": len(sel),
+                    "success_rate": float(np.mean([r["success"] for r in sel])),
+                    "within_5cm": float(np.mean([r["within_5cm"] for r in sel if r["within_5cm"] is not None])),
+                    "plan_found_rate": float(np.mean([r["plan_found"] for r in sel])),
+                    "steps_over_reference": float(np.mean(ratios)) if ratios else None,
+                    "mean_replans": float(np.mean([r["replans"] for r in sel])),
+                    "planning_s_median": float(np.median(times)) if times else None,
+                    "planning_s_p95": float(np.percentile(times, 95)) if times else None,
+                }
+    return out
+
+
+def markdown(summary: dict, meta: dict) -> str:
+    lines = [
+        "# Rearrangement: stacked starts and goal scenes, planned and executed in the simulator",
+        "",
+        f"Command: `{meta['command']}`  ",
+        f"Machine: {machine_text(meta['machine'])}; code {meta['git_head']}; planner {meta['planner']}; "
+        f"learned model {meta['run'] or 'default_model'}, domain {meta['domain'] or 'default_model/domain'}.",
+        "",
+        "Success is physical (towers stand / resting relations equal the goal scene's); within 5 cm: "
+        "mean share of objects within 5 cm of their goal position; steps / reference: executed "
+        "actions over the reference domain's on problems both reached.",
+        "",
+        "| family | objects | domain | problems | success | within 5 cm | plan found | steps / reference | replans | planning s median | p95 |",
+        "|---|---|---|---|---|---|---|---|---|---|---|",
+    ]
+    fmt = lambda v, f="{:.2f}": "-" if v is None or v != v else f.format(v)  # noqa: E731
+    for row in summary.values():
+        lines.append(
+            f"| {row['family']} | {row['objects']} | {row['domain']} | {row['problems']} | "
+            f"{fmt(row['success_rate'], '{:.0%}')} | {fmt(row['within_5cm'], '{:.0%}')} | "
+            f"{fmt(row['plan_found_rate'], '{:.0%}')} | {fmt(row['steps_over_reference'])} | "
+            f"{fmt(row['mean_replans'])} | {fmt(row['planning_s_median'])} | {fmt(row['planning_s_p95'])} |")
+    return "\n".join(lines) + "\n"
+
+
+def parse_args(argv=None):
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--run", help="trained model folder (default: the embedded default model)")
+    p.add_argument("--domain", help="extracted domain folder (default: the embedded default domain)")
+    p.add_argument("--reference-only", action="store_true")
+    p.add_argument("--families", nargs="+", default=list(FAMILIES), choices=FAMILIES)
+    p.add_argument("--objects", type=int, nargs="+", default=list(range(2, 11)))
+    p.add_argument("--problems", type=int, default=20, help="problems per family and object count")
+    p.add_argument("--first", type=int, default=0, help="index of the first problem (e.g. 500: a disjoint set)")
+    p.add_argument("--planner", default="fast-downward", choices=("fast-downward", "pyperplan"))
+    p.add_argument("--timeout", type=float, default=30.0)
+    p.add_argument("--workers", type=int, default=1)
+    p.add_argument("--quick", action="store_true", help="a few 3-object problems (the default test run)")
+    p.add_argument("--name", default=None, help="results name (default rearrangement, or rearrangement_quick)")
+    p.add_argument("--out", default=str(RESULTS), help="results folder")
+    args = p.parse_args(argv)
+    if args.quick:
+        for k, v in QUICK.items():
+            setattr(args, k, v)
+    args.name = args.name or ("rearrangement_quick" if args.quick else "rearrangement")
+    return args
+
+
+def main(argv=None) -> int:
+    from perception.world import MAX_OBJECTS
+
+    args = parse_args(argv)
+    if args.problems <= 0 or not 0 <= args.first <= 1000 - args.problems:
+        print("error: --problems must be positive and --first + --problems at most 1000", file=sys.stderr)
+        return 2
+    if any(not 2 <= n <= MAX_OBJECTS for n in args.objects):
+        print(f"error: --objects must be in 2..{MAX_OBJECTS}", file=sys.stderr)
+        return 2
+    if args.workers < 1 or not (args.timeout > 0 and np.isfinite(args.timeout)):
+        print("error: --workers must be at least 1 and --timeout positive", file=sys.stderr)
+        return 2
+    if (args.run is None) != (args.domain is None):
+        print("error: give both --run and --domain, or neither for the embedded default", file=sys.stderr)
+        return 2
+    domains = ["reference"] if args.reference_only else ["learned", "reference"]
+    learned_paths = None
+    if not args.reference_only:
+        from learning.default import domain_or_default, run_or_default
+
+        learned_paths = (str(run_or_default(args.run)), str(domain_or_default(args.domain)))
+        from planning.solve import SolveConfig, load_learned
+
+        try:
+            load_learned(SolveConfig(run=learned_paths[0], domain=learned_paths[1]))
+        except ValueError as err:
+            print(f"error: {err}", file=sys.stderr)
+            return 2
+    out = pathlib.Path(args.out)
+    raw = out / "raw" / f"{args.name}.jsonl"
+    raw.parent.mkdir(parents=True, exist_ok=True)
+    model_id = "|".join(learned_paths) if learned_paths else ""
+    tag = lambda d: model_id if d == "learned" else "reference"  # noqa: E731
+    done = {}
+    if raw.exists():
+        for line in raw.read_text().splitlines():
+            if line.strip():
+                r = json.loads(line)
+                done[(r["family"], r["objects"], r["index"], r["domain"], r["model"])] = r
+    todo = [(f, n, i, d) for f in args.families for n in args.objects
+            for i in range(args.first, args.first + args.problems) for d in domains]
+    pending = [t for t in todo if (*t, tag(t[3])) not in done]
+    options = dict(planner=args.planner, timeout=args.timeout)
+    from tqdm import tqdm
+
+    with raw.open("a") as log:
+        def keep(row):
+            row["model"] = tag(row["domain"])
+            log.write(json.dumps(row) + "\n")
+            log.flush()
+            done[(row["family"], row["objects"], row["index"], row["domain"], row["model"])] = row
+
+        if args.workers == 1 or len(pending) <= 1:
+            _init_worker(learned_paths, options)
+            for task in tqdm(pending, desc="problems", disable=args.quick):
+                keep(_run(task))
+        else:
+            with mp.get_context("spawn").Pool(args.workers, _init_worker, (learned_paths, options)) as pool:
+                for row in tqdm(pool.imap_unordered(_run, pending), total=len(pending), desc="problems"):
+                    keep(row)
+    rows = [done[(*t, tag(t[3]))] for t in todo]
+    summary = summarise(rows)
+    meta = {"command": "python -m benchmarks.rearrangement " + " ".join(argv if argv is not None else sys.argv[1:]),
+            "machine": machine(), "git_head": git_head(), "planner": args.planner, "run": args.run,
+            "domain": args.domain, "families": args.families, "objects": args.objects,
+            "problem_indices": [args.first, args.first + args.problems - 1]}
+    (out / f"{args.name}.json").write_text(json.dumps({"meta": meta, "summary": summary, "rows": rows}, indent=1))
+    (out / f"{args.name}.md").write_text(markdown(summary, meta))
+    print(markdown(summary, meta))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,239 @@
+"""Rearrangement with the reference domain: unstacking (put-down), stacked starts, goal scenes."""
+
+import json
+
+import numpy as np
+import pytest
+
+from perception.world import SHORT, TABLE_TOP_Z, TableFullError, TabletopWorld
+from planning import execute, goals, solve
+
+Z = TABLE_TOP_Z
+ON_TABLE, ON_SHORT = Z + 0.025, Z + 0.076  # block centres: on the table, on a short block (1 mm of air)
+
+
+def features(types, positions) -> np.ndarray:
+    """Hand-made (N, 9) features: upright blocks at the given centres."""
+    out = np.zeros((len(types), 9))
+    for i, (t, p) in enumerate(zip(types, positions)):
+        out[i, t] = 1.0
+        out[i, 2:5] = p
+        out[i, 8] = 1.0
+    return out
+
+
+def write_scene(path, types, positions):
+    path.write_text(json.dumps({"types": list(types), "positions": [list(p) for p in positions]}))
+    return str(path)
+
+
+def solve_ref(tmp_path, *argv):
+    out = tmp_path / "out"
+    code = solve.main(["--reference", "--execute", *argv, "--out", str(out)])
+    report = json.loads((out / "report.json").read_text()) if (out / "report.json").exists() else None
+    return code, report
+
+
+def one_line_error(capsys) -> str:
+    err = capsys.readouterr().err.strip()
+    assert err.startswith("error: ") and "\n" not in err, err
+    return err
+
+
+# --- Goal, without a simulator ------------------------------------------------------------
+
+S3 = ("short",) * 3
+START = ((0.6, -0.3, ON_TABLE), (0.6, -0.3, Z + 0.075), (0.8, 0.2, ON_TABLE))  # o1 on o0; o2 on the table
+
+
+def test_goal_scene_is_reached_when_the_resting_relations_are_equal():
+    goal_scene = goals.Scene((SHORT,) * 3, START)
+    goal = goals.Goal(scene=goal_scene)
+    goal_f = features((SHORT,) * 3, START)
+    elsewhere = features((SHORT,) * 3, ((0.9, 0.3, ON_TABLE), (0.9, 0.3, Z + 0.075), (0.55, -0.1, ON_TABLE)))
+    assert goal.reached(goal_f, goal_f) and goal.reached(elsewhere, goal_f)  # where on the table does not matter
+    o1_on_o2 = features((SHORT,) * 3, ((0.6, -0.3, ON_TABLE), (0.8, 0.2, Z + 0.075), (0.8, 0.2, ON_TABLE)))
+    flat = features((SHORT,) * 3, ((0.6, -0.3, ON_TABLE), (0.7, 0.0, ON_TABLE), (0.8, 0.2, ON_TABLE)))
+    assert not goal.reached(o1_on_o2, goal_f) and not goal.reached(flat, goal_f)
+    assert goal.min_moves(flat, goal_f) == 1 and goal.min_moves(o1_on_o2, goal_f) == 1
+    assert goal.to_json() == "scene"
+    with pytest.raises(ValueError, match="goal_features"):
+        goal.reached(flat)
+
+
+def test_tower_goals_and_one_block_towers():
+    start = features((SHORT,) * 3, START)
+    assert goals.Goal(towers=((0, 1),)).reached(start)
+    assert not goals.Goal(towers=((1, 0),)).reached(start)
+    assert not goals.Goal(towers=((1,),)).reached(start)  # o1 is on o0, not on the table
+    assert goals.Goal(towers=((0,), (2,))).reached(start)
+    assert goals.Goal(towers=[(1,)]).min_moves(start) == 1
+    assert goals.Goal(towers=((2, 1, 0),)).min_moves(start) == 2
+    assert goals.Goal(towers=[[2, 1]]).to_json() == [["o2", "o1"]]
+    for bad in (dict(), dict(towers=((0, 1),), scene=goals.Scene((SHORT,) * 3, START))):
+        with pytest.raises(ValueError):
+            goals.Goal(**bad)
+
+
+def test_distances_and_the_5cm_share():
+    goal_f = features((SHORT,) * 3, START)
+    final = goal_f.copy()
+    final[1, 2:5] += (0.03, 0.04, 0.0)  # 5 cm: still within
+    final[2, 2:5] += (0.0, 0.1, 0.0)
+    d = goals.Goal(towers=((0, 1),)).distances(final, goal_f)
+    assert d["per_object_m"] == {"o0": 0.0, "o1": 0.05, "o2": 0.1}
+    assert d["within_5cm"] == pytest.approx(2 / 3) and d["max_m"] == 0.1
+
+
+def test_goal_positions_put_lifted_bystanders_on_the_table():
+    # o1 stands on o0; the goal moves o0 onto o2, so o1 (in no tower) goes to the table.
+    scene = goals.Scene((SHORT,) * 3, START)
+    positions = goals.goal_positions(scene, [(2, 0)], seed=0)
+    assert positions[1, 2] == pytest.approx(ON_TABLE)
+    assert np.abs(positions[1, :2] - positions[2, :2]).max() > 0.05  # clear of the tower
+    assert goals.lifted(scene) == [1]
+    stacked = goals.random_scene(5, 3, start="stacked")
+    assert stacked == goals.random_scene(5, 3, start="stacked") and goals.lifted(stacked)
+    assert goals.random_scene(5, 3).types == stacked.types
+    assert goals.random_scene(5, 3, start="flat") == goals.random_scene(5, 3) and not goals.lifted(goals.random_scene(5, 3))
+    with pytest.raises(goals.GoalError, match="unknown start"):
+        goals.random_scene(5, 3, start="piles")
+
+
+def test_scene_json_refuses_non_finite_numbers():
+    with pytest.raises(goals.GoalError, match="finite"):
+        goals.Scene.from_json({"types": ["short", "short"], "positions": [[0.6, 0, 0.725], [0.7, 0, float("nan")]]})
+
+
+@pytest.mark.parametrize(
+    "argv, message",
+    [
+        (["--objects", "3", "--goal", "o0 o1", "--goal-scene", "g.json"], "not both"),
+        (["--objects", "3"], "no goal"),
+        (["--objects", "3", "--goal", "o0 o1", "--timeout", "0"], "--timeout"),
+        (["--objects", "3", "--goal", "o0 o1", "--timeout", "nan"], "--timeout"),
+        (["--objects", "3", "--goal", "o0 o1", "--max-replans", "-1"], "--max-replans"),
+    ],
+)
+def test_bad_flags_exit_2_with_one_line(tmp_path, capsys, argv, message):
+    code, _ = solve_ref(tmp_path, *argv)
+    assert code == solve.EXIT_BAD_INPUT
+    assert message in one_line_error(capsys)
+
+
+# --- through planning.solve, in the simulator ----------------------------------------------
+
+
+@pytest.mark.sim
+def test_sussman_anomaly(tmp_path):
+    # o2 on o0, o1 on the table; the goal: o1 on o2, o0 on o1 (o2 at the bottom)
+    scene = write_scene(tmp_path / "s.json", S3, [(0.6, -0.2, ON_TABLE), (0.75, 0.2, ON_TABLE), (0.6, -0.2, ON_SHORT)])
+    code, report = solve_ref(tmp_path, "--scene", scene, "--goal", "o2 o1 o0")
+    assert code == solve.EXIT_REACHED, report
+    assert report["success"] and report["plans"][0][0] == "put-down(o2)"
+    assert report["goal"] == [["o2", "o1", "o0"]] and report["min_moves"] == 3
+
+
+@pytest.mark.sim
+def test_reversal_of_a_three_tower(tmp_path):
+    scene = write_scene(tmp_path / "s.json", S3, [(0.7, 0.0, ON_TABLE), (0.7, 0.0, ON_SHORT), (0.7, 0.0, Z + 0.127)])
+    code, report = solve_ref(tmp_path, "--scene", scene, "--goal", "o2 o1 o0")
+    assert code == solve.EXIT_REACHED, report
+    final = np.array(report["final_positions"])
+    assert final[2, 2] == pytest.approx(ON_TABLE, abs=2e-3) and final[0, 2] > final[1, 2] > final[2, 2]
+
+
+@pytest.mark.sim
+def test_one_block_tower_puts_the_block_on_the_table(tmp_path):
+    scene = write_scene(tmp_path / "s.json", S3, [(0.6, -0.2, ON_TABLE), (0.6, -0.2, ON_SHORT), (0.8, 0.2, ON_TABLE)])
+    code, report = solve_ref(tmp_path, "--scene", scene, "--goal", "o1")
+    assert code == solve.EXIT_REACHED, report
+    assert report["plans"][0] == ["put-down(o1)"]
+    final = np.array(report["final_positions"])
+    assert final[1, 2] == pytest.approx(ON_TABLE, abs=2e-3)
+    assert np.abs(final[0] - (0.6, -0.2, ON_TABLE)).max() < 0.01  # o0 stays where it was
+
+
+@pytest.mark.sim
+def test_goal_scene_is_reached_with_distances(tmp_path):
+    start = [(0.6, -0.3, ON_TABLE), (0.75, 0.0, ON_TABLE), (0.6, 0.3, ON_TABLE)]
+    scene = write_scene(tmp_path / "start.json", S3, start)
+    # the goal: o1 on o0 where o0 is, o2 where it is
+    goal = write_scene(tmp_path / "goal.json", S3, [start[0], (0.6, -0.3, ON_SHORT), start[2]])
+    code, report = solve_ref(tmp_path, "--scene", scene, "--goal-scene", goal)
+    assert code == solve.EXIT_REACHED, report
+    assert report["goal"] == "scene" and report["towers"] == [] and report["plans"][0] == ["stack(o1, o0)"]
+    assert set(report["distances"]["per_object_m"]) == {"o0", "o1", "o2"}
+    assert report["within_5cm"] == 1.0 and report["distances"]["max_m"] < 0.02
+    assert np.array(report["goal_positions"])[1, 2] == pytest.approx(Z + 0.075, abs=2e-3)
+
+
+@pytest.mark.sim
+def test_stacked_start_with_a_tower_goal(tmp_path):
+    # seed 3: piles o0(long) o1 o4 and o2 o3; the tower o3 o2 o0 leaves o1 and o4, which stood
+    # on o0, on the table in the goal scene
+    code, report = solve_ref(tmp_path, "--start", "stacked", "--objects", "5", "--seed", "3", "--goal", "o3 o2 o0")
+    assert code == solve.EXIT_REACHED, report
+    scene = goals.Scene.from_json(report["scene"])
+    assert goals.lifted(scene) == [1, 3, 4]
+    goal_z = np.array(report["goal_positions"])[:, 2]
+    assert goal_z[[1, 4]] == pytest.approx([ON_TABLE] * 2, abs=2e-3)
+    assert any(s["step"].startswith("put-down") for s in report["steps"])
+
+
+@pytest.mark.sim
+def test_goal_scene_with_another_block_count_exits_2(tmp_path, capsys):
+    scene = write_scene(tmp_path / "start.json", S3, [(0.6, -0.3, ON_TABLE), (0.75, 0.0, ON_TABLE), (0.6, 0.3, ON_TABLE)])
+    goal = write_scene(tmp_path / "goal.json", ("short",) * 2, [(0.6, -0.3, ON_TABLE), (0.6, -0.3, ON_SHORT)])
+    code, _ = solve_ref(tmp_path, "--scene", scene, "--goal-scene", goal)
+    assert code == solve.EXIT_BAD_INPUT
+    assert "goal scene has 2 blocks, the start scene 3" in one_line_error(capsys)
+    other = write_scene(tmp_path / "g2.json", ("short", "long", "short"), [(0.6, -0.3, ON_TABLE), (0.75, 0.0, ON_TABLE), (0.6, 0.3, ON_TABLE)])
+    code, _ = solve_ref(tmp_path, "--scene", scene, "--goal-scene", other)
+    assert code == solve.EXIT_BAD_INPUT
+    assert "goal scene o1 is long, in the start scene short" in one_line_error(capsys)
+
+
+@pytest.mark.sim
+def test_floating_goal_scene_exits_2(tmp_path, capsys):
+    scene = write_scene(tmp_path / "start.json", S3, [(0.6, -0.3, ON_TABLE), (0.75, 0.0, ON_TABLE), (0.6, 0.3, ON_TABLE)])
+    goal = write_scene(tmp_path / "goal.json", S3, [(0.6, -0.3, ON_TABLE), (0.75, 0.0, ON_TABLE + 0.05), (0.6, 0.3, ON_TABLE)])
+    code, _ = solve_ref(tmp_path, "--scene", scene, "--goal-scene", goal)
+    assert code == solve.EXIT_BAD_INPUT
+    assert "o1 moves" in one_line_error(capsys)
+
+
+@pytest.mark.sim
+def test_goal_scene_off_the_table_exits_2(tmp_path, capsys):
+    scene = write_scene(tmp_path / "start.json", S3, [(0.6, -0.3, ON_TABLE), (0.75, 0.0, ON_TABLE), (0.6, 0.3, ON_TABLE)])
+    goal = write_scene(tmp_path / "goal.json", S3, [(0.6, -0.3, ON_TABLE), (0.75, 0.0, ON_TABLE), (1.5, 0.3, ON_TABLE)])
+    code, _ = solve_ref(tmp_path, "--scene", scene, "--goal-scene", goal)
+    assert code == solve.EXIT_BAD_INPUT
+    assert "o2 falls off the table" in one_line_error(capsys)
+
+
+class FullTable:
+    """A world whose table placements find no free spot."""
+
+    def __init__(self, world):
+        self.world = world
+
+    def __getattr__(self, name):
+        return getattr(self.world, name)
+
+    def execute(self, action):
+        if action.to_table:
+            raise TableFullError(f"no free spot on the table for o{action.grasp_obj}")
+        return self.world.execute(action)
+
+
+@pytest.mark.sim
+def test_a_full_table_stops_the_run_not_reached():
+    positions = ((0.6, -0.2, ON_TABLE), (0.6, -0.2, ON_SHORT), (0.8, 0.2, ON_TABLE))
+    goal = goals.Goal(towers=((1,),))
+    with TabletopWorld() as world:
+        world.place((SHORT,) * 3, positions)
+        world.settle()
+        report = execute.run(FullTable(world), execute.ReferenceAdapter(goal), goal)
+    assert report.status == "not-reached" and not report.success
+    assert "table is full" in report.message and "o1" in report.message and report.replans == 0
