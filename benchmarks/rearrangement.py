@@ -116,7 +116,9 @@ def summarise(rows: list[dict]) -> dict:
                 out[f"{family}/{n}/{domain}"] = {
                     "family": family, "objects": n, "domain": domain, "problems": len(sel),
                     "success_rate": float(np.mean([r["success"] for r in sel])),
-                    "within_5cm": float(np.mean([r["within_5cm"] for r in sel if r["within_5cm"] is not None])),
+                    # towers stand at spots of the goal builder's choosing: positions only count for goal scenes
+                    "within_5cm": (float(np.mean([r["within_5cm"] for r in sel])) if sel[0]["goal"] == "scene"
+                                   else None),
                     "plan_found_rate": float(np.mean([r["plan_found"] for r in sel])),
                     "steps_over_reference": float(np.mean(ratios)) if ratios else None,
                     "mean_replans": float(np.mean([r["replans"] for r in sel])),
@@ -132,10 +134,11 @@ def markdown(summary: dict, meta: dict) -> str:
         "",
         f"Command: `{meta['command']}`  ",
         f"Machine: {machine_text(meta['machine'])}; code {meta['git_head']}; planner {meta['planner']}; "
-        f"learned model {meta['run'] or 'default_model'}, domain {meta['domain'] or 'default_model/domain'}.",
+        f"learned model {meta['run'] or 'default_model'}, domain {meta['domain'] or 'default_model/domain'}, "
+        f"--actions {meta['actions']}, observation noise {meta['obs_noise_mm']:g} mm.",
         "",
-        "Success is physical (towers stand / resting relations equal the goal scene's); within 5 cm: "
-        "mean share of objects within 5 cm of their goal position; steps / reference: executed "
+        "Success is physical (towers stand / resting relations equal the goal scene's); within 5 cm "
+        "(goal scenes only): mean share of objects within 5 cm of their goal position; steps / reference: executed "
         "actions over the reference domain's on problems both reached.",
         "",
         "| family | objects | domain | problems | success | within 5 cm | plan found | steps / reference | replans | planning s median | p95 |",
@@ -162,6 +165,10 @@ def parse_args(argv=None):
     p.add_argument("--first", type=int, default=0, help="index of the first problem (e.g. 500: a disjoint set)")
     p.add_argument("--planner", default="fast-downward", choices=("fast-downward", "pyperplan"))
     p.add_argument("--timeout", type=float, default=30.0)
+    p.add_argument("--actions", default="centred-first",
+                   help="learned operators the planner may use (planning.learned.ACTION_SETS)")
+    p.add_argument("--obs-noise", type=float, default=0.0, metavar="MM",
+                   help="Gaussian noise (mm) on the positions (and yaw) the domains observe")
     p.add_argument("--workers", type=int, default=1)
     p.add_argument("--quick", action="store_true", help="a few 3-object problems (the default test run)")
     p.add_argument("--name", default=None, help="results name (default rearrangement, or rearrangement_quick)")
@@ -206,8 +213,17 @@ def main(argv=None) -> int:
     out = pathlib.Path(args.out)
     raw = out / "raw" / f"{args.name}.jsonl"
     raw.parent.mkdir(parents=True, exist_ok=True)
-    model_id = "|".join(learned_paths) if learned_paths else ""
-    tag = lambda d: model_id if d == "learned" else "reference"  # noqa: E731
+    from planning.learned import ACTION_SETS
+
+    if args.actions not in ACTION_SETS:
+        print(f"error: --actions must be one of {', '.join(ACTION_SETS)}", file=sys.stderr)
+        return 2
+    if not (np.isfinite(args.obs_noise) and args.obs_noise >= 0):
+        print("error: --obs-noise must be a finite number of millimetres >= 0", file=sys.stderr)
+        return 2
+    noise = f"|noise={args.obs_noise:g}mm" if args.obs_noise else ""
+    model_id = "|".join(learned_paths + (args.actions,)) + noise if learned_paths else ""
+    tag = lambda d: model_id if d == "learned" else "reference" + noise  # noqa: E731
     done = {}
     if raw.exists():
         for line in raw.read_text().splitlines():
@@ -217,7 +233,7 @@ def main(argv=None) -> int:
     todo = [(f, n, i, d) for f in args.families for n in args.objects
             for i in range(args.first, args.first + args.problems) for d in domains]
     pending = [t for t in todo if (*t, tag(t[3])) not in done]
-    options = dict(planner=args.planner, timeout=args.timeout)
+    options = dict(planner=args.planner, timeout=args.timeout, actions=args.actions, obs_noise=args.obs_noise / 1000)
     from tqdm import tqdm
 
     with raw.open("a") as log:
@@ -239,7 +255,7 @@ def main(argv=None) -> int:
     summary = summarise(rows)
     meta = {"command": "python -m benchmarks.rearrangement " + " ".join(argv if argv is not None else sys.argv[1:]),
             "machine": machine(), "git_head": git_head(), "planner": args.planner, "run": args.run,
-            "domain": args.domain, "families": args.families, "objects": args.objects,
+            "domain": args.domain, "actions": args.actions, "obs_noise_mm": args.obs_noise, "families": args.families, "objects": args.objects,
             "problem_indices": [args.first, args.first + args.problems - 1]}
     (out / f"{args.name}.json").write_text(json.dumps({"meta": meta, "summary": summary, "rows": rows}, indent=1))
     (out / f"{args.name}.md").write_text(markdown(summary, meta))

@@ -304,6 +304,8 @@ class TabletopWorld:
             raise ValueError(f"a table placement has release offset 0: {action}")
         cfg, cid = self.config, self._cid
         fast = cfg.fidelity == "fast"
+        if action.to_table:  # before anything moves: a full table is refused with the scene untouched
+            self.free_table_spot(action.grasp_obj)
         steps_before = self.sim_steps
         pre = self.observe()
         held = self.bodies[action.grasp_obj]

@@ -81,11 +81,20 @@ def plan_preferred(adapter, features, planner: str = "fast-downward", timeout: f
 
 def run(world: TabletopWorld, adapter, goal, goal_features: np.ndarray | None = None,
         planner: str = "fast-downward", timeout: float = 30.0, max_replans: int = 3, max_steps: int = 40,
-        on_step=None, monitor: str = "plan") -> ExecutionReport:
+        on_step=None, monitor: str = "plan", obs_noise: float = 0.0, noise_seed: int = 0) -> ExecutionReport:
     """Plan from the world's current scene to the goal, execute, monitor and replan.
 
     `goal`: a `planning.goals.Goal` (or towers, as index tuples); `goal_features`: the
-    settled goal configuration, needed to judge a goal scene (unused for towers)."""
+    settled goal configuration, needed to judge a goal scene (unused for towers).
+    `obs_noise` (m): what the domain sees (encoder and monitor) is the scene with Gaussian
+    noise on every position (and on the yaw, `noisy_observation`); the skills act and
+    success is judged on the true poses."""
+    rng = np.random.default_rng(noise_seed)
+
+    def observe():
+        true = world.observe()
+        return noisy_observation(true, obs_noise, rng) if obs_noise > 0 else true
+
     if monitor not in MONITORS:
         raise ValueError(f"unknown monitor {monitor!r}; expected one of {MONITORS}")
     goal = Goal.of(goal)
@@ -95,7 +104,7 @@ def run(world: TabletopWorld, adapter, goal, goal_features: np.ndarray | None = 
     if goal.scene is not None and goal_features is None:
         raise ValueError("a goal scene needs its features (goal_features) to judge success")
     report = ExecutionReport(status="not-reached", success=False, symbolic_success=False)
-    features = world.observe()
+    features = observe()
     executed = 0
     exec_start = None
     for attempt in range(max_replans + 1):
@@ -125,13 +134,12 @@ def run(world: TabletopWorld, adapter, goal, goal_features: np.ndarray | None = 
             try:
                 outcome = world.execute(action)
             except TableFullError as err:
-                # the world raises before the gripper lets go: the block stays held in the air
-                # and the scene is no longer one the loop can go on from
+                # the world refuses before anything moves; no other plan would free the table
                 report.message = f"step {steps_text[k]} stopped: the table is full ({err})"
                 table_full = True
                 break
             executed += 1
-            features = world.observe()
+            features = observe()
             observed = adapter.atoms(features)
             match = observed == predicted
             still_valid = match
@@ -150,12 +158,28 @@ def run(world: TabletopWorld, adapter, goal, goal_features: np.ndarray | None = 
         report.replans += 1
     if exec_start is not None:
         report.execution_seconds = time.perf_counter() - exec_start
-    features = world.observe()
-    report.symbolic_success = adapter.goal_holds(adapter.atoms(features))
-    report.success = goal.reached(features, goal_features)
+    report.symbolic_success = adapter.goal_holds(adapter.atoms(observe()))
+    report.success = goal.reached(world.observe(), goal_features)
     if report.success:  # physics is the judge, whatever the symbols or a last replan said
         report.status = "reached"
     return report
+
+
+def noisy_observation(features: np.ndarray, sigma: float, rng: np.random.Generator) -> np.ndarray:
+    """Features with Gaussian noise of std `sigma` (m) on x, y, z and a rotation about the
+    world z axis of std sigma / 0.125 rad (a long block's end then moves by about sigma)."""
+    out = np.array(features, dtype=np.float64, copy=True)
+    n = len(out)
+    out[:, 2:5] += rng.normal(0.0, sigma, size=(n, 3))
+    half = 0.5 * rng.normal(0.0, sigma / 0.125, size=n)  # half the yaw angle
+    qz = np.stack([np.zeros(n), np.zeros(n), np.sin(half), np.cos(half)], axis=1)  # (N, 4) xyzw
+    x1, y1, z1, w1 = qz.T
+    x2, y2, z2, w2 = out[:, 5:9].T
+    out[:, 5:9] = np.stack([w1 * x2 + x1 * w2 + y1 * z2 - z1 * y2,
+                            w1 * y2 - x1 * z2 + y1 * w2 + z1 * x2,
+                            w1 * z2 + x1 * y2 - y1 * x2 + z1 * w2,
+                            w1 * w2 - x1 * x2 - y1 * y2 - z1 * z2], axis=1)  # q_yaw * q
+    return out
 
 
 class ReferenceAdapter:

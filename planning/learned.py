@@ -32,7 +32,10 @@ from perception.world import Action
 from symbolic.pddl import domain_problem, make_problem
 
 GOAL_MODES = ("adjacent", "relations", "relations+bits")
-ACTION_SETS = ("centred-first", "all", "centred")
+# centred-first: the centred operators, then all (a hand-set preference); all / centred: one
+# set; cost: all operators, each costing symbolic.pddl.operator_cost (from its leaf's outcome
+# probability), and the planner minimises the plan's cost: a preference learned from data.
+ACTION_SETS = ("centred-first", "all", "centred", "cost")
 
 
 def centred_only(operators):
@@ -68,7 +71,7 @@ class LearnedAdapter:
         if model.config.frame != "state":
             raise ValueError("planning needs a model trained in the state frame (--frame state)")
         # operator sets to plan with, in order of preference; self.operators: the active one
-        if actions == "all":
+        if actions in ("all", "cost"):
             self.action_sets = [operators]
         elif actions == "centred":
             self.action_sets = [centred_only(operators)]  # raises when there is none
@@ -76,7 +79,7 @@ class LearnedAdapter:
             self.action_sets = [centred_only(operators), operators]
         else:  # centred-first without centred operators: all of them
             self.action_sets = [operators]
-        self.domains = [domain_problem(ops) for ops in self.action_sets]
+        self.domains = [domain_problem(ops, costs=actions == "cost") for ops in self.action_sets]
         from planning.goals import Goal
 
         self.model, self.goal = model, Goal.of(goal)

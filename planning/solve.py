@@ -51,6 +51,7 @@ class SolveConfig:
     actions: str = "centred-first"  # learned operators to plan with (planning.learned.centred_only)
     execute: bool = False  # run the plan in the simulator, monitor and replan
     max_replans: int = 3
+    obs_noise: float = 0.0  # mm: Gaussian noise on the observed positions (and yaw) the domain sees
     monitor: str = "plan"  # replan when the rest of the plan no longer reaches the goal ("plan") or on any mismatch ("state")
     render: bool = False  # write PNGs of the initial, goal and final scenes and a GIF
     out: str = "plans/latest"
@@ -81,6 +82,9 @@ def parse_args(argv=None) -> SolveConfig:
                    help="centred-first: plan with the centred operators, else with all of them")
     p.add_argument("--execute", action="store_true")
     p.add_argument("--max-replans", type=int, default=d.max_replans)
+    p.add_argument("--obs-noise", type=float, default=d.obs_noise, metavar="MM",
+                   help="std of Gaussian noise (mm) on the positions (and yaw) the encoder and monitor see; "
+                        "skills act and success is judged on the true poses")
     p.add_argument("--monitor", choices=MONITORS, default=d.monitor,
                    help="replan when the rest of the plan fails from the observed state (plan) or on any mismatch (state)")
     p.add_argument("--render", action="store_true")
@@ -99,6 +103,8 @@ def _check_numbers(cfg: SolveConfig) -> None:
         raise ValueError(f"--timeout must be a finite number of seconds > 0, got {cfg.timeout}")
     if isinstance(cfg.max_replans, bool) or not isinstance(cfg.max_replans, int) or cfg.max_replans < 0:
         raise ValueError(f"--max-replans must be an integer >= 0, got {cfg.max_replans}")
+    if not (math.isfinite(cfg.obs_noise) and cfg.obs_noise >= 0):
+        raise ValueError(f"--obs-noise must be a finite number of millimetres >= 0, got {cfg.obs_noise}")
 
 
 def _write_json(path: pathlib.Path, data) -> None:
@@ -199,7 +205,7 @@ def solve(cfg: SolveConfig) -> int:
             write_problem(adapter.problem(initial), out / "problem.pddl")  # the first, preferred one
             start = time.perf_counter()
             rep = execute.run(world, adapter, goal, goal_features, cfg.planner, cfg.timeout, cfg.max_replans,
-                              monitor=cfg.monitor,
+                              monitor=cfg.monitor, obs_noise=cfg.obs_noise / 1000.0, noise_seed=cfg.seed,
                               on_step=(lambda w: frames.append(render(w))) if cfg.render else None)
             report = rep.to_json()
             report["wall_seconds"] = time.perf_counter() - start

@@ -17,6 +17,7 @@
 from __future__ import annotations
 
 import contextlib
+import math
 import os
 import re
 import tempfile
@@ -47,8 +48,16 @@ def _offsets_text(op: Operator) -> str:
 # ------------------------------------------------------------------------------------------
 # Domain as unified-planning objects
 # ------------------------------------------------------------------------------------------
-def domain_problem(ops: OperatorSet, name: str = DOMAIN_NAME):
-    """The learned domain as a unified-planning Problem without objects, init or goals."""
+def operator_cost(op: Operator) -> int:
+    """Action cost from how reliably the operator's leaf showed its effects:
+    1 + round(-10 ln p) (p = 1: 1, p = 0.9: 2, p = 0.5: 8): a plan's cost is then about ten
+    times its negative log-probability of going as predicted, plus its length."""
+    return 1 + int(round(-10.0 * math.log(max(float(op.probability), 1e-3))))
+
+
+def domain_problem(ops: OperatorSet, name: str = DOMAIN_NAME, costs: bool = False):
+    """The learned domain as a unified-planning Problem without objects, init or goals;
+    with `costs`, every action costs `operator_cost` and plans minimise the total."""
     ups = _up()
     env = ups.get_environment()
     env.credits_stream = None
@@ -93,6 +102,9 @@ def domain_problem(ops: OperatorSet, name: str = DOMAIN_NAME):
             for e in le.effects:
                 act.add_effect(lit(e.atom), e.positive, condition=ups.And(*cond), forall=vs)
         problem.add_action(act)
+    if costs:
+        problem.add_quality_metric(ups.MinimizeActionCosts(
+            {act: ups.Int(operator_cost(op)) for act, op in zip(problem.actions, ops.operators)}))
     return problem
 
 
@@ -329,6 +341,10 @@ def _private_cwd():
             os.chdir(here)
 
 
+# Fast Downward's search for problems with action costs: greedy-leaning weighted A* on the
+# cost-sensitive FF heuristic with preferred operators (lama-first treats every action as cost 1).
+COST_SEARCH = "let(hff,ff(),lazy_wastar([hff],preferred=[hff],w=3))"  # no spaces: the engine splits it
+
 _STATUS = {"SOLVED_SATISFICING": "solved", "SOLVED_OPTIMALLY": "solved",
            "UNSOLVABLE_PROVEN": "unsolvable", "UNSOLVABLE_INCOMPLETELY": "unsolvable",
            "TIMEOUT": "timeout"}
@@ -343,7 +359,10 @@ def solve(problem, planner: str = "fast-downward", timeout: float | None = None)
     problem.environment.credits_stream = None
     t0 = time.perf_counter()
     try:
-        with ups.OneshotPlanner(name=planner) as engine:
+        params = {}
+        if planner == "fast-downward" and problem.quality_metrics:
+            params = {"fast_downward_search_config": COST_SEARCH}  # lama-first ignores costs
+        with ups.OneshotPlanner(name=planner, params=params) as engine:
             compiled, steps = problem, []
             if not engine.supports(problem.kind):  # unified-planning computes kinds anew
                 compiled, steps = _compile_for(engine, problem)

@@ -237,3 +237,25 @@ def test_a_full_table_stops_the_run_not_reached():
         report = execute.run(FullTable(world), execute.ReferenceAdapter(goal), goal)
     assert report.status == "not-reached" and not report.success
     assert "table is full" in report.message and "o1" in report.message and report.replans == 0
+
+
+def test_noisy_observation_moves_positions_and_yaw_only():
+    rng = np.random.default_rng(0)
+    f = features((SHORT,) * 200, [(0.7, 0.0, ON_TABLE)] * 200)
+    noisy = execute.noisy_observation(f, 0.005, rng)
+    np.testing.assert_array_equal(noisy[:, :2], f[:, :2])  # types untouched
+    assert np.std(noisy[:, 2:5] - f[:, 2:5]) == pytest.approx(0.005, rel=0.15)
+    np.testing.assert_allclose(np.linalg.norm(noisy[:, 5:9], axis=1), 1.0, atol=1e-9)
+    np.testing.assert_allclose(noisy[:, 5:7], 0.0, atol=1e-12)  # a rotation about z alone
+    yaw = 2 * np.arctan2(noisy[:, 7], noisy[:, 8])
+    assert np.std(yaw) == pytest.approx(0.005 / 0.125, rel=0.15)
+    np.testing.assert_array_equal(execute.noisy_observation(f, 0.005, np.random.default_rng(0)), noisy)
+
+
+@pytest.mark.sim
+def test_obs_noise_is_validated_and_runs(tmp_path, capsys):
+    assert solve.main(["--reference", "--objects", "3", "--goal", "o0 o1", "--obs-noise", "-1",
+                       "--out", str(tmp_path / "bad")]) == 2
+    assert "--obs-noise" in one_line_error(capsys)
+    code, report = solve_ref(tmp_path, "--objects", "3", "--seed", "1", "--goal", "o0 o1", "--obs-noise", "5")
+    assert code == 0 and report["success"]
