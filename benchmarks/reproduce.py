@@ -275,6 +275,8 @@ def _check(stage: str, mod, call, log: Path):
     except SystemExit as e:
         if e.code in (0, None):
             return 0
+        if e.code == 130:  # the stage was interrupted (Ctrl-C): the run stops as interrupted, resumable
+            raise KeyboardInterrupt from None
         msg = str(e.code).strip().splitlines()[0] if isinstance(e.code, str) else f"exit code {e.code}"
         raise StageFailed(f"{stage} failed: {msg}") from None
     except (KeyboardInterrupt, StageFailed):

@@ -6,7 +6,8 @@ A checkpoint is a dict saved with torch.save (loadable with weights_only=True):
     normaliser    the same statistics, readable without building the model
     optimizer     Adam state (for --resume), epoch, step, best_val, generator (RNG state)
     train_config  the training config as a dict; plus anything the trainer adds
-Files are written atomically (temporary name, then rename).
+Files are written atomically (temporary name, fsync, then rename): an interrupted save leaves
+the previous file as it was.
 """
 from __future__ import annotations
 
@@ -25,8 +26,18 @@ def save(path, model: EffectModel, **extra) -> None:
     ckpt = {"model_config": config_dict(model.config), "model": model.state_dict(),
             "normaliser": model.normaliser(), **extra}
     tmp = f"{path}.tmp"
-    torch.save(ckpt, tmp)
-    os.replace(tmp, path)
+    try:
+        with open(tmp, "wb") as f:
+            torch.save(ckpt, f)
+            f.flush()
+            os.fsync(f.fileno())  # on disk before it replaces the previous checkpoint
+        os.replace(tmp, path)
+    except BaseException:  # incl. Ctrl-C mid-write: the previous checkpoint stays as it was
+        try:
+            os.remove(tmp)
+        except OSError:
+            pass
+        raise
 
 
 def load(path) -> dict:

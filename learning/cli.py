@@ -14,6 +14,34 @@ class Parser(argparse.ArgumentParser):
         self.exit(2, f"{self.prog}: error: {message}\n")
 
 
+class UsageError(Exception):
+    """Bad command-line input found after parsing (exit code 2, like an argparse error)."""
+
+
+class Exit(SystemExit):
+    """SystemExit with an int code whose one-line message is already on stderr; str() gives
+    the message (so in-process callers and pytest.raises(match=...) can read it)."""
+
+    def __init__(self, code: int, message: str):
+        super().__init__(code)
+        self.message = message
+
+    def __str__(self):
+        return self.message
+
+
+def exit_with(prog: str, code: int, message) -> Exit:
+    """Print `prog: error: <first line of message>` on stderr; -> the Exit to raise."""
+    line = f"{prog}: error: {_first_line(message)}"
+    print(line, file=sys.stderr, flush=True)
+    return Exit(code, line)
+
+
+def _first_line(message) -> str:
+    text = str(message).strip()
+    return text.splitlines()[0] if text else "failed"
+
+
 def fail(prog: str, message: str) -> SystemExit:
     first = str(message).strip().splitlines()[0] if str(message).strip() else "failed"
     return SystemExit(f"{prog}: error: {first}")
