@@ -32,10 +32,13 @@ def machine_text(m: dict) -> str:
 
 def git_head(*paths: str) -> str | None:
     """The commit the measured code comes from, with '+dirty' when `paths` (default: the
-    whole tree) have local changes; None outside a git checkout."""
+    whole tree but benchmarks/results and docs/results) have local changes; None outside a
+    git checkout."""
     try:
         head = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=ROOT, capture_output=True, text=True, timeout=10)
-        dirty = subprocess.run(["git", "status", "--porcelain", "--", *paths], cwd=ROOT, capture_output=True,
+        # results and their pages are what benchmarks write, not the code they measure
+        spec = list(paths) or [".", ":(exclude)benchmarks/results", ":(exclude)docs/results"]
+        dirty = subprocess.run(["git", "status", "--porcelain", "--", *spec], cwd=ROOT, capture_output=True,
                                text=True, timeout=10)
     except (OSError, subprocess.SubprocessError):
         return None

@@ -19,6 +19,12 @@ an atom that changed and that no later step or goal needs is no reason to stop. 
 `max_replans` times. Success is physical: `planning.goals.Goal.reached` on the final poses
 (the towers stand, or every block rests as in the goal scene). A table placement that finds
 no free spot (`perception.world.TableFullError`) ends the run, not reached.
+
+Failure memory: a step whose outcome broke the plan (the rest of it no longer reaches the
+goal from what was observed) is not planned again from the observed state it was taken in,
+unless no plan is left without it (a chance failure, e.g. a block that slipped, is then
+tried again). The domain's operators are deterministic and so, nearly, is the physics:
+replanning from a state seen before would otherwise repeat the same plan and the same failure.
 """
 
 from __future__ import annotations
@@ -30,7 +36,7 @@ import numpy as np
 
 from perception.world import Action, TableFullError, TabletopWorld
 from planning.goals import Goal
-from planning.planner import plan, plan_reaches_goal, predicted_atoms, pretty
+from planning.planner import forbid, plan, plan_reaches_goal, predicted_atoms, pretty
 
 MONITORS = ("plan", "state")
 
@@ -62,11 +68,12 @@ class ExecutionReport:
         return asdict(self)
 
 
-def plan_preferred(adapter, features, planner: str = "fast-downward", timeout: float = 30.0):
+def plan_preferred(adapter, features, planner: str = "fast-downward", timeout: float = 30.0, banned=()):
     """Plan with the adapter's preferred actions, then, while that finds no plan, with its
-    less preferred ones (e.g. the learned domain's centred operators first).
+    less preferred ones (e.g. the learned domain's centred operators first); the ground
+    actions in `banned` ((name, args)) are left out (`planner.forbid`).
     -> (problem, PlanResult, planning seconds in all, index of the action set)."""
-    problem = adapter.problem(features)
+    problem = forbid(adapter.problem(features), banned)
     result = plan(problem, planner, timeout)
     seconds, fallback = result.time_s, 0
     while result.status == "unsolvable":
@@ -74,6 +81,7 @@ def plan_preferred(adapter, features, planner: str = "fast-downward", timeout: f
         if wider is None:
             break
         fallback += 1
+        wider = forbid(wider, banned)
         problem, result = wider, plan(wider, planner, timeout)
         seconds += result.time_s
     return problem, result, seconds, fallback
@@ -107,8 +115,13 @@ def run(world: TabletopWorld, adapter, goal, goal_features: np.ndarray | None = 
     features = observe()
     executed = 0
     exec_start = None
+    failed: dict[frozenset, set] = {}  # observed atoms -> ground actions that changed nothing there
     for attempt in range(max_replans + 1):
-        problem, result, seconds, fallback = plan_preferred(adapter, features, planner, timeout)
+        banned = sorted(failed.get(frozenset(adapter.atoms(features)), ()))
+        problem, result, seconds, fallback = plan_preferred(adapter, features, planner, timeout, banned)
+        if banned and result.status == "unsolvable":  # only through what failed: try it again
+            problem, result, more, fallback = plan_preferred(adapter, features, planner, timeout)
+            seconds += more
         report.planning_seconds.append(seconds)
         if result.status != "solved":
             report.status = "no-plan" if result.status == "unsolvable" else "planner-failed"
@@ -130,6 +143,7 @@ def run(world: TabletopWorld, adapter, goal, goal_features: np.ndarray | None = 
                 report.message = f"stopped after {max_steps} executed actions"
                 break
             predicted = predictions[k]
+            before = frozenset(adapter.atoms(features))
             action = adapter.to_action(step, features)
             try:
                 outcome = world.execute(action)
@@ -151,6 +165,7 @@ def run(world: TabletopWorld, adapter, goal, goal_features: np.ndarray | None = 
             if on_step is not None:
                 on_step(world)
             if not still_valid:
+                failed.setdefault(before, set()).add((step[0], tuple(step[1])))
                 mismatch = True
                 break
         if table_full or not mismatch or executed >= max_steps or attempt == max_replans:

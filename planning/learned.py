@@ -56,7 +56,7 @@ def centred_only(operators):
 
     centred = ((0, 0), (0, TABLE_R))  # the centred pick-and-place, the centred put-down
     keep = tuple(replace(op, offsets=(k,)) for op in operators.operators for k in centred if k in op.offsets)
-    if not keep:
+    if not any(op.offsets == ((0, 0),) for op in keep):  # put-downs alone stack nothing
         raise ValueError("the domain has no operator for the centred action (g=0, r=0)")
     return replace(operators, operators=keep)
 

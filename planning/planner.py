@@ -88,3 +88,20 @@ def predicted_atoms(problem: up.Problem, plan_prefix) -> set[str]:
             name, args = failed
             raise ValueError(f"plan step {name}{tuple(args)} is not applicable in the domain")
         return true_atoms(state, problem)
+
+
+def forbid(problem: up.Problem, steps) -> up.Problem:
+    """A copy of `problem` in which the ground actions `steps` ((name, args)) cannot be
+    applied (an extra precondition on each lifted action: not all its parameters equal
+    those arguments); steps of actions the problem does not have are ignored. `problem`
+    itself is left as it is."""
+    names = {a.name for a in problem.actions}
+    steps = [(name, args) for name, args in steps if name in names]
+    if not steps:
+        return problem
+    out = problem.clone()
+    for name, args in steps:
+        act = out.action(name)
+        same = [up.Equals(p, out.object(a)) for p, a in zip(act.parameters, args)]
+        act.add_precondition(up.Not(up.And(*same)))
+    return out

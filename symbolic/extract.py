@@ -42,6 +42,7 @@ class ExtractConfig:
     merge_kinds: bool = True
     merge_tolerance: float = 0.01
     exists_bit_features: bool = False
+    exists_negated_features: bool = False
     holdout: float = 0.1      # share of transitions kept out of learning to measure exact match
     batch_size: int = 4096
     seed: int = 0
@@ -197,7 +198,8 @@ def run(cfg: ExtractConfig) -> dict:
         test, train = ds.split([cfg.holdout, 1 - cfg.holdout], rng)
     lc = LearnConfig(max_depth=cfg.max_depth, min_support=cfg.min_support, min_gain=cfg.min_gain,
                      min_probability=cfg.min_probability,
-                     exists_bit_features=cfg.exists_bit_features, merge_kinds=cfg.merge_kinds,
+                     exists_bit_features=cfg.exists_bit_features,
+                     exists_negated_features=cfg.exists_negated_features, merge_kinds=cfg.merge_kinds,
                      merge_tolerance=cfg.merge_tolerance, seed=cfg.seed)
     try:
         ops = learn_operators(train, lc, progress=cfg.progress)
@@ -240,6 +242,8 @@ def parse_args(argv=None) -> ExtractConfig:
     p.add_argument("--merge-tolerance", type=float, default=d.merge_tolerance)
     p.add_argument("--exists-bit-features", action="store_true",
                    help="also existential features with a bit of the other object")
+    p.add_argument("--exists-negated-features", action="store_true",
+                   help="also existential features with a negated relation (exists ?z: not r(?z, ?y))")
     p.add_argument("--holdout", type=float, default=d.holdout)
     p.add_argument("--batch-size", type=int, default=d.batch_size)
     p.add_argument("--seed", type=int, default=d.seed)
@@ -254,7 +258,8 @@ def parse_args(argv=None) -> ExtractConfig:
                          min_support=a.min_support, min_gain=a.min_gain,
                          min_probability=a.min_probability, merge_kinds=not a.no_merge_kinds,
                          merge_tolerance=a.merge_tolerance,
-                         exists_bit_features=a.exists_bit_features, holdout=a.holdout,
+                         exists_bit_features=a.exists_bit_features,
+                         exists_negated_features=a.exists_negated_features, holdout=a.holdout,
                          batch_size=a.batch_size, seed=a.seed, progress=not a.no_progress)
 
 

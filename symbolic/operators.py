@@ -101,6 +101,9 @@ class LearnConfig:
     # object scenes such a literal often stands in for two simple ones (e.g. "?x is not on
     # the table and ?y is clear") and the operator then fails in larger scenes
     exists_bit_features: bool = False
+    # "exists ?z: not r_h(?z, ?y)" etc.: with a head that reads "not on", this is "something
+    # is on ?y" (a block that is not clear), which the positive form cannot say
+    exists_negated_features: bool = False
     merge_kinds: bool = True            # merge (g, r) kinds whose models predict each other
     merge_tolerance: float = 0.01       # allowed exact-match loss when merging kinds
     min_probability: float = 0.0        # leaves whose majority class is rarer yield no operator
@@ -297,11 +300,13 @@ def bound_literals(B: int, H: int) -> list[Literal]:
     return out
 
 
-def exists_features(B: int, H: int, with_bits: bool) -> list[ExistsLiteral]:
-    """``exists ?z: r_h(?z,?x)`` etc., then (``with_bits``) the same with ``b_i(?z)`` or
-    ``not b_i(?z)`` in the body."""
+def exists_features(B: int, H: int, with_bits: bool, negated: bool = False) -> list[ExistsLiteral]:
+    """``exists ?z: r_h(?z,?x)`` etc., then (``negated``) ``exists ?z: not r_h(?z,?x)`` etc.,
+    then (``with_bits``) the positive ones with ``b_i(?z)`` or ``not b_i(?z)`` in the body."""
     rels = [rel(h)(a, b) for a, b in ((Z, X), (X, Z), (Z, Y), (Y, Z)) for h in range(H)]
     out = [ExistsLiteral(Z, (r,)) for r in rels]
+    if negated:
+        out += [ExistsLiteral(Z, (~r,)) for r in rels]
     if with_bits:
         out += [ExistsLiteral(Z, (b, r)) for r in rels for i in range(B)
                 for b in (bit(i)(Z), ~bit(i)(Z))]
@@ -615,7 +620,7 @@ def bound_feature_specs(B: int, H: int, cfg: LearnConfig) -> list:
     ?x and ?y, the relations among them, plain existentials, existentials with a bit of ?z."""
     specs: list = bound_literals(B, H)
     if cfg.exists_features:
-        specs += exists_features(B, H, cfg.exists_bit_features)
+        specs += exists_features(B, H, cfg.exists_bit_features, cfg.exists_negated_features)
     return specs
 
 

@@ -259,3 +259,20 @@ def test_obs_noise_is_validated_and_runs(tmp_path, capsys):
     assert "--obs-noise" in one_line_error(capsys)
     code, report = solve_ref(tmp_path, "--objects", "3", "--seed", "1", "--goal", "o0 o1", "--obs-noise", "5")
     assert code == 0 and report["success"]
+
+
+def test_forbid_leaves_a_ground_action_out_of_the_plan():
+    from planning import reference
+    from planning.planner import forbid, plan
+
+    # o3 on o0; goal: o0 on o1. The reference plan puts o3 down first; o3 could go onto o2 instead
+    f = features((SHORT,) * 4, ((0.6, -0.2, ON_TABLE), (0.8, 0.2, ON_TABLE), (0.6, 0.3, ON_TABLE),
+                                (0.6, -0.2, ON_SHORT)))
+    problem = reference.reference_problem(f, [(1, 0)])
+    first = plan(problem).actions[0]
+    assert first == ("put-down", ("o3",))
+    other = plan(forbid(problem, [first]))
+    assert other.status == "solved" and first not in other.actions
+    assert other.actions[0] == ("stack", ("o3", "o2"))
+    assert plan(problem).actions[0] == first  # the original problem is unchanged
+    assert forbid(problem, [("no-such-action", ("o1",))]) is problem

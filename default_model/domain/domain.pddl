@@ -1,5 +1,5 @@
 ; Domain learned by symbolic.operators from binarised Relational DeepSym symbols.
-; 4 object-symbol bits, 4 relation heads, 18 operators.
+; 4 object-symbol bits, 4 relation heads, 21 operators.
 ; Predicates: (b<i> ?a) = object-symbol bit i of ?a is on;
 ;             (r<h> ?a ?b) = relation head h holds from ?a to ?b.
 ; Actions: pick ?x at grasp offset g, release on ?y at release offset r; the name
@@ -18,134 +18,157 @@
              (r2 ?a - block ?b - block)  ; relation head 2 holds (?a, ?b)
              (r3 ?a - block ?b - block)  ; relation head 3 holds (?a, ?b)
  )
+ ; put-down-g1-leaf1: execute with g=1 r=2; stands for offsets (g=1,r=2) (g=-1,r=2)
+ ;   support=1675 p=0.9815 lifted effects=3
+ ;   other outcomes: 0.012:{-}, 0.005:{(r1 ?x ?x)}, 0.001:{(not (r1 ?x ?x))} ...
+ (:action put-down-g1-leaf1
+  :parameters ( ?x - block)
+  :precondition (and (b0 ?x) (exists (?z - block)
+ (and (not (= ?z ?x)) (r0 ?x ?z))))
+  :effect (and(forall (?z - block) (when (and (not (= ?z ?x)) (not (r1 ?x ?z)) (not (r3 ?x ?z))) (not (r0 ?x ?z))))(forall (?z - block) (when (and (not (= ?z ?x)) (not (r1 ?x ?z)) (not (r3 ?x ?z))) (r1 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (not (r1 ?x ?z)) (not (r3 ?x ?z))) (r3 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (r0 ?x ?z) (not (r0 ?z ?x)) (not (r1 ?x ?x)) (r1 ?x ?z) (not (r3 ?x ?z))) (not (r0 ?x ?z))))(forall (?z - block) (when (and (not (= ?z ?x)) (r0 ?x ?z) (not (r0 ?z ?x)) (not (r1 ?x ?x)) (r1 ?x ?z) (not (r3 ?x ?z))) (r3 ?x ?z)))(forall (?z - block ?w - block) (when (and (not (= ?z ?x)) (not (= ?w ?x)) (not (= ?w ?z)) (r0 ?z ?w) (r0 ?z ?x) (r1 ?z ?w) (not (r3 ?z ?w))) (not (r0 ?z ?w))))(forall (?z - block ?w - block) (when (and (not (= ?z ?x)) (not (= ?w ?x)) (not (= ?w ?z)) (r0 ?z ?w) (r0 ?z ?x) (r1 ?z ?w) (not (r3 ?z ?w))) (r3 ?z ?w)))))
  ; pick-place-g0-r1-leaf1: execute with g=0 r=1; stands for offsets (g=0,r=1) (g=0,r=-1)
- ;   support=1713 p=0.7945 lifted effects=3
- ;   other outcomes: 0.075:{(r1 ?x ?x)}, 0.055:{(r0 ?x ?y) (not (r1 ?x ?y)) (not (r3 ?x ?y))}, 0.032:{-} ...
+ ;   support=1191 p=0.7557 lifted effects=1
+ ;   other outcomes: 0.098:{(r1 ?x ?x)}, 0.052:{-}, 0.050:{(r0 ?x ?y) (not (r1 ?x ?y)) (not (r3 ?x ?y))} ...
  (:action pick-place-g0-r1-leaf1
   :parameters ( ?x - block ?y - block)
-  :precondition (and (not (= ?x ?y)) (not (r0 ?x ?y)) (not (r1 ?x ?x)) (r1 ?y ?y))
-  :effect (and (r0 ?x ?y) (not (r3 ?x ?y))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?y ?z)) (not (r1 ?z ?x)) (r3 ?x ?z) (not (r3 ?z ?x))) (r0 ?z ?y)))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?y ?z)) (not (r1 ?z ?x)) (r3 ?x ?z) (not (r3 ?z ?x))) (not (r3 ?z ?y))))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?z ?y)) (not (r1 ?x ?z)) (not (r3 ?x ?z)) (r3 ?y ?z)) (not (r0 ?x ?z))))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?z ?y)) (not (r1 ?x ?z)) (not (r3 ?x ?z)) (r3 ?y ?z)) (r1 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?z ?y)) (not (r1 ?x ?z)) (not (r3 ?x ?z)) (r3 ?y ?z)) (r3 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?x ?z) (not (r0 ?y ?z)) (r1 ?x ?z) (not (r3 ?x ?z))) (not (r0 ?x ?z))))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?x ?z) (not (r0 ?y ?z)) (r1 ?x ?z) (not (r3 ?x ?z))) (r3 ?x ?z)))))
+  :precondition (and (not (= ?x ?y)) (not (r1 ?x ?x)) (r1 ?y ?y) (r3 ?x ?y))
+  :effect (and (r0 ?x ?y) (not (r3 ?x ?y))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?y ?z)) (not (r1 ?x ?z)) (r1 ?z ?y) (not (r3 ?x ?z)) (r3 ?y ?z)) (not (r0 ?x ?z))))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?y ?z)) (not (r1 ?x ?z)) (r1 ?z ?y) (not (r3 ?x ?z)) (r3 ?y ?z)) (r1 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?y ?z)) (not (r1 ?x ?z)) (r1 ?z ?y) (not (r3 ?x ?z)) (r3 ?y ?z)) (r3 ?x ?z)))))
  ; pick-place-g0-r1-leaf2: execute with g=0 r=1; stands for offsets (g=0,r=1) (g=0,r=-1)
- ;   support=1700 p=0.7565 lifted effects=3
- ;   other outcomes: 0.101:{-}, 0.052:{-}, 0.048:{(r0 ?x ?y) (not (r1 ?x ?x)) (not (r3 ?x ?y))} ...
+ ;   support=1151 p=0.7368 lifted effects=1
+ ;   other outcomes: 0.109:{-}, 0.059:{-}, 0.047:{(r0 ?x ?y) (not (r1 ?x ?x)) (not (r3 ?x ?y))} ...
  (:action pick-place-g0-r1-leaf2
   :parameters ( ?x - block ?y - block)
-  :precondition (and (not (= ?x ?y)) (b0 ?y) (not (r0 ?y ?x)) (r1 ?x ?x))
-  :effect (and (r0 ?x ?y) (not (r1 ?x ?x)) (not (r1 ?x ?y)) (not (r3 ?x ?y))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?y ?z)) (not (r1 ?z ?x)) (r3 ?x ?z) (not (r3 ?z ?x))) (r0 ?z ?y)))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?y ?z)) (not (r1 ?z ?x)) (r3 ?x ?z) (not (r3 ?z ?x))) (not (r3 ?z ?y))))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?z ?y)) (not (r1 ?x ?z)) (not (r3 ?x ?z)) (r3 ?y ?z)) (not (r0 ?x ?z))))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?z ?y)) (not (r1 ?x ?z)) (not (r3 ?x ?z)) (r3 ?y ?z)) (r1 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?z ?y)) (not (r1 ?x ?z)) (not (r3 ?x ?z)) (r3 ?y ?z)) (r3 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?x ?z) (not (r0 ?y ?z)) (r1 ?x ?z) (not (r3 ?x ?z))) (not (r0 ?x ?z))))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?x ?z) (not (r0 ?y ?z)) (r1 ?x ?z) (not (r3 ?x ?z))) (r3 ?x ?z)))))
+  :precondition (and (not (= ?x ?y)) (b0 ?y) (r1 ?x ?x) (r3 ?y ?x))
+  :effect (and (r0 ?x ?y) (not (r1 ?x ?x)) (not (r1 ?x ?y)) (not (r3 ?x ?y))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?y ?z)) (not (r1 ?x ?z)) (r1 ?z ?y) (not (r3 ?x ?z)) (r3 ?y ?z)) (not (r0 ?x ?z))))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?y ?z)) (not (r1 ?x ?z)) (r1 ?z ?y) (not (r3 ?x ?z)) (r3 ?y ?z)) (r1 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?y ?z)) (not (r1 ?x ?z)) (r1 ?z ?y) (not (r3 ?x ?z)) (r3 ?y ?z)) (r3 ?x ?z)))))
  ; pick-place-g0-r1-leaf3: execute with g=0 r=1; stands for offsets (g=0,r=1) (g=0,r=-1)
- ;   support=1375 p=0.7513 lifted effects=3
- ;   other outcomes: 0.104:{(r0 ?x ?y) (not (r3 ?x ?y))}, 0.029:{(r3 ?y ?x)}, 0.028:{(not (r3 ?x ?y))} ...
+ ;   support=1089 p=0.7649 lifted effects=1
+ ;   other outcomes: 0.074:{(r0 ?x ?y) (not (r3 ?x ?y))}, 0.032:{-}, 0.030:{-} ...
  (:action pick-place-g0-r1-leaf3
   :parameters ( ?x - block ?y - block)
-  :precondition (and (not (= ?x ?y)) (not (r0 ?y ?x)) (not (r1 ?x ?x)) (r1 ?x ?y) (not (r1 ?y ?y)) (r3 ?x ?y))
-  :effect (and (r0 ?x ?y) (not (r1 ?x ?y)) (not (r3 ?x ?y))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?y ?z)) (not (r1 ?z ?x)) (r3 ?x ?z) (not (r3 ?z ?x))) (r0 ?z ?y)))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?y ?z)) (not (r1 ?z ?x)) (r3 ?x ?z) (not (r3 ?z ?x))) (not (r3 ?z ?y))))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?z ?y)) (not (r1 ?x ?z)) (not (r3 ?x ?z)) (r3 ?y ?z)) (not (r0 ?x ?z))))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?z ?y)) (not (r1 ?x ?z)) (not (r3 ?x ?z)) (r3 ?y ?z)) (r1 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?z ?y)) (not (r1 ?x ?z)) (not (r3 ?x ?z)) (r3 ?y ?z)) (r3 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?x ?z) (not (r0 ?y ?z)) (r1 ?x ?z) (not (r3 ?x ?z))) (not (r0 ?x ?z))))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?x ?z) (not (r0 ?y ?z)) (r1 ?x ?z) (not (r3 ?x ?z))) (r3 ?x ?z)))))
+  :precondition (and (not (= ?x ?y)) (not (r1 ?x ?x)) (r1 ?x ?y) (not (r1 ?y ?y)) (r3 ?y ?x) (not (exists (?z - block)
+ (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?z ?y)))))
+  :effect (and (r0 ?x ?y) (not (r1 ?x ?y)) (not (r3 ?x ?y))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?y ?z)) (not (r1 ?x ?z)) (r1 ?z ?y) (not (r3 ?x ?z)) (r3 ?y ?z)) (not (r0 ?x ?z))))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?y ?z)) (not (r1 ?x ?z)) (r1 ?z ?y) (not (r3 ?x ?z)) (r3 ?y ?z)) (r1 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?y ?z)) (not (r1 ?x ?z)) (r1 ?z ?y) (not (r3 ?x ?z)) (r3 ?y ?z)) (r3 ?x ?z)))))
  ; pick-place-g0-r1-leaf4: execute with g=0 r=1; stands for offsets (g=0,r=1) (g=0,r=-1)
- ;   support=426 p=0.5352 lifted effects=3
- ;   other outcomes: 0.394:{(not (r0 ?x ?y)) (r1 ?x ?x) (r1 ?x ?y) (r3 ?x ?y)}, 0.049:{-}, 0.012:{(not (r0 ?x ?y)) (r1 ?x ?y) (r3 ?x ?y)} ...
+ ;   support=273 p=0.7729 lifted effects=1
+ ;   other outcomes: 0.158:{(not (r0 ?x ?y)) (r1 ?x ?x) (r3 ?x ?y)}, 0.051:{(not (r0 ?x ?y)) (r1 ?x ?y) (r3 ?x ?y)}, 0.004:{-} ...
  (:action pick-place-g0-r1-leaf4
   :parameters ( ?x - block ?y - block)
-  :precondition (and (not (= ?x ?y)) (r0 ?x ?y) (not (r1 ?x ?x)) (not (r1 ?x ?y)) (r1 ?y ?y))
-  :effect (and (r1 ?x ?y)(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?y ?z)) (not (r1 ?z ?x)) (r3 ?x ?z) (not (r3 ?z ?x))) (r0 ?z ?y)))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?y ?z)) (not (r1 ?z ?x)) (r3 ?x ?z) (not (r3 ?z ?x))) (not (r3 ?z ?y))))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?z ?y)) (not (r1 ?x ?z)) (not (r3 ?x ?z)) (r3 ?y ?z)) (not (r0 ?x ?z))))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?z ?y)) (not (r1 ?x ?z)) (not (r3 ?x ?z)) (r3 ?y ?z)) (r1 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?z ?y)) (not (r1 ?x ?z)) (not (r3 ?x ?z)) (r3 ?y ?z)) (r3 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?x ?z) (not (r0 ?y ?z)) (r1 ?x ?z) (not (r3 ?x ?z))) (not (r0 ?x ?z))))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?x ?z) (not (r0 ?y ?z)) (r1 ?x ?z) (not (r3 ?x ?z))) (r3 ?x ?z)))))
+  :precondition (and (not (= ?x ?y)) (not (b0 ?x)) (not (r1 ?x ?x)) (r1 ?y ?y) (not (r3 ?x ?y)))
+  :effect (and (not (r0 ?x ?y)) (r1 ?x ?x) (r1 ?x ?y) (r3 ?x ?y)(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?y ?z)) (not (r1 ?x ?z)) (r1 ?z ?y) (not (r3 ?x ?z)) (r3 ?y ?z)) (not (r0 ?x ?z))))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?y ?z)) (not (r1 ?x ?z)) (r1 ?z ?y) (not (r3 ?x ?z)) (r3 ?y ?z)) (r1 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?y ?z)) (not (r1 ?x ?z)) (r1 ?z ?y) (not (r3 ?x ?z)) (r3 ?y ?z)) (r3 ?x ?z)))))
+ ; pick-place-g0-r1-leaf5: execute with g=0 r=1; stands for offsets (g=0,r=1) (g=0,r=-1)
+ ;   support=211 p=0.9336 lifted effects=1
+ ;   other outcomes: 0.066:{-}
+ (:action pick-place-g0-r1-leaf5
+  :parameters ( ?x - block ?y - block)
+  :precondition (and (not (= ?x ?y)) (b0 ?x) (not (r1 ?x ?x)) (not (r1 ?x ?y)) (r1 ?y ?y) (not (r3 ?x ?y)))
+  :effect (and (r1 ?x ?y)(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?y ?z)) (not (r1 ?x ?z)) (r1 ?z ?y) (not (r3 ?x ?z)) (r3 ?y ?z)) (not (r0 ?x ?z))))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?y ?z)) (not (r1 ?x ?z)) (r1 ?z ?y) (not (r3 ?x ?z)) (r3 ?y ?z)) (r1 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?y ?z)) (not (r1 ?x ?z)) (r1 ?z ?y) (not (r3 ?x ?z)) (r3 ?y ?z)) (r3 ?x ?z)))))
+ ; pick-place-g0-r0-leaf1: execute with g=0 r=0; stands for offsets (g=0,r=0)
+ ;   support=1383 p=0.8113 lifted effects=1
+ ;   other outcomes: 0.074:{(r0 ?x ?y) (not (r1 ?x ?x)) (not (r3 ?x ?y))}, 0.061:{-}, 0.019:{-} ...
+ (:action pick-place-g0-r0-leaf1
+  :parameters ( ?x - block ?y - block)
+  :precondition (and (not (= ?x ?y)) (r1 ?x ?x) (r3 ?y ?x))
+  :effect (and (r0 ?x ?y) (not (r1 ?x ?x)) (not (r1 ?x ?y)) (not (r3 ?x ?y))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?y ?z) (not (r1 ?y ?z)) (r3 ?x ?z) (r3 ?z ?x)) (r0 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?y ?z) (not (r1 ?y ?z)) (r3 ?x ?z) (r3 ?z ?x)) (not (r3 ?x ?z))))))
+ ; pick-place-g0-r0-leaf2: execute with g=0 r=0; stands for offsets (g=0,r=0)
+ ;   support=1168 p=0.7628 lifted effects=1
+ ;   other outcomes: 0.147:{(r0 ?x ?y) (not (r3 ?x ?y))}, 0.022:{-}, 0.018:{-} ...
+ (:action pick-place-g0-r0-leaf2
+  :parameters ( ?x - block ?y - block)
+  :precondition (and (not (= ?x ?y)) (not (r0 ?x ?y)) (not (r1 ?x ?x)) (r3 ?y ?x))
+  :effect (and (r0 ?x ?y) (not (r1 ?x ?y)) (not (r3 ?x ?y))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?y ?z) (not (r1 ?y ?z)) (r3 ?x ?z) (r3 ?z ?x)) (r0 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?y ?z) (not (r1 ?y ?z)) (r3 ?x ?z) (r3 ?z ?x)) (not (r3 ?x ?z))))))
+ ; pick-place-gm1-rm1-leaf1: execute with g=-1 r=-1; stands for offsets (g=-1,r=-1) (g=1,r=1)
+ ;   support=1957 p=0.8140 lifted effects=0
+ ;   other outcomes: 0.061:{(r0 ?x ?y) (not (r3 ?x ?y))}, 0.042:{-}, 0.034:{-} ...
+ (:action pick-place-gm1-rm1-leaf1
+  :parameters ( ?x - block ?y - block)
+  :precondition (and (not (= ?x ?y)) (b0 ?x) (not (r0 ?x ?y)) (r3 ?y ?x) (not (exists (?z - block)
+ (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?z ?y)))))
+  :effect (and (r0 ?x ?y) (not (r1 ?x ?y)) (not (r3 ?x ?y))))
+ ; pick-place-gm1-rm1-leaf2: execute with g=-1 r=-1; stands for offsets (g=-1,r=-1) (g=1,r=1)
+ ;   support=259 p=0.6873 lifted effects=0
+ ;   other outcomes: 0.089:{-}, 0.058:{(r0 ?x ?y) (not (r1 ?x ?y)) (not (r3 ?x ?y))}, 0.046:{(not (r3 ?x ?y))} ...
+ (:action pick-place-gm1-rm1-leaf2
+  :parameters ( ?x - block ?y - block)
+  :precondition (and (not (= ?x ?y)) (b0 ?x) (not (r0 ?x ?y)) (r3 ?y ?x) (exists (?z - block)
+ (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?z ?y))))
+  :effect (and (r0 ?x ?y) (not (r3 ?x ?y))))
  ; pick-place-g1-rm1-leaf1: execute with g=1 r=-1; stands for offsets (g=1,r=-1)
- ;   support=624 p=0.7708 lifted effects=0
- ;   other outcomes: 0.062:{-}, 0.054:{(r0 ?x ?y) (not (r1 ?x ?y)) (not (r3 ?x ?y))}, 0.054:{-} ...
+ ;   support=453 p=0.7748 lifted effects=0
+ ;   other outcomes: 0.064:{-}, 0.057:{(r0 ?x ?y) (not (r1 ?x ?y)) (not (r3 ?x ?y))}, 0.053:{-} ...
  (:action pick-place-g1-rm1-leaf1
   :parameters ( ?x - block ?y - block)
   :precondition (and (not (= ?x ?y)) (b0 ?x) (b0 ?y) (r3 ?x ?y) (r3 ?y ?x))
   :effect (and (r0 ?x ?y) (not (r3 ?x ?y))))
  ; pick-place-g1-rm1-leaf2: execute with g=1 r=-1; stands for offsets (g=1,r=-1)
- ;   support=456 p=0.7215 lifted effects=0
- ;   other outcomes: 0.105:{-}, 0.061:{(r0 ?x ?y)}, 0.055:{-} ...
+ ;   support=300 p=0.6667 lifted effects=0
+ ;   other outcomes: 0.100:{-}, 0.097:{-}, 0.050:{(r0 ?x ?y)} ...
  (:action pick-place-g1-rm1-leaf2
   :parameters ( ?x - block ?y - block)
-  :precondition (and (not (= ?x ?y)) (b0 ?x) (r1 ?x ?y) (not (r3 ?x ?y)))
-  :effect (and (not (r0 ?x ?y)) (r3 ?x ?y)))
+  :precondition (and (not (= ?x ?y)) (b0 ?x) (b0 ?y) (not (r3 ?x ?y)))
+  :effect (and (r1 ?x ?y)))
  ; pick-place-g1-rm1-leaf3: execute with g=1 r=-1; stands for offsets (g=1,r=-1)
- ;   support=452 p=0.6018 lifted effects=0
- ;   other outcomes: 0.319:{(not (r0 ?x ?y)) (r1 ?x ?y) (r3 ?x ?y)}, 0.033:{-}, 0.022:{(r1 ?x ?y) (r3 ?x ?y)} ...
+ ;   support=288 p=0.5174 lifted effects=0
+ ;   other outcomes: 0.406:{(not (r0 ?x ?y)) (r1 ?x ?y) (r3 ?x ?y)}, 0.021:{(r3 ?x ?y)}, 0.017:{-} ...
  (:action pick-place-g1-rm1-leaf3
   :parameters ( ?x - block ?y - block)
-  :precondition (and (not (= ?x ?y)) (b0 ?x) (not (r1 ?x ?y)) (not (r3 ?x ?y)))
-  :effect (and (r1 ?x ?y)))
- ; pick-place-g1-r1-leaf1: execute with g=1 r=1; stands for offsets (g=1,r=1) (g=-1,r=-1)
- ;   support=2733 p=0.7790 lifted effects=3
- ;   other outcomes: 0.096:{(r0 ?x ?y) (not (r3 ?x ?y))}, 0.038:{-}, 0.028:{-} ...
- (:action pick-place-g1-r1-leaf1
-  :parameters ( ?x - block ?y - block)
-  :precondition (and (not (= ?x ?y)) (b0 ?x) (not (r0 ?x ?y)) (r3 ?y ?x) (not (exists (?z - block)
- (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?z ?y)))))
-  :effect (and (r0 ?x ?y) (not (r1 ?x ?y)) (not (r3 ?x ?y))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?z ?y)) (not (r1 ?x ?z)) (not (r3 ?x ?z)) (r3 ?y ?z)) (not (r0 ?x ?z))))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?z ?y)) (not (r1 ?x ?z)) (not (r3 ?x ?z)) (r3 ?y ?z)) (r1 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?z ?y)) (not (r1 ?x ?z)) (not (r3 ?x ?z)) (r3 ?y ?z)) (r3 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (r3 ?x ?z) (r3 ?y ?z) (r3 ?z ?x) (not (r3 ?z ?y))) (r0 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (r3 ?x ?z) (r3 ?y ?z) (r3 ?z ?x) (not (r3 ?z ?y))) (not (r1 ?x ?z))))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (r3 ?x ?z) (r3 ?y ?z) (r3 ?z ?x) (not (r3 ?z ?y))) (not (r3 ?x ?z))))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (r3 ?x ?z) (not (r3 ?y ?z)) (r3 ?z ?x)) (r0 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (r3 ?x ?z) (not (r3 ?y ?z)) (r3 ?z ?x)) (not (r3 ?x ?z))))))
- ; pick-place-g1-r1-leaf2: execute with g=1 r=1; stands for offsets (g=1,r=1) (g=-1,r=-1)
- ;   support=334 p=0.6886 lifted effects=2
- ;   other outcomes: 0.096:{(r0 ?x ?y) (not (r1 ?x ?y)) (not (r3 ?x ?y))}, 0.060:{-}, 0.033:{(not (r3 ?x ?y))} ...
- (:action pick-place-g1-r1-leaf2
-  :parameters ( ?x - block ?y - block)
-  :precondition (and (not (= ?x ?y)) (b0 ?x) (not (r0 ?x ?y)) (r3 ?y ?x) (exists (?z - block)
- (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?z ?y))))
-  :effect (and (r0 ?x ?y) (not (r3 ?x ?y))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?z ?y)) (not (r1 ?x ?z)) (not (r3 ?x ?z)) (r3 ?y ?z)) (not (r0 ?x ?z))))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?z ?y)) (not (r1 ?x ?z)) (not (r3 ?x ?z)) (r3 ?y ?z)) (r1 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?z ?y)) (not (r1 ?x ?z)) (not (r3 ?x ?z)) (r3 ?y ?z)) (r3 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (r3 ?x ?z) (r3 ?y ?z) (r3 ?z ?x) (not (r3 ?z ?y))) (r0 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (r3 ?x ?z) (r3 ?y ?z) (r3 ?z ?x) (not (r3 ?z ?y))) (not (r1 ?x ?z))))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (r3 ?x ?z) (r3 ?y ?z) (r3 ?z ?x) (not (r3 ?z ?y))) (not (r3 ?x ?z))))))
+  :precondition (and (not (= ?x ?y)) (b0 ?x) (not (b0 ?y)) (not (r3 ?x ?y)))
+  :effect (and (not (r0 ?x ?y)) (r3 ?x ?y)))
  ; pick-place-g1-r0-leaf1: execute with g=1 r=0; stands for offsets (g=1,r=0) (g=-1,r=0)
- ;   support=1655 p=0.8308 lifted effects=1
- ;   other outcomes: 0.053:{-}, 0.050:{(r0 ?x ?y) (not (r1 ?x ?y)) (not (r3 ?x ?y))}, 0.041:{-} ...
+ ;   support=1145 p=0.8262 lifted effects=0
+ ;   other outcomes: 0.057:{-}, 0.041:{-}, 0.038:{(r0 ?x ?y) (not (r1 ?x ?y)) (not (r3 ?x ?y))} ...
  (:action pick-place-g1-r0-leaf1
   :parameters ( ?x - block ?y - block)
   :precondition (and (not (= ?x ?y)) (b0 ?x) (r1 ?y ?y) (r3 ?x ?y))
-  :effect (and (r0 ?x ?y) (not (r3 ?x ?y))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?y ?z)) (not (r0 ?z ?y)) (not (r1 ?x ?z)) (r1 ?y ?z) (not (r3 ?x ?z))) (not (r0 ?x ?z))))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?y ?z)) (not (r0 ?z ?y)) (not (r1 ?x ?z)) (r1 ?y ?z) (not (r3 ?x ?z))) (r1 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?y ?z)) (not (r0 ?z ?y)) (not (r1 ?x ?z)) (r1 ?y ?z) (not (r3 ?x ?z))) (r3 ?x ?z)))))
+  :effect (and (r0 ?x ?y) (not (r3 ?x ?y))))
  ; pick-place-g1-r0-leaf2: execute with g=1 r=0; stands for offsets (g=1,r=0) (g=-1,r=0)
- ;   support=1295 p=0.7429 lifted effects=1
- ;   other outcomes: 0.123:{(r0 ?x ?y) (not (r3 ?x ?y))}, 0.038:{-}, 0.036:{-} ...
+ ;   support=1033 p=0.6757 lifted effects=0
+ ;   other outcomes: 0.143:{(r0 ?x ?y) (not (r3 ?x ?y))}, 0.057:{-}, 0.044:{-} ...
  (:action pick-place-g1-r0-leaf2
   :parameters ( ?x - block ?y - block)
-  :precondition (and (not (= ?x ?y)) (b0 ?x) (not (r1 ?y ?y)) (r3 ?x ?y) (r3 ?y ?x))
-  :effect (and (r0 ?x ?y) (not (r1 ?x ?y)) (not (r3 ?x ?y))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?y ?z)) (not (r0 ?z ?y)) (not (r1 ?x ?z)) (r1 ?y ?z) (not (r3 ?x ?z))) (not (r0 ?x ?z))))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?y ?z)) (not (r0 ?z ?y)) (not (r1 ?x ?z)) (r1 ?y ?z) (not (r3 ?x ?z))) (r1 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?y ?z)) (not (r0 ?z ?y)) (not (r1 ?x ?z)) (r1 ?y ?z) (not (r3 ?x ?z))) (r3 ?x ?z)))))
+  :precondition (and (not (= ?x ?y)) (b0 ?x) (not (r0 ?y ?x)) (not (r1 ?y ?y)) (r3 ?x ?y))
+  :effect (and (r0 ?x ?y) (not (r1 ?x ?y)) (not (r3 ?x ?y))))
  ; pick-place-g1-r0-leaf3: execute with g=1 r=0; stands for offsets (g=1,r=0) (g=-1,r=0)
- ;   support=258 p=0.8760 lifted effects=1
- ;   other outcomes: 0.109:{-}, 0.016:{-}
+ ;   support=200 p=0.9350 lifted effects=0
+ ;   other outcomes: 0.065:{-}
  (:action pick-place-g1-r0-leaf3
   :parameters ( ?x - block ?y - block)
   :precondition (and (not (= ?x ?y)) (b0 ?x) (not (r1 ?x ?y)) (r1 ?y ?y) (not (r3 ?x ?y)))
-  :effect (and (r1 ?x ?y)(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?y ?z)) (not (r0 ?z ?y)) (not (r1 ?x ?z)) (r1 ?y ?z) (not (r3 ?x ?z))) (not (r0 ?x ?z))))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?y ?z)) (not (r0 ?z ?y)) (not (r1 ?x ?z)) (r1 ?y ?z) (not (r3 ?x ?z))) (r1 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?y ?z)) (not (r0 ?z ?y)) (not (r1 ?x ?z)) (r1 ?y ?z) (not (r3 ?x ?z))) (r3 ?x ?z)))))
- ; pick-place-g0-r0-leaf1: execute with g=0 r=0; stands for offsets (g=0,r=0)
- ;   support=1820 p=0.8973 lifted effects=1
- ;   other outcomes: 0.053:{-}, 0.019:{(not (r1 ?x ?x))}, 0.012:{-} ...
- (:action pick-place-g0-r0-leaf1
-  :parameters ( ?x - block ?y - block)
-  :precondition (and (not (= ?x ?y)) (not (r0 ?y ?x)) (r1 ?x ?x) (not (exists (?z - block)
- (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?z ?y)))))
-  :effect (and (r0 ?x ?y) (not (r1 ?x ?x)) (not (r1 ?x ?y)) (not (r3 ?x ?y))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?y ?z) (not (r1 ?y ?z)) (r3 ?x ?z) (r3 ?z ?x)) (r0 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?y ?z) (not (r1 ?y ?z)) (r3 ?x ?z) (r3 ?z ?x)) (not (r3 ?x ?z))))))
- ; pick-place-g0-r0-leaf2: execute with g=0 r=0; stands for offsets (g=0,r=0)
- ;   support=1505 p=0.7455 lifted effects=1
- ;   other outcomes: 0.157:{(r0 ?x ?y) (not (r3 ?x ?y))}, 0.025:{-}, 0.022:{(r0 ?x ?y) (not (r1 ?x ?y))} ...
- (:action pick-place-g0-r0-leaf2
-  :parameters ( ?x - block ?y - block)
-  :precondition (and (not (= ?x ?y)) (not (r0 ?x ?y)) (not (r1 ?x ?x)) (r3 ?y ?x))
-  :effect (and (r0 ?x ?y) (not (r1 ?x ?y)) (not (r3 ?x ?y))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?y ?z) (not (r1 ?y ?z)) (r3 ?x ?z) (r3 ?z ?x)) (r0 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?y ?z) (not (r1 ?y ?z)) (r3 ?x ?z) (r3 ?z ?x)) (not (r3 ?x ?z))))))
- ; pick-place-g0-r0-leaf3: execute with g=0 r=0; stands for offsets (g=0,r=0)
- ;   support=243 p=0.5679 lifted effects=1
- ;   other outcomes: 0.276:{(r0 ?x ?y) (not (r1 ?x ?x)) (not (r1 ?x ?y)) (not (r3 ?x ?y))}, 0.078:{-}, 0.045:{-} ...
- (:action pick-place-g0-r0-leaf3
-  :parameters ( ?x - block ?y - block)
-  :precondition (and (not (= ?x ?y)) (not (r0 ?y ?x)) (r1 ?x ?x) (exists (?z - block)
- (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?z ?y))))
-  :effect (and (r0 ?x ?y) (not (r1 ?x ?x)) (not (r3 ?x ?y))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?y ?z) (not (r1 ?y ?z)) (r3 ?x ?z) (r3 ?z ?x)) (r0 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?y ?z) (not (r1 ?y ?z)) (r3 ?x ?z) (r3 ?z ?x)) (not (r3 ?x ?z))))))
+  :effect (and (r1 ?x ?y)))
  ; pick-place-gm1-r1-leaf1: execute with g=-1 r=1; stands for offsets (g=-1,r=1)
- ;   support=639 p=0.6260 lifted effects=0
- ;   other outcomes: 0.106:{-}, 0.095:{-}, 0.042:{(r0 ?x ?y) (not (r1 ?x ?y)) (not (r3 ?x ?y))} ...
+ ;   support=514 p=0.7471 lifted effects=0
+ ;   other outcomes: 0.084:{-}, 0.072:{-}, 0.037:{(r0 ?x ?y) (not (r1 ?x ?y)) (not (r3 ?x ?y))} ...
  (:action pick-place-gm1-r1-leaf1
   :parameters ( ?x - block ?y - block)
-  :precondition (and (not (= ?x ?y)) (b0 ?x) (b0 ?y) (not (r0 ?x ?y)) (not (r0 ?y ?x)))
+  :precondition (and (not (= ?x ?y)) (b0 ?x) (b0 ?y) (not (r0 ?x ?y)) (r3 ?y ?x))
   :effect (and (not (r3 ?x ?y))))
  ; pick-place-gm1-r1-leaf2: execute with g=-1 r=1; stands for offsets (g=-1,r=1)
- ;   support=453 p=0.6049 lifted effects=0
- ;   other outcomes: 0.322:{(not (r0 ?x ?y)) (r1 ?x ?y) (r3 ?x ?y)}, 0.031:{-}, 0.031:{-} ...
+ ;   support=328 p=0.5305 lifted effects=0
+ ;   other outcomes: 0.384:{(not (r0 ?x ?y)) (r1 ?x ?y) (r3 ?x ?y)}, 0.034:{-}, 0.027:{-} ...
  (:action pick-place-gm1-r1-leaf2
   :parameters ( ?x - block ?y - block)
   :precondition (and (not (= ?x ?y)) (b0 ?x) (r0 ?x ?y) (not (r1 ?x ?y)))
   :effect (and (not (r0 ?x ?y)) (r1 ?x ?y)))
  ; pick-place-gm1-r1-leaf3: execute with g=-1 r=1; stands for offsets (g=-1,r=1)
- ;   support=368 p=0.7908 lifted effects=0
- ;   other outcomes: 0.120:{(not (r0 ?x ?y))}, 0.030:{-}, 0.016:{(not (r0 ?x ?y)) (r1 ?x ?x) (r3 ?x ?y)} ...
+ ;   support=204 p=0.6471 lifted effects=0
+ ;   other outcomes: 0.206:{(not (r0 ?x ?y))}, 0.039:{-}, 0.034:{-} ...
  (:action pick-place-gm1-r1-leaf3
   :parameters ( ?x - block ?y - block)
   :precondition (and (not (= ?x ?y)) (b0 ?x) (r0 ?x ?y) (r1 ?x ?y))
   :effect (and (not (r0 ?x ?y)) (r3 ?x ?y)))
+ ; put-down-g0-leaf1: execute with g=0 r=2; stands for offsets (g=0,r=2)
+ ;   support=793 p=0.9861 lifted effects=3
+ ;   other outcomes: 0.010:{(r1 ?x ?x)}, 0.003:{-}, 0.001:{(not (r1 ?x ?x))}
+ (:action put-down-g0-leaf1
+  :parameters ( ?x - block)
+  :precondition (and (b0 ?x) (exists (?z - block)
+ (and (not (= ?z ?x)) (r0 ?x ?z))))
+  :effect (and(forall (?z - block) (when (and (not (= ?z ?x)) (not (r1 ?x ?z))) (not (r0 ?x ?z))))(forall (?z - block) (when (and (not (= ?z ?x)) (not (r1 ?x ?z))) (r1 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (not (r1 ?x ?z))) (r3 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (r0 ?x ?z) (r1 ?x ?z) (not (r3 ?x ?z)) (r3 ?z ?x)) (not (r0 ?x ?z))))(forall (?z - block) (when (and (not (= ?z ?x)) (r0 ?x ?z) (r1 ?x ?z) (not (r3 ?x ?z)) (r3 ?z ?x)) (r3 ?x ?z)))(forall (?z - block ?w - block) (when (and (not (= ?z ?x)) (not (= ?w ?x)) (not (= ?w ?z)) (r0 ?x ?w) (r0 ?z ?w) (r0 ?z ?x) (r1 ?z ?w)) (not (r0 ?z ?w))))(forall (?z - block ?w - block) (when (and (not (= ?z ?x)) (not (= ?w ?x)) (not (= ?w ?z)) (r0 ?x ?w) (r0 ?z ?w) (r0 ?z ?x) (r1 ?z ?w)) (r3 ?z ?w)))))
+ ; put-down-g0-leaf2: execute with g=0 r=2; stands for offsets (g=0,r=2)
+ ;   support=613 p=0.9902 lifted effects=3
+ ;   other outcomes: 0.010:{-}
+ (:action put-down-g0-leaf2
+  :parameters ( ?x - block)
+  :precondition (and (not (b0 ?x)) (exists (?z - block)
+ (and (not (= ?z ?x)) (r0 ?x ?z))))
+  :effect (and (r1 ?x ?x)(forall (?z - block) (when (and (not (= ?z ?x)) (not (r1 ?x ?z))) (not (r0 ?x ?z))))(forall (?z - block) (when (and (not (= ?z ?x)) (not (r1 ?x ?z))) (r1 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (not (r1 ?x ?z))) (r3 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (r0 ?x ?z) (r1 ?x ?z) (not (r3 ?x ?z)) (r3 ?z ?x)) (not (r0 ?x ?z))))(forall (?z - block) (when (and (not (= ?z ?x)) (r0 ?x ?z) (r1 ?x ?z) (not (r3 ?x ?z)) (r3 ?z ?x)) (r3 ?x ?z)))(forall (?z - block ?w - block) (when (and (not (= ?z ?x)) (not (= ?w ?x)) (not (= ?w ?z)) (r0 ?x ?w) (r0 ?z ?w) (r0 ?z ?x) (r1 ?z ?w)) (not (r0 ?z ?w))))(forall (?z - block ?w - block) (when (and (not (= ?z ?x)) (not (= ?w ?x)) (not (= ?w ?z)) (r0 ?x ?w) (r0 ?z ?w) (r0 ?z ?x) (r1 ?z ?w)) (r3 ?z ?w)))))
 )
