@@ -1,6 +1,6 @@
 """Off-the-shelf planners through unified-planning, and the symbolic successor function.
 
-`plan()` runs Fast Downward (lama-first, through up-fast-downward) or pyperplan (with the
+`plan()` runs Fast Downward (`symbolic.pddl.SEARCH`, through up-fast-downward) or pyperplan (with the
 problem compiled down to what it supports) by way of `symbolic.pddl.solve`.
 `predicted_atoms()` applies plan steps with unified-planning's SequentialSimulator: the
 state the domain predicts, compared with what the robot then observes.

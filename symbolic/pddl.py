@@ -341,9 +341,16 @@ def _private_cwd():
             os.chdir(here)
 
 
-# Fast Downward's search for problems with action costs: greedy-leaning weighted A* on the
-# cost-sensitive FF heuristic with preferred operators (lama-first treats every action as cost 1).
-COST_SEARCH = "let(hff,ff(),lazy_wastar([hff],preferred=[hff],w=3))"  # no spaces: the engine splits it
+# Fast Downward's configuration (the engine splits these strings at spaces: none inside).
+# Search: lazy greedy best-first on FF with preferred operators, i.e. lama-first without its
+# landmark heuristic, whose reasonable orderings took seconds on the learned domains'
+# conditional effects at 12+ objects while the search itself took milliseconds. With action
+# costs: weighted A* (w = 3) on the cost-sensitive FF (lama-first treats every cost as 1).
+SEARCH = "let(hff,ff(),lazy_greedy([hff],preferred=[hff]))"
+COST_SEARCH = "let(hff,ff(),lazy_wastar([hff],preferred=[hff],w=3))"
+# Translator: existential preconditions become axioms, not extra action parameters (which
+# multiplied every put-down, with its quantified effects, by the number of objects).
+TRANSLATE_OPTIONS = ["--condition-normalization-strategy", "axiomatize_disjunctions_existentials"]
 
 _STATUS = {"SOLVED_SATISFICING": "solved", "SOLVED_OPTIMALLY": "solved",
            "UNSOLVABLE_PROVEN": "unsolvable", "UNSOLVABLE_INCOMPLETELY": "unsolvable",
@@ -360,8 +367,9 @@ def solve(problem, planner: str = "fast-downward", timeout: float | None = None)
     t0 = time.perf_counter()
     try:
         params = {}
-        if planner == "fast-downward" and problem.quality_metrics:
-            params = {"fast_downward_search_config": COST_SEARCH}  # lama-first ignores costs
+        if planner == "fast-downward":
+            params = {"fast_downward_search_config": COST_SEARCH if problem.quality_metrics else SEARCH,
+                      "fast_downward_translate_options": list(TRANSLATE_OPTIONS)}
         with ups.OneshotPlanner(name=planner, params=params) as engine:
             compiled, steps = problem, []
             if not engine.supports(problem.kind):  # unified-planning computes kinds anew

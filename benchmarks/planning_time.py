@@ -1,0 +1,140 @@
+"""Planning time as scenes grow: symbolic planning only, 4 to 16 objects.
+
+    python -m benchmarks.planning_time [--run R --domain D] [--objects 4 6 8 10 12 14 16] [--scenes 5]
+
+For each object count, `--scenes` random flat scenes (seeds 70_000 + 100 N + i, random block
+types; 11+ blocks are laid out in perception.world.WIDE_WORKSPACE) and one goal tower of the
+first six objects (o0 at the bottom), as in the issue that asked for it. The goal scene is
+built and settled in the simulator and encoded with the model, the start scene too; then the
+learned domain (default: the embedded one, `--actions centred-first` as planning.solve) is
+planned with Fast Downward (symbolic.pddl.SEARCH) through unified-planning: nothing is executed.
+Reported per count: median and p95 of the whole planning call (problem building, PDDL
+writing, Fast Downward's translator and search) and of the problem building alone, the plan
+length and the share solved. Wall-clock times depend on the load: the machine line gives it.
+Writes benchmarks/results/planning_time.json and .md.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import pathlib
+import sys
+import time
+
+import numpy as np
+
+from benchmarks.common import git_head, machine, machine_text
+
+RESULTS = pathlib.Path(__file__).resolve().parent / "results"
+SEED_BASE = 70_000
+
+
+def scene(n: int, seed: int):
+    from perception.world import sample_layout
+    from planning import goals
+
+    rng = np.random.default_rng(seed)
+    types = rng.integers(0, 2, size=n)
+    positions = sample_layout(types, rng)
+    return goals.Scene(tuple(int(t) for t in types), tuple(tuple(map(float, p)) for p in positions))
+
+
+def measure(n: int, index: int, learned, planner: str, timeout: float, worlds) -> dict:
+    from planning import goals
+    from planning.execute import plan_preferred
+    from planning.learned import LearnedAdapter
+
+    goal_world, world = worlds
+    seed = SEED_BASE + 100 * n + index
+    start = scene(n, seed)
+    towers = [tuple(range(min(6, n)))]
+    goal_features = goals.build_goal_scene(goal_world, start, towers, seed=seed)
+    world.place(start.types, start.positions)
+    world.settle()
+    features = world.observe()
+    adapter = LearnedAdapter(learned[0], learned[1], goal_features, goals.Goal(towers=towers))
+    t0 = time.perf_counter()
+    adapter.problem(features)
+    build_s = time.perf_counter() - t0
+    t0 = time.perf_counter()
+    _, result, _, _ = plan_preferred(adapter, features, planner, timeout)
+    total_s = time.perf_counter() - t0
+    return {"objects": n, "index": index, "seed": seed, "status": result.status, "plan_length": len(result.actions),
+            "planning_s": total_s, "problem_build_s": build_s}
+
+
+def summarise(rows) -> dict:
+    out = {}
+    for n in sorted({r["objects"] for r in rows}):
+        sel = [r for r in rows if r["objects"] == n]
+        t = [r["planning_s"] for r in sel]
+        b = [r["problem_build_s"] for r in sel]
+        solved = [r for r in sel if r["status"] == "solved"]
+        out[str(n)] = {"objects": n, "scenes": len(sel), "solved": len(solved) / len(sel),
+                       "planning_s_median": float(np.median(t)), "planning_s_p95": float(np.percentile(t, 95)),
+                       "build_s_median": float(np.median(b)),
+                       "plan_length_median": float(np.median([r["plan_length"] for r in solved])) if solved else None}
+    return out
+
+
+def markdown(summary: dict, meta: dict) -> str:
+    lines = ["# Planning time of the learned domain, 4-16 objects (symbolic only)", "",
+             f"Command: `{meta['command']}`  ",
+             f"Machine: {machine_text(meta['machine'])}; code {meta['git_head']}; planner {meta['planner']}; "
+             f"model {meta['run'] or 'default_model'}, domain {meta['domain'] or 'default_model/domain'}.", "",
+             "One goal tower of six blocks on a random flat scene; the whole planning call (problem, "
+             "PDDL, Fast Downward translate + search), and the problem building alone.", "",
+             "| objects | scenes | solved | planning s median | p95 | problem building s median | plan length median |",
+             "|---|---|---|---|---|---|---|"]
+    for r in summary.values():
+        pl = "-" if r["plan_length_median"] is None else f"{r['plan_length_median']:.0f}"
+        lines.append(f"| {r['objects']} | {r['scenes']} | {r['solved']:.0%} | {r['planning_s_median']:.2f} | "
+                     f"{r['planning_s_p95']:.2f} | {r['build_s_median']:.3f} | {pl} |")
+    return "\n".join(lines) + "\n"
+
+
+def main(argv=None) -> int:
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--run", help="trained model folder (default: the embedded default model)")
+    p.add_argument("--domain", help="extracted domain folder (default: the embedded default domain)")
+    p.add_argument("--objects", type=int, nargs="+", default=[4, 6, 8, 10, 12, 14, 16])
+    p.add_argument("--scenes", type=int, default=5)
+    p.add_argument("--planner", default="fast-downward", choices=("fast-downward", "pyperplan"))
+    p.add_argument("--timeout", type=float, default=120.0)
+    p.add_argument("--out", default=str(RESULTS))
+    args = p.parse_args(argv)
+    if args.scenes < 1 or any(not 2 <= n <= 20 for n in args.objects) or not args.timeout > 0:
+        print("error: --scenes must be positive, --objects in 2..20, --timeout > 0", file=sys.stderr)
+        return 2
+    if (args.run is None) != (args.domain is None):
+        print("error: give both --run and --domain, or neither for the embedded default", file=sys.stderr)
+        return 2
+    from perception.world import TabletopWorld
+    from planning.solve import SolveConfig, load_learned
+
+    try:
+        learned = load_learned(SolveConfig(run=args.run, domain=args.domain))
+    except ValueError as err:
+        print(f"error: {err}", file=sys.stderr)
+        return 2
+    rows = []
+    with TabletopWorld() as goal_world, TabletopWorld() as world:
+        for n in args.objects:
+            for i in range(args.scenes):
+                rows.append(measure(n, i, learned, args.planner, args.timeout, (goal_world, world)))
+                print(json.dumps(rows[-1]), flush=True)
+    summary = summarise(rows)
+    meta = {"command": "python -m benchmarks.planning_time " + " ".join(argv if argv is not None else sys.argv[1:]),
+            "machine": machine(), "git_head": git_head(), "planner": args.planner, "run": args.run,
+            "domain": args.domain}
+    out = pathlib.Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    (out / "planning_time.json").write_text(json.dumps({"meta": meta, "summary": summary, "rows": rows}, indent=1))
+    (out / "planning_time.md").write_text(markdown(summary, meta))
+    print(markdown(summary, meta))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
