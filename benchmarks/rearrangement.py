@@ -46,14 +46,15 @@ SEED_BASE = 50_000
 QUICK = dict(objects=[3], problems=1, families=["flat-towers", "stacked-towers", "stacked-piles", "random-k2"])
 
 
-def problem(family: str, n: int, index: int):
-    """-> (seed, start Scene, Goal, goal seed) of one problem; deterministic."""
+def problem(family: str, n: int, index: int, attempt: int = 0):
+    """-> (seed, start Scene, Goal, goal seed) of one problem; deterministic. `attempt` > 0
+    draws other towers for the same start (when the first ones cannot stand when built)."""
     from planning import goals
 
     seed = SEED_BASE + 10_000 * FAMILIES.index(family) + 1000 * n + index
     start = "stacked" if family.startswith("stacked") else "flat"
     scene = goals.random_scene(n, seed, start=start)
-    rng = np.random.default_rng(seed)
+    rng = np.random.default_rng(seed if attempt == 0 else [seed, attempt])
     if family.endswith("towers"):
         from planning.episode import random_towers
 
@@ -89,12 +90,18 @@ def _run(task):
 
     family, n, index, domain = task
     w = _WORKER
-    seed, scene, goal, goal_seed = problem(family, n, index)
-    if goal is None:
-        goal = goals.Goal(scene=_goal_scene(w["worlds"][0], family, scene, goal_seed))
-    row = run_problem(w["worlds"], domain, scene, goal, seed, w["learned"] if domain == "learned" else None,
-                      **w["options"])
-    row.update(family=family, index=index)
+    for attempt in range(20):  # goal towers that cannot stand (e.g. on a short block's edge) are drawn again
+        seed, scene, goal, goal_seed = problem(family, n, index, attempt)
+        if goal is None:
+            goal = goals.Goal(scene=_goal_scene(w["worlds"][0], family, scene, goal_seed))
+        try:
+            row = run_problem(w["worlds"], domain, scene, goal, seed, w["learned"] if domain == "learned" else None,
+                              **w["options"])
+            break
+        except goals.GoalError:
+            if attempt == 19:
+                raise
+    row.update(family=family, index=index, attempt=attempt)
     return row
 
 

@@ -225,7 +225,15 @@ def load_goal_scene(path, start_scene: Scene, world: TabletopWorld) -> np.ndarra
     for i, (a, b) in enumerate(zip(goal.types, start_scene.types)):
         if a != b:
             raise GoalError(f"goal scene o{i} is {TYPE_NAMES[a]}, in the start scene {TYPE_NAMES[b]}")
-    world.place(goal.types, goal.positions, goal.orientations)
+    return place_resting(world, goal, "goal scene")
+
+
+def place_resting(world: TabletopWorld, scene: Scene, what: str = "scene") -> np.ndarray:
+    """Place `scene` in `world` and settle it; GoalError (naming `what`) when a block moves
+    more than REST_TOL while settling (it floated, overlapped another, stood off the table
+    or on a tower that cannot stand) or ends off the table. -> the settled features."""
+    n = len(scene.types)
+    world.place(scene.types, scene.positions, scene.orientations)
     placed = world.observe()
     world.step(60)  # half a second: a block that starts at rest but cannot stay so gets moving
     world.settle(max_steps=480)
@@ -234,9 +242,9 @@ def load_goal_scene(path, start_scene: Scene, world: TabletopWorld) -> np.ndarra
     worst = int(np.argmax(moved))
     if not world.all_on_table():
         off = [f"o{i}" for i in range(n) if features[i, 4] <= TABLE_TOP_Z or not _over_table(features[i])]
-        raise GoalError(f"goal scene: {', '.join(off) or f'o{worst}'} falls off the table")
+        raise GoalError(f"{what}: {', '.join(off) or f'o{worst}'} falls off the table")
     if moved[worst] > REST_TOL:
-        raise GoalError(f"goal scene does not rest as given: o{worst} moves {moved[worst] * 100:.1f} cm while "
+        raise GoalError(f"{what} does not rest as given: o{worst} moves {moved[worst] * 100:.1f} cm while "
                         "settling (floating, overlapping, off the table, or a tower that cannot stand)")
     return features
 

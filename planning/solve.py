@@ -178,8 +178,15 @@ def solve(cfg: SolveConfig) -> int:
         goal_image = render(goal_world) if cfg.render else None
 
     with TabletopWorld() as world:
-        world.place(scene.types, scene.positions, scene.orientations)
-        world.settle()
+        if cfg.scene:  # a user's scene must rest as given; a generated one is placed and settled
+            try:
+                goals.place_resting(world, scene, f"scene {cfg.scene}")
+            except goals.GoalError as err:
+                print(f"error: {err}", file=sys.stderr)
+                return EXIT_BAD_INPUT
+        else:
+            world.place(scene.types, scene.positions, scene.orientations)
+            world.settle()
         initial = world.observe()
         try:
             if learned is None:

@@ -276,3 +276,15 @@ def test_forbid_leaves_a_ground_action_out_of_the_plan():
     assert other.actions[0] == ("stack", ("o3", "o2"))
     assert plan(problem).actions[0] == first  # the original problem is unchanged
     assert forbid(problem, [("no-such-action", ("o1",))]) is problem
+
+
+@pytest.mark.sim
+@pytest.mark.parametrize("positions, expect", [
+    (((0.6, 0.0, Z + 0.08), (0.8, 0.2, ON_TABLE)), "does not rest as given: o0"),  # floating
+    (((0.6, 0.0, ON_TABLE), (0.61, 0.0, ON_TABLE)), "does not rest as given"),  # overlapping
+    (((0.6, 0.0, ON_TABLE), (0.8, 0.2, Z - 0.02)), "does not rest as given"),  # sunk into the table
+])
+def test_start_scene_that_does_not_rest_is_refused(tmp_path, capsys, positions, expect):
+    scene = write_scene(tmp_path / "s.json", ("short", "short"), positions)
+    assert solve.main(["--reference", "--scene", scene, "--goal", "o0 o1", "--out", str(tmp_path / "o")]) == 2
+    assert expect in one_line_error(capsys)

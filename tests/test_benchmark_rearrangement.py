@@ -1,0 +1,56 @@
+"""benchmarks.rearrangement --quick: every family runs in both domains, a rerun resumes."""
+
+import json
+
+import pytest
+
+from benchmarks import rearrangement
+
+pytestmark = pytest.mark.sim
+
+
+def test_quick_run_covers_every_family_and_resumes(tmp_path):
+    assert rearrangement.main(["--quick", "--out", str(tmp_path)]) == 0
+    result = json.loads((tmp_path / "rearrangement_quick.json").read_text())
+    rows = result["rows"]
+    families = {r["family"] for r in rows}
+    assert families == {"flat-towers", "stacked-towers", "stacked-piles", "random-k2"}
+    assert {r["domain"] for r in rows} == {"learned", "reference"} and len(rows) == 8
+    assert all(r["objects"] == 3 for r in rows)
+    # the reference domain is the bound on what execution allows: it reaches these small problems
+    assert all(r["success"] for r in rows if r["domain"] == "reference")
+    summary = result["summary"]
+    assert summary["stacked-piles/3/reference"]["within_5cm"] is not None  # a goal scene
+    assert summary["stacked-towers/3/reference"]["within_5cm"] is None  # towers: spots are arbitrary
+    raw = tmp_path / "raw" / "rearrangement_quick.jsonl"
+    lines = raw.read_text().splitlines()
+    assert rearrangement.main(["--quick", "--out", str(tmp_path)]) == 0  # resumes: nothing rerun
+    assert raw.read_text().splitlines() == lines
+    assert "| stacked-piles | 3 | learned |" in (tmp_path / "rearrangement_quick.md").read_text()
+
+
+def test_problems_are_deterministic_and_start_as_named():
+    from perception import predicates
+    from perception.world import TabletopWorld
+
+    a = rearrangement.problem("stacked-towers", 5, 3)
+    b = rearrangement.problem("stacked-towers", 5, 3)
+    assert a[0] == b[0] and a[1] == b[1] and a[2] == b[2]
+    seeds = {rearrangement.problem(f, n, i)[0] for f in rearrangement.FAMILIES for n in (2, 10) for i in (0, 999)}
+    assert len(seeds) == len(rearrangement.FAMILIES) * 4  # no two problems share a seed
+    stacked = 0
+    with TabletopWorld() as world:
+        for i in range(5):
+            _, scene, _, _ = rearrangement.problem("stacked-piles", 4, i)
+            world.place(scene.types, scene.positions)
+            world.settle()
+            stacked += max(predicates.stack_heights(world.observe())) > 1
+    assert stacked >= 3
+
+
+@pytest.mark.parametrize("argv", [["--objects", "11"], ["--problems", "0"], ["--run", "x"], ["--obs-noise", "-2"],
+                                  ["--actions", "nope"]])
+def test_bad_input_is_one_line_and_exit_2(tmp_path, capsys, argv):
+    assert rearrangement.main([*argv, "--out", str(tmp_path)]) == 2
+    err = capsys.readouterr().err.strip()
+    assert err.startswith("error: ") and "\n" not in err
