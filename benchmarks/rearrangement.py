@@ -142,7 +142,8 @@ def markdown(summary: dict, meta: dict) -> str:
         f"Command: `{meta['command']}`  ",
         f"Machine: {machine_text(meta['machine'])}; code {meta['git_head']}; planner {meta['planner']}; "
         f"learned model {meta['run'] or 'default_model'}, domain {meta['domain'] or 'default_model/domain'}, "
-        f"--actions {meta['actions']}, observation noise {meta['obs_noise_mm']:g} mm.",
+        f"--actions {meta['actions']}, observation noise {meta['obs_noise_mm']:g} mm, "
+        f"at most {meta['max_replans']} replans.",
         "",
         "Success is physical (towers stand / resting relations equal the goal scene's); within 5 cm "
         "(goal scenes only): mean share of objects within 5 cm of their goal position; steps / reference: executed "
@@ -176,6 +177,7 @@ def parse_args(argv=None):
                    help="learned operators the planner may use (planning.learned.ACTION_SETS)")
     p.add_argument("--obs-noise", type=float, default=0.0, metavar="MM",
                    help="Gaussian noise (mm) on the positions (and yaw) the domains observe")
+    p.add_argument("--max-replans", type=int, default=3, help="replanning rounds per problem (planning.solve's default: 3)")
     p.add_argument("--workers", type=int, default=1)
     p.add_argument("--quick", action="store_true", help="a few 3-object problems (the default test run)")
     p.add_argument("--name", default=None, help="results name (default rearrangement, or rearrangement_quick)")
@@ -228,7 +230,11 @@ def main(argv=None) -> int:
     if not (np.isfinite(args.obs_noise) and args.obs_noise >= 0):
         print("error: --obs-noise must be a finite number of millimetres >= 0", file=sys.stderr)
         return 2
+    if args.max_replans < 0:
+        print("error: --max-replans must be >= 0", file=sys.stderr)
+        return 2
     noise = f"|noise={args.obs_noise:g}mm" if args.obs_noise else ""
+    noise += f"|replans={args.max_replans}" if args.max_replans != 3 else ""
     model_id = "|".join(learned_paths + (args.actions,)) + noise if learned_paths else ""
     tag = lambda d: model_id if d == "learned" else "reference" + noise  # noqa: E731
     done = {}
@@ -240,7 +246,8 @@ def main(argv=None) -> int:
     todo = [(f, n, i, d) for f in args.families for n in args.objects
             for i in range(args.first, args.first + args.problems) for d in domains]
     pending = [t for t in todo if (*t, tag(t[3])) not in done]
-    options = dict(planner=args.planner, timeout=args.timeout, actions=args.actions, obs_noise=args.obs_noise / 1000)
+    options = dict(planner=args.planner, timeout=args.timeout, actions=args.actions, obs_noise=args.obs_noise / 1000,
+                   max_replans=args.max_replans)
     from tqdm import tqdm
 
     with raw.open("a") as log:
@@ -262,7 +269,8 @@ def main(argv=None) -> int:
     summary = summarise(rows)
     meta = {"command": "python -m benchmarks.rearrangement " + " ".join(argv if argv is not None else sys.argv[1:]),
             "machine": machine(), "git_head": git_head(), "planner": args.planner, "run": args.run,
-            "domain": args.domain, "actions": args.actions, "obs_noise_mm": args.obs_noise, "families": args.families, "objects": args.objects,
+            "domain": args.domain, "actions": args.actions, "obs_noise_mm": args.obs_noise,
+            "max_replans": args.max_replans, "families": args.families, "objects": args.objects,
             "problem_indices": [args.first, args.first + args.problems - 1]}
     (out / f"{args.name}.json").write_text(json.dumps({"meta": meta, "summary": summary, "rows": rows}, indent=1))
     (out / f"{args.name}.md").write_text(markdown(summary, meta))
