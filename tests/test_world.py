@@ -93,7 +93,8 @@ def test_short_block_grasped_off_centre_misses(world):
 
 def test_invalid_actions_are_rejected(world):
     world.place([SHORT, SHORT], [(0.6, -0.2, Z + 0.025), (0.75, 0.2, Z + 0.025)])
-    for bad in (Action(0, 0, 0, 0), Action(0, 0, 2, 0), Action(0, 2, 1, 0)):
+    # grasp == target is the table placement, whose release offset must be 0
+    for bad in (Action(0, 0, 0, 1), Action(0, 0, 2, 0), Action(0, 2, 1, 0)):
         with pytest.raises(ValueError):
             world.execute(bad)
 
