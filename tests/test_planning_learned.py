@@ -69,3 +69,25 @@ def test_a_domain_without_centred_operators(default):
         centred_only(off_centre)
     adapter = LearnedAdapter(model, off_centre, goal_features, towers)  # centred-first: all of them
     assert adapter.action_sets == [off_centre]
+
+
+def test_cost_action_set_plans_with_costs_from_outcome_probabilities(default):
+    from planning.execute import plan_preferred
+    from symbolic.pddl import operator_cost
+
+    model, ops, goal_features, towers = default
+    adapter = LearnedAdapter(model, ops, goal_features, towers, actions="cost")
+    assert adapter.action_sets == [ops]
+    (metric,) = adapter.domain.quality_metrics
+    costs = {a.name: int(str(c)) for a, c in metric.costs.items()}
+    assert costs == {op.name: operator_cost(op) for op in ops}
+    assert min(costs.values()) >= 1 and operator_cost(replace(ops.operators[0], probability=1.0)) == 1
+    assert operator_cost(replace(ops.operators[0], probability=0.5)) == 8
+    scene = goals.random_scene(4, 2)
+    with TabletopWorld() as world:
+        world.place(scene.types, scene.positions)
+        world.settle()
+        start = world.observe()
+    _, result, _, _ = plan_preferred(adapter, start)
+    assert result.status == "solved" and len(result.actions) >= 3  # a 4-tower from a flat scene
+    assert {name for name, _ in result.actions} <= set(costs)
