@@ -17,6 +17,8 @@ Phases of one action and what is measured:
    firm grip would hold it).
 3. lift: the palm rises `lift_height`; blocks resting on the grasped one ride along or
    slide off as friction decides. `effect[:, :3]` = position change over this phase.
+   The table placement (`Action.put_down`, ours) is the same skill with another target: the
+   free table spot nearest to the block's own place (`free_table_spot`).
 4. carry: up to a safe height, across, down to the hover pose above the target: the held
    block's bottom `hover_gap` above the highest object under it. With nothing riding on
    the held block this free-space move is instantaneous in the fast mode (nothing can
@@ -389,7 +391,7 @@ class TabletopWorld:
 
     def free_table_spot(self, index: int, exclude=(), origin=None, margin: float = TABLE_MARGIN) -> np.ndarray:
         """(x, y) for the centre of block `index` on the table: of the spots on a TABLE_GRID
-        grid over the workspace where its footprint (as it is oriented now) keeps `margin`
+        grid over WIDE_WORKSPACE where its footprint (as it is oriented now) keeps `margin`
         clear of every other block's bounding box (blocks in `exclude` aside), the one
         nearest to `origin` (default: where the block is now); ties go to the lower x, then
         y. Deterministic; TableFullError when no spot is free."""
