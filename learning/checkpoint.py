@@ -68,3 +68,16 @@ def load_model(path, expect_kind: str | None = None):
     model.eval()
     meta = {k: v for k, v in ckpt.items() if k not in ("model", "optimizer", "generator")}
     return model, meta
+
+
+def fingerprint(model) -> str:
+    """First 16 hex digits of the sha256 of the model's weights (names and bytes, in state-dict
+    order): the same for a run's model.pt and its export, different for any other weights.
+    symbolic.extract records it in the domain so that planning refuses a mismatched pair."""
+    import hashlib
+
+    h = hashlib.sha256()
+    for name, tensor in model.state_dict().items():
+        h.update(name.encode())
+        h.update(tensor.detach().cpu().contiguous().numpy().tobytes())
+    return h.hexdigest()[:16]

@@ -129,7 +129,14 @@ def load_learned(cfg: SolveConfig):
         if not path.is_file():
             raise ValueError(f"{path} does not exist")
     model, _ = load_model(model_path)
-    return model, OperatorSet.load(ops_path)
+    ops = OperatorSet.load(ops_path)
+    from learning.checkpoint import fingerprint
+
+    recorded, mine = ops.stats.get("model_fingerprint"), fingerprint(model)
+    if recorded is not None and recorded != mine:  # domains extracted before fingerprints pass
+        raise ValueError(f"{ops_path} was extracted from another model (weights {recorded}; "
+                         f"{model_path} has {mine}): give the model the domain was extracted from")
+    return model, ops
 
 
 def solve(cfg: SolveConfig) -> int:

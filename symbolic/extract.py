@@ -77,7 +77,13 @@ def load_encoder(run_dir: str | Path) -> EncodeFn:
         model, _meta = load_model(path)
     except ValueError as e:  # CheckpointError: one line naming the file
         raise ExtractError(str(e)) from None
-    return lambda features, mask, action: encode(model, features, mask, action)
+    from learning.checkpoint import fingerprint
+
+    def encode_fn(features, mask, action):
+        return encode(model, features, mask, action)
+
+    encode_fn.fingerprint = fingerprint(model)  # recorded in the domain (operators.json stats)
+    return encode_fn
 
 
 def load_transitions(data_dir: str | Path) -> dict:
@@ -209,6 +215,8 @@ def run(cfg: ExtractConfig) -> dict:
         raise ExtractError(f"{cfg.data}: the decision trees yield no operator (every leaf is "
                            f"'no change' or has fewer than --min-support {cfg.min_support} "
                            f"transitions)", code=3)
+    if getattr(encode_fn, "fingerprint", None):
+        ops = replace(ops, stats={**ops.stats, "model_fingerprint": encode_fn.fingerprint})
     heldout = None if test is None else exact_match(ops, test)
     if heldout is not None:
         ops = replace(ops, stats={**ops.stats, "heldout_exact_match": heldout,

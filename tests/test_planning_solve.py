@@ -133,3 +133,21 @@ def test_plan_monitor_goes_on_when_the_rest_of_the_plan_still_works(monitor, rep
     assert not report.steps[0].match and "on(o3, o4)" in report.steps[0].observed
     assert report.steps[0].plan_still_valid is (monitor == "plan")
     assert report.success and report.replans == replans
+
+
+def test_a_domain_from_another_model_is_refused(tmp_path, capsys):
+    import torch
+
+    from learning.default import DEFAULT_DOMAIN, DEFAULT_RUN
+
+    ckpt = torch.load(DEFAULT_RUN / "model.pt", weights_only=False)
+    name = next(iter(ckpt["model"]))
+    ckpt["model"][name] = ckpt["model"][name] + 0.01  # same sizes, other weights
+    other = tmp_path / "other"
+    other.mkdir()
+    torch.save(ckpt, other / "model.pt")
+    argv = ["--objects", "3", "--goal", "o0 o1", "--domain", str(DEFAULT_DOMAIN), "--out", str(tmp_path / "o")]
+    assert solve.main(["--run", str(other), *argv]) == 2
+    err = capsys.readouterr().err.strip()
+    assert "extracted from another model" in err and "\n" not in err
+    assert solve.main(["--run", str(DEFAULT_RUN), *argv]) == 0  # the pair it was extracted from
