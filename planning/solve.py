@@ -55,6 +55,7 @@ class SolveConfig:
     monitor: str = "plan"  # replan when the rest of the plan no longer reaches the goal ("plan") or on any mismatch ("state")
     render: bool = False  # write PNGs of the initial, goal and final scenes and a GIF
     out: str = "plans/latest"
+    force: bool = False  # replace the outputs of another run (other arguments) in --out
 
 
 def parse_args(argv=None) -> SolveConfig:
@@ -89,6 +90,8 @@ def parse_args(argv=None) -> SolveConfig:
                    help="replan when the rest of the plan fails from the observed state (plan) or on any mismatch (state)")
     p.add_argument("--render", action="store_true")
     p.add_argument("--out", default=d.out)
+    p.add_argument("--force", action="store_true",
+                   help="replace the outputs of another run (other arguments) in --out")
     a = p.parse_args(argv)
     return SolveConfig(**{k: getattr(a, k) for k in SolveConfig.__dataclass_fields__})
 
@@ -162,7 +165,7 @@ def solve(cfg: SolveConfig) -> int:
             goal = goals.Goal(towers=tuple(goals.parse_goal(cfg.goal, len(scene.types))))
         towers = list(goal.towers)
         learned = None if cfg.reference else load_learned(cfg)
-        out.mkdir(parents=True, exist_ok=True)
+        _prepare_out(out, cfg)
     except (ValueError, OSError) as err:
         print(f"error: {err}", file=sys.stderr)
         return EXIT_BAD_INPUT
@@ -181,7 +184,7 @@ def solve(cfg: SolveConfig) -> int:
                 goal_features = goals.build_goal_scene(goal_world, scene, towers, seed=cfg.seed)
         except goals.GoalError as err:
             print(f"error: {err}", file=sys.stderr)
-            return EXIT_BAD_INPUT
+            return _discard(out, EXIT_BAD_INPUT)  # a refused problem leaves no outputs
         goal_image = render(goal_world) if cfg.render else None
 
     with TabletopWorld() as world:
@@ -190,7 +193,7 @@ def solve(cfg: SolveConfig) -> int:
                 goals.place_resting(world, scene, f"scene {cfg.scene}")
             except goals.GoalError as err:
                 print(f"error: {err}", file=sys.stderr)
-                return EXIT_BAD_INPUT
+                return _discard(out, EXIT_BAD_INPUT)  # a refused problem leaves no outputs
         else:
             world.place(scene.types, scene.positions, scene.orientations)
             world.settle()
@@ -205,7 +208,7 @@ def solve(cfg: SolveConfig) -> int:
                                          cfg.actions)
         except ValueError as err:
             print(f"error: {err}", file=sys.stderr)
-            return EXIT_BAD_INPUT
+            return _discard(out, EXIT_BAD_INPUT)  # a refused problem leaves no outputs
         frames = [render(world)] if cfg.render else []
         from symbolic.pddl import write_problem
 
@@ -261,8 +264,60 @@ def solve(cfg: SolveConfig) -> int:
     return code
 
 
+OUTPUTS = ("config.json", "problem.pddl", "plan.txt", "report.json", "initial.png", "goal.png", "final.png",
+           "execution.gif")
+
+
+def _comparable(config: dict) -> dict:
+    return {k: v for k, v in config.items() if k not in ("out", "force")}
+
+
+def _prepare_out(out: pathlib.Path, cfg: SolveConfig) -> None:
+    """One folder per run: a folder holding another run's outputs (its config.json has other
+    arguments) is refused unless --force; this run's files from a previous run are removed
+    first, so none is left behind (e.g. pictures of a run with --render). Other files stay."""
+    if out.exists() and not out.is_dir():
+        raise ValueError(f"--out {out} is a file, not a folder")
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+    except OSError as err:
+        raise ValueError(f"cannot create --out {out}: {err.strerror}") from None
+    if not os.access(out, os.W_OK):
+        raise ValueError(f"--out {out} is not writable")
+    previous = out / "config.json"
+    if previous.exists() and not cfg.force:
+        try:
+            theirs = json.loads(previous.read_text())
+        except (OSError, json.JSONDecodeError):
+            theirs = None
+        mine = json.loads(json.dumps(asdict(cfg), default=str))
+        if not isinstance(theirs, dict) or _comparable(theirs) != _comparable(mine):
+            raise ValueError(f"--out {out} holds the outputs of another run (its config.json has other "
+                             "arguments); pass --force to replace them, or choose another folder")
+    for name in OUTPUTS:
+        (out / name).unlink(missing_ok=True)
+    _PREPARED.add(out.resolve())
+
+
+_PREPARED: set = set()  # output folders this process has taken over (only those are ever cleared)
+
+
+def _discard(out: pathlib.Path, code: int) -> int:
+    for name in OUTPUTS:
+        (out / name).unlink(missing_ok=True)
+    return code
+
+
 def main(argv=None) -> int:
-    return solve(parse_args(argv))
+    cfg = parse_args(argv)
+    try:
+        return solve(cfg)
+    except KeyboardInterrupt:
+        out = pathlib.Path(cfg.out)
+        if out.is_dir() and out.resolve() in _PREPARED:  # a run cut short leaves no partial outputs
+            _discard(out, 130)
+        print(f"planning.solve: interrupted; the outputs in {out} were removed", file=sys.stderr)
+        return 130
 
 
 if __name__ == "__main__":

@@ -151,3 +151,36 @@ def test_a_domain_from_another_model_is_refused(tmp_path, capsys):
     err = capsys.readouterr().err.strip()
     assert "extracted from another model" in err and "\n" not in err
     assert solve.main(["--run", str(DEFAULT_RUN), *argv]) == 0  # the pair it was extracted from
+
+
+def test_one_output_folder_per_run(tmp_path, capsys):
+    out = tmp_path / "o"
+    base = ["--reference", "--objects", "3", "--seed", "1", "--out", str(out)]
+    assert solve.main([*base, "--goal", "o0 o1", "--execute", "--render"]) == 0
+    assert (out / "final.png").exists()
+    assert solve.main([*base, "--goal", "o1 o2"]) == 2  # other arguments: refused, nothing touched
+    err = capsys.readouterr().err.strip()
+    assert "holds the outputs of another run" in err and "\n" not in err
+    assert (out / "final.png").exists() and json.loads((out / "config.json").read_text())["goal"] == ["o0 o1"]
+    assert solve.main([*base, "--goal", "o1 o2", "--force"]) == 0  # replaced, no stale pictures left
+    assert not (out / "final.png").exists() and json.loads((out / "config.json").read_text())["goal"] == ["o1 o2"]
+    (out / "notes.txt").write_text("mine")
+    assert solve.main([*base, "--goal", "o1 o2", "--force"]) == 0
+    assert (out / "notes.txt").read_text() == "mine"  # files that are not a run's outputs stay
+    blocker = tmp_path / "file"
+    blocker.write_text("x")
+    assert solve.main([*base[:-1], str(blocker), "--goal", "o0 o1"]) == 2
+    assert "is a file" in capsys.readouterr().err
+
+
+def test_ctrl_c_exits_130_and_leaves_no_partial_outputs(tmp_path, capsys, monkeypatch):
+    out = tmp_path / "o"
+
+    def interrupted(*args, **kwargs):
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(execute, "run", interrupted)
+    assert solve.main(["--reference", "--objects", "3", "--goal", "o0 o1", "--execute", "--out", str(out)]) == 130
+    err = capsys.readouterr().err.strip()
+    assert "interrupted" in err and "\n" not in err
+    assert not any(out.iterdir())
