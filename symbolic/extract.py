@@ -17,6 +17,8 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
+import os
 import sys
 import time
 from dataclasses import asdict, dataclass, replace
@@ -234,7 +236,7 @@ def run(cfg: ExtractConfig) -> dict:
 
 def parse_args(argv=None) -> ExtractConfig:
     d = ExtractConfig("", "", "")
-    p = argparse.ArgumentParser(prog="python -m symbolic.extract", description=__doc__.split("\n")[0])
+    p = _Parser(prog="python -m symbolic.extract", description=__doc__.split("\n")[0])
     p.add_argument("--run", default=None,
                    help="training run folder with model.pt (default: the embedded default_model/)")
     p.add_argument("--data", required=True, help="transition dataset folder (perception.collect)")
@@ -257,8 +259,25 @@ def parse_args(argv=None) -> ExtractConfig:
     p.add_argument("--seed", type=int, default=d.seed)
     p.add_argument("--no-progress", action="store_true")
     a = p.parse_args(argv)
-    if a.min_support < 1:
-        p.error("--min-support must be >= 1")
+    checks = [(a.min_support >= 1, "--min-support must be >= 1"),
+              (a.max_depth >= 0, "--max-depth must be >= 0 (0: unlimited)"),
+              (math.isfinite(a.min_gain) and a.min_gain >= 0, "--min-gain must be a finite number >= 0"),
+              (0 <= a.min_probability <= 1, "--min-probability must be in 0..1"),
+              (0 <= a.merge_tolerance <= 1, "--merge-tolerance must be in 0..1"),
+              (0 <= a.holdout < 1, "--holdout must be in [0, 1) (0: no held-out share)"),
+              (a.batch_size >= 1, "--batch-size must be >= 1"),
+              (a.seed >= 0, "--seed must be >= 0")]
+    for ok, message in checks:
+        if not ok:
+            p.error(message)
+    out = Path(a.out)
+    for folder in (out, *out.parents):
+        if folder.exists():
+            if not folder.is_dir():
+                p.error(f"--out {a.out}: {folder} is a file, not a folder")
+            if not os.access(folder, os.W_OK):
+                p.error(f"--out {a.out}: {folder} is not writable")
+            break
     from learning.default import run_or_default
 
     return ExtractConfig(run=run_or_default(a.run), data=a.data, out=a.out,
@@ -271,6 +290,15 @@ def parse_args(argv=None) -> ExtractConfig:
                          batch_size=a.batch_size, seed=a.seed, progress=not a.no_progress)
 
 
+class _Parser(argparse.ArgumentParser):
+    def error(self, message):  # one line, exit 2 (no usage block)
+        print(f"error: {message} (see --help)", file=sys.stderr)
+        raise SystemExit(2)
+
+
+OUTPUTS = ("symbols.npz", "operators.json", "domain.pddl", "domain_prob.pddl", "report.md", "config.json")
+
+
 def main(argv=None) -> int:
     cfg = parse_args(argv)
     try:
@@ -278,6 +306,11 @@ def main(argv=None) -> int:
     except ExtractError as e:
         print(f"error: {e}", file=sys.stderr)
         return e.code
+    except KeyboardInterrupt:  # no half domain (operators.json without domain.pddl) is left behind
+        for name in OUTPUTS:
+            (Path(cfg.out) / name).unlink(missing_ok=True)
+        print(f"symbolic.extract: interrupted; nothing was kept in {cfg.out}", file=sys.stderr)
+        return 130
     print(f"wrote {', '.join(str(p) for p in paths.values())}")
     return 0
 

@@ -460,3 +460,38 @@ def test_extract_reports_when_no_operator_is_learned(fake_run, monkeypatch, caps
     assert ex.main(["--run", str(run), "--data", str(data), "--out", str(out), "--no-progress"]) == 3
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and "no operator" in err[0]
+
+
+@pytest.mark.parametrize("flag, value, expect", [
+    ("--max-depth", "-3", "--max-depth must be >= 0"), ("--min-probability", "-1", "--min-probability"),
+    ("--holdout", "2", "--holdout must be in [0, 1)"), ("--min-gain", "nan", "--min-gain"),
+    ("--batch-size", "0", "--batch-size"), ("--min-support", "0", "--min-support"),
+    ("--max-depth", "x", "invalid int value")])
+def test_extract_bad_numbers_are_one_line_and_exit_2(tmp_path, capsys, flag, value, expect):
+    from symbolic.extract import main
+    with pytest.raises(SystemExit) as e:
+        main(["--data", str(tmp_path), "--out", str(tmp_path / "out"), flag, value])
+    assert e.value.code == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and expect in err[0]
+    assert not (tmp_path / "out").exists()
+
+
+def test_extract_out_under_a_file_is_one_line(tmp_path, capsys):
+    from symbolic.extract import main
+    (tmp_path / "file").write_text("x")
+    with pytest.raises(SystemExit) as e:
+        main(["--data", str(tmp_path), "--out", str(tmp_path / "file" / "sub")])
+    assert e.value.code == 2 and "is a file" in capsys.readouterr().err
+
+
+def test_interrupted_extraction_keeps_no_half_domain(fake_run, monkeypatch, capsys):
+    ex, run, data, out = fake_run
+
+    def interrupted(*args, **kwargs):
+        raise KeyboardInterrupt
+    monkeypatch.setattr(ex, "write_domain", interrupted)  # operators.json is written, then Ctrl-C
+    assert ex.main(["--run", str(run), "--data", str(data), "--out", str(out), "--no-progress"]) == 130
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "interrupted" in err[0]
+    assert not any(out.iterdir())
