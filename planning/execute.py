@@ -36,7 +36,7 @@ import numpy as np
 
 from perception.world import Action, TableFullError, TabletopWorld
 from planning.goals import Goal
-from planning.planner import forbid, plan, plan_reaches_goal, predicted_atoms, pretty
+from planning.planner import forbid, plan, plan_reaches_goal, predicted_trajectory, pretty
 
 MONITORS = ("plan", "state")
 
@@ -132,7 +132,7 @@ def run(world: TabletopWorld, adapter, goal, goal_features: np.ndarray | None = 
         if not result.actions:  # the goal holds symbolically already
             break
         try:  # the domain's own successor function, step by step, before the robot moves
-            predictions = [predicted_atoms(problem, result.actions[: k + 1]) for k in range(len(result.actions))]
+            predictions = predicted_trajectory(problem, result.actions)
         except ValueError as err:  # a plan unified-planning's simulator rejects
             report.status, report.message = "planner-failed", f"invalid plan: {err}"
             break

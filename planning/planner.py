@@ -2,7 +2,7 @@
 
 `plan()` runs Fast Downward (`symbolic.pddl.SEARCH`, through up-fast-downward) or pyperplan (with the
 problem compiled down to what it supports) by way of `symbolic.pddl.solve`.
-`predicted_atoms()` applies plan steps with unified-planning's SequentialSimulator: the
+`predicted_trajectory()` (and `predicted_atoms()`) apply plan steps with unified-planning's SequentialSimulator: the
 state the domain predicts, compared with what the robot then observes.
 """
 
@@ -77,6 +77,22 @@ def plan_reaches_goal(problem: up.Problem, steps) -> bool:
     with up.SequentialSimulator(problem) as sim:
         state, _ = _apply_steps(sim, problem, steps)
         return state is not None and bool(sim.is_goal(state))
+
+
+def predicted_trajectory(problem: up.Problem, steps) -> list[set[str]]:
+    """The atoms the domain predicts after each of `steps` ((name, args)) applied one after
+    another from the initial state (one simulator pass: the same as `predicted_atoms` of every
+    prefix, without simulating each prefix again)."""
+    out = []
+    with up.SequentialSimulator(problem) as sim:
+        state = sim.get_initial_state()
+        for name, args in steps:
+            act, params = problem.action(name), [problem.object(a) for a in args]
+            if not sim.is_applicable(state, act, params):
+                raise ValueError(f"plan step {name}{tuple(args)} is not applicable in the domain")
+            state = sim.apply(state, act, params)
+            out.append(true_atoms(state, problem))
+    return out
 
 
 def predicted_atoms(problem: up.Problem, plan_prefix) -> set[str]:

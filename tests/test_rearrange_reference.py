@@ -288,3 +288,17 @@ def test_start_scene_that_does_not_rest_is_refused(tmp_path, capsys, positions, 
     scene = write_scene(tmp_path / "s.json", ("short", "short"), positions)
     assert solve.main(["--reference", "--scene", scene, "--goal", "o0 o1", "--out", str(tmp_path / "o")]) == 2
     assert expect in one_line_error(capsys)
+
+
+def test_predicted_trajectory_equals_the_prediction_of_every_prefix():
+    from planning import reference
+    from planning.planner import plan, predicted_atoms, predicted_trajectory
+
+    f = features((SHORT,) * 4, ((0.6, -0.2, ON_TABLE), (0.8, 0.2, ON_TABLE), (0.6, 0.3, ON_TABLE),
+                                (0.6, -0.2, ON_SHORT)))
+    problem = reference.reference_problem(f, [(1, 0, 2, 3)])
+    steps = plan(problem).actions
+    assert len(steps) >= 3
+    assert predicted_trajectory(problem, steps) == [predicted_atoms(problem, steps[:k + 1]) for k in range(len(steps))]
+    with pytest.raises(ValueError, match="not applicable"):
+        predicted_trajectory(problem, [("stack", ("o0", "o1"))])  # o3 stands on o0
