@@ -39,16 +39,18 @@ ACTION_SETS = ("centred-first", "all", "centred", "cost")
 
 
 def centred_only(operators):
-    """The operators learned for the centred action kind (g=0, r=0), executed as such.
+    """The operators learned for the centred action kind (g=0, r=0) and for the table
+    placement grasped at the centre (g=0), executed as such.
 
     The goal scene is a centred tower, but the learned symbols barely tell a block resting
     centred on another from one resting 7.5 cm off its centre (on a long block's end, or
     leaning on a short one): a plan through off-centre operators then reaches the goal
     symbolically and not physically. Planning with the centred kind only is the
     stacking skill of the paper's action space; the operators themselves stay as learned.
-    A centred action always puts the block on top of another, so a wrong stack cannot be
-    undone with it alone: `actions="centred-first"` (the default) plans with the centred
-    operators and falls back to all operators when that finds no plan.
+    Without a put-down in the domain a centred action always puts the block on top of
+    another, so a wrong stack cannot be undone with it alone: `actions="centred-first"` (the
+    default) plans with the centred operators and falls back to all operators when that
+    finds no plan.
     """
     from dataclasses import replace
 
