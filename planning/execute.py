@@ -115,7 +115,7 @@ def run(world: TabletopWorld, adapter, goal, goal_features: np.ndarray | None = 
     features = observe()
     executed = 0
     exec_start = None
-    failed: dict[frozenset, set] = {}  # observed atoms -> ground actions that changed nothing there
+    failed: dict[frozenset, set] = {}  # observed atoms -> ground actions whose outcome broke the plan there
     for attempt in range(max_replans + 1):
         banned = sorted(failed.get(frozenset(adapter.atoms(features)), ()))
         problem, result, seconds, fallback = plan_preferred(adapter, features, planner, timeout, banned)
