@@ -11,7 +11,10 @@ the previous file as it was.
 """
 from __future__ import annotations
 
+import contextlib
 import os
+import signal
+import threading
 
 import torch
 
@@ -22,22 +25,41 @@ class CheckpointError(ValueError):
     pass
 
 
+@contextlib.contextmanager
+def _interrupts_deferred():
+    """Ctrl-C (SIGINT) waits until the block is done, then raises KeyboardInterrupt: torch's
+    zip writer interrupted mid-record raises its own RuntimeError or aborts the process.
+    Only in the main thread (where Python handles signals); elsewhere the block runs as is."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    pending = []
+    previous = signal.signal(signal.SIGINT, lambda signum, frame: pending.append(signum))
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGINT, previous)
+    if pending and previous not in (signal.SIG_IGN, None):
+        raise KeyboardInterrupt
+
+
 def save(path, model: EffectModel, **extra) -> None:
     ckpt = {"model_config": config_dict(model.config), "model": model.state_dict(),
             "normaliser": model.normaliser(), **extra}
     tmp = f"{path}.tmp"
-    try:
-        with open(tmp, "wb") as f:
-            torch.save(ckpt, f)
-            f.flush()
-            os.fsync(f.fileno())  # on disk before it replaces the previous checkpoint
-        os.replace(tmp, path)
-    except BaseException:  # incl. Ctrl-C mid-write: the previous checkpoint stays as it was
+    with _interrupts_deferred():  # a Ctrl-C during the save is raised once the file is in place
         try:
-            os.remove(tmp)
-        except OSError:
-            pass
-        raise
+            with open(tmp, "wb") as f:
+                torch.save(ckpt, f)
+                f.flush()
+                os.fsync(f.fileno())  # on disk before it replaces the previous checkpoint
+            os.replace(tmp, path)
+        except BaseException:  # a failed write: the previous checkpoint stays as it was
+            try:
+                os.remove(tmp)
+            except OSError:
+                pass
+            raise
 
 
 def load(path) -> dict:
