@@ -45,3 +45,27 @@ def git_head(*paths: str) -> str | None:
     if head.returncode != 0:
         return None
     return head.stdout.strip() + ("+dirty" if dirty.stdout.strip() else "")
+
+
+def median_p95(values) -> tuple[float | None, float | None]:
+    """Median and 95th percentile of `values` (None, None when there are none)."""
+    import numpy as np
+
+    values = list(values)
+    if not values:
+        return None, None
+    return float(np.median(values)), float(np.percentile(values, 95))
+
+
+def load_learned(run: str | None, domain: str | None):
+    """(model, operators) of `run` / `domain` (both None: the embedded default), as
+    planning.solve loads them; None after printing a one-line error for the user."""
+    import sys
+
+    from planning.solve import SolveConfig, load_learned as load
+
+    try:
+        return load(SolveConfig(run=run, domain=domain))
+    except ValueError as err:
+        print(f"error: {err}", file=sys.stderr)
+        return None

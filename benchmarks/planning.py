@@ -26,7 +26,7 @@ import pathlib
 import sys
 import numpy as np
 
-from benchmarks.common import git_head, machine, machine_text
+from benchmarks.common import git_head, load_learned, machine, machine_text, median_p95
 
 RESULTS = pathlib.Path(__file__).resolve().parent / "results"
 SEED_BASE = 10_000
@@ -71,8 +71,7 @@ def summarise(rows: list[dict]) -> dict:
                 "plan_found_rate": len(found) / len(sel),
                 "plan_length_over_min": float(np.mean([r["plan_length"] / max(r["min_moves"], 1) for r in found])) if found else None,
                 "mean_replans": float(np.mean([r["replans"] for r in sel])),
-                "planning_s_median": float(np.median(times)) if times else None,
-                "planning_s_p95": float(np.percentile(times, 95)) if times else None,
+                **dict(zip(("planning_s_median", "planning_s_p95"), median_p95(times))),
             }
     return out
 
@@ -137,12 +136,8 @@ def main(argv=None) -> int:
         if not args.run or not args.domain:
             print("error: give --run and --domain, or --reference-only", file=sys.stderr)
             return 2
-        from planning.solve import SolveConfig, load_learned
-
-        try:
-            learned = load_learned(SolveConfig(run=args.run, domain=args.domain))
-        except ValueError as err:
-            print(f"error: {err}", file=sys.stderr)
+        learned = load_learned(args.run, args.domain)
+        if learned is None:
             return 2
         domains = ["learned", "reference"]
 

@@ -24,7 +24,7 @@ import time
 
 import numpy as np
 
-from benchmarks.common import git_head, machine, machine_text
+from benchmarks.common import git_head, load_learned, machine, machine_text, median_p95
 
 RESULTS = pathlib.Path(__file__).resolve().parent / "results"
 SEED_BASE = 70_000
@@ -68,12 +68,11 @@ def summarise(rows) -> dict:
     out = {}
     for n in sorted({r["objects"] for r in rows}):
         sel = [r for r in rows if r["objects"] == n]
-        t = [r["planning_s"] for r in sel]
-        b = [r["problem_build_s"] for r in sel]
+        median, p95 = median_p95(r["planning_s"] for r in sel)
         solved = [r for r in sel if r["status"] == "solved"]
         out[str(n)] = {"objects": n, "scenes": len(sel), "solved": len(solved) / len(sel),
-                       "planning_s_median": float(np.median(t)), "planning_s_p95": float(np.percentile(t, 95)),
-                       "build_s_median": float(np.median(b)),
+                       "planning_s_median": median, "planning_s_p95": p95,
+                       "build_s_median": median_p95(r["problem_build_s"] for r in sel)[0],
                        "plan_length_median": float(np.median([r["plan_length"] for r in solved])) if solved else None}
     return out
 
@@ -111,12 +110,9 @@ def main(argv=None) -> int:
         print("error: give both --run and --domain, or neither for the embedded default", file=sys.stderr)
         return 2
     from perception.world import TabletopWorld
-    from planning.solve import SolveConfig, load_learned
 
-    try:
-        learned = load_learned(SolveConfig(run=args.run, domain=args.domain))
-    except ValueError as err:
-        print(f"error: {err}", file=sys.stderr)
+    learned = load_learned(args.run, args.domain)
+    if learned is None:
         return 2
     rows = []
     with TabletopWorld() as goal_world, TabletopWorld() as world:

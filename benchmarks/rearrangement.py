@@ -38,7 +38,7 @@ import sys
 
 import numpy as np
 
-from benchmarks.common import git_head, machine, machine_text
+from benchmarks.common import git_head, load_learned, machine, machine_text, median_p95
 
 RESULTS = pathlib.Path(__file__).resolve().parent / "results"
 FAMILIES = ("flat-towers", "stacked-towers", "stacked-piles") + tuple(f"random-k{k}" for k in range(1, 6))
@@ -73,14 +73,13 @@ def _goal_scene(world, family: str, scene, goal_seed: int):
 _WORKER = {}
 
 
-def _init_worker(learned_paths, options):
+def _init_worker(learned_paths, options, learned=None):
+    """A problem runner's state: its worlds and the learned pair (loaded here in a pool
+    worker; given by the main process when it runs the problems itself)."""
     from perception.world import TabletopWorld
 
-    learned = None
-    if learned_paths is not None:
-        from planning.solve import SolveConfig, load_learned
-
-        learned = load_learned(SolveConfig(run=learned_paths[0], domain=learned_paths[1]))
+    if learned is None and learned_paths is not None:
+        learned = load_learned(*learned_paths)
     _WORKER.update(learned=learned, options=options, worlds=(TabletopWorld(), TabletopWorld()))
 
 
@@ -129,8 +128,7 @@ def summarise(rows: list[dict]) -> dict:
                     "plan_found_rate": float(np.mean([r["plan_found"] for r in sel])),
                     "steps_over_reference": float(np.mean(ratios)) if ratios else None,
                     "mean_replans": float(np.mean([r["replans"] for r in sel])),
-                    "planning_s_median": float(np.median(times)) if times else None,
-                    "planning_s_p95": float(np.percentile(times, 95)) if times else None,
+                    **dict(zip(("planning_s_median", "planning_s_p95"), median_p95(times))),
                 }
     return out
 
@@ -207,17 +205,13 @@ def main(argv=None) -> int:
         print("error: give both --run and --domain, or neither for the embedded default", file=sys.stderr)
         return 2
     domains = ["reference"] if args.reference_only else ["learned", "reference"]
-    learned_paths = None
+    learned_paths = learned = None
     if not args.reference_only:
         from learning.default import domain_or_default, run_or_default
 
         learned_paths = (str(run_or_default(args.run)), str(domain_or_default(args.domain)))
-        from planning.solve import SolveConfig, load_learned
-
-        try:
-            load_learned(SolveConfig(run=learned_paths[0], domain=learned_paths[1]))
-        except ValueError as err:
-            print(f"error: {err}", file=sys.stderr)
+        learned = load_learned(*learned_paths)  # checked before any problem runs
+        if learned is None:
             return 2
     out = pathlib.Path(args.out)
     raw = out / "raw" / f"{args.name}.jsonl"
@@ -258,7 +252,7 @@ def main(argv=None) -> int:
             done[(row["family"], row["objects"], row["index"], row["domain"], row["model"])] = row
 
         if args.workers == 1 or len(pending) <= 1:
-            _init_worker(learned_paths, options)
+            _init_worker(learned_paths, options, learned)
             for task in tqdm(pending, desc="problems", disable=args.quick):
                 keep(_run(task))
         else:

@@ -226,9 +226,10 @@ class SymbolicDataset:
                      "objects_per_sample": {str(k): int(v) for k, v in
                                             sorted(Counter(m.sum(1).tolist()).items())}}
         # a table placement (x == y) is its own kind, r = "table" (symbolic.operators.TABLE_R)
-        r = np.where(self.action[:, 0] == self.action[:, 2], 9, self.action[:, 3])
-        kinds = Counter(zip(self.action[:, 1].tolist(), r.tolist()))
-        out["action_kinds"] = {f"g={g},r={'table' if r == 9 else r}": int(c) for (g, r), c in sorted(kinds.items())}
+        table = self.action[:, 0] == self.action[:, 2]
+        kinds = Counter(f"g={g},r={'table' if t else r}"
+                        for g, r, t in zip(self.action[:, 1].tolist(), self.action[:, 3].tolist(), table.tolist()))
+        out["action_kinds"] = dict(sorted(kinds.items()))
         out["table_placements"] = int((self.action[:, 0] == self.action[:, 2]).sum())
         vecs = self.pre_bits[m]
         strings = Counter("".join("1" if v else "0" for v in row) for row in vecs)

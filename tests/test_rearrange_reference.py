@@ -195,21 +195,17 @@ def test_goal_scene_with_another_block_count_exits_2(tmp_path, capsys):
 
 
 @pytest.mark.sim
-def test_floating_goal_scene_exits_2(tmp_path, capsys):
-    scene = write_scene(tmp_path / "start.json", S3, [(0.6, -0.3, ON_TABLE), (0.75, 0.0, ON_TABLE), (0.6, 0.3, ON_TABLE)])
-    goal = write_scene(tmp_path / "goal.json", S3, [(0.6, -0.3, ON_TABLE), (0.75, 0.0, ON_TABLE + 0.05), (0.6, 0.3, ON_TABLE)])
+@pytest.mark.parametrize("o1, o2, expect", [
+    ((0.75, 0.0, ON_TABLE + 0.05), (0.6, 0.3, ON_TABLE), "o1 moves"),  # floating
+    ((0.75, 0.0, ON_TABLE), (1.5, 0.3, ON_TABLE), "o2 falls off the table"),
+])
+def test_goal_scene_that_does_not_rest_exits_2(tmp_path, capsys, o1, o2, expect):
+    flat = [(0.6, -0.3, ON_TABLE), (0.75, 0.0, ON_TABLE), (0.6, 0.3, ON_TABLE)]
+    scene = write_scene(tmp_path / "start.json", S3, flat)
+    goal = write_scene(tmp_path / "goal.json", S3, [flat[0], o1, o2])
     code, _ = solve_ref(tmp_path, "--scene", scene, "--goal-scene", goal)
     assert code == solve.EXIT_BAD_INPUT
-    assert "o1 moves" in one_line_error(capsys)
-
-
-@pytest.mark.sim
-def test_goal_scene_off_the_table_exits_2(tmp_path, capsys):
-    scene = write_scene(tmp_path / "start.json", S3, [(0.6, -0.3, ON_TABLE), (0.75, 0.0, ON_TABLE), (0.6, 0.3, ON_TABLE)])
-    goal = write_scene(tmp_path / "goal.json", S3, [(0.6, -0.3, ON_TABLE), (0.75, 0.0, ON_TABLE), (1.5, 0.3, ON_TABLE)])
-    code, _ = solve_ref(tmp_path, "--scene", scene, "--goal-scene", goal)
-    assert code == solve.EXIT_BAD_INPUT
-    assert "o2 falls off the table" in one_line_error(capsys)
+    assert expect in one_line_error(capsys)
 
 
 class FullTable:
