@@ -165,6 +165,7 @@ def parse_args(argv=None):
     p.add_argument("--run", help="trained model folder (default: the embedded default model)")
     p.add_argument("--domain", help="extracted domain folder (default: the embedded default domain)")
     p.add_argument("--reference-only", action="store_true")
+    p.add_argument("--learned-only", action="store_true", help="skip the reference domain (e.g. comparing domains)")
     p.add_argument("--families", nargs="+", default=list(FAMILIES), choices=FAMILIES)
     p.add_argument("--objects", type=int, nargs="+", default=list(range(2, 11)))
     p.add_argument("--problems", type=int, default=20, help="problems per family and object count")
@@ -204,7 +205,10 @@ def main(argv=None) -> int:
     if (args.run is None) != (args.domain is None):
         print("error: give both --run and --domain, or neither for the embedded default", file=sys.stderr)
         return 2
-    domains = ["reference"] if args.reference_only else ["learned", "reference"]
+    if args.reference_only and args.learned_only:
+        print("error: --reference-only and --learned-only exclude each other", file=sys.stderr)
+        return 2
+    domains = ["reference"] if args.reference_only else ["learned"] if args.learned_only else ["learned", "reference"]
     learned_paths = learned = None
     if not args.reference_only:
         from learning.default import domain_or_default, run_or_default
