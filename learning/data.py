@@ -1,9 +1,8 @@
 """Transition data for training: loading, checking, the episode split, normalisation.
 
-Reading goes through `perception.dataset.load(path)` when perception provides it; a
-folder without it (or one that loader rejects) may hold the plain form: `*.npz` shards
-with the TransitionData field names as arrays, plus `meta.json`. Any object with the
-TransitionData attributes is accepted by `from_transitions`.
+A folder is read by `perception.dataset.load(path)` (a dataset written by
+`perception.collect`; whatever that loader refuses becomes a one-line DataError). Any
+object with the TransitionData attributes is accepted by `from_transitions`.
 
 Several folders can be given (e.g. the 2, 3 and 4 object sets as the 2-4 set): they are
 padded to the largest object count, episode ids are made unique, and each folder is split
@@ -15,12 +14,10 @@ the training seed, and train/validation/test episodes never overlap.
 """
 from __future__ import annotations
 
-import glob
 import json
 import os
 import zlib
 from dataclasses import dataclass, field
-from types import SimpleNamespace
 
 import numpy as np
 import torch
@@ -30,7 +27,7 @@ from .features import EFFECT_DIM, IN_FEATURES, object_inputs
 FIELDS = ("obj_pre", "obj_post", "mask", "action", "effect", "carry", "grasp_ok", "episode", "step")
 SPLITS = ("train", "val", "test")
 STD_FLOOR = 1e-3
-GROUND_KEYS = ("table_top", "table_top_z", "table_height", "table_z")
+GROUND_KEY = "table_top_z"  # meta.json: height of the table top (m), as perception.collect writes it
 
 
 class DataError(ValueError):
@@ -62,36 +59,11 @@ class Data:
         return self.mask.shape[0]
 
 
-def _read_plain(path: str):
-    shards = sorted(glob.glob(os.path.join(path, "*.npz")))
-    if not shards:
-        raise DataError(f"{path}: no perception dataset and no *.npz shards")
-    parts = []
-    for s in shards:
-        with np.load(s) as z:
-            parts.append({k: z[k] for k in z.files})
-    arrays = {}
-    for k in parts[0]:
-        try:
-            arrays[k] = np.concatenate([p[k] for p in parts])
-        except (KeyError, ValueError):
-            raise DataError(f"{path}: shards disagree on field {k!r}") from None
-    meta = {}
-    meta_path = os.path.join(path, "meta.json")
-    if os.path.isfile(meta_path):
-        try:
-            with open(meta_path) as f:
-                meta = json.load(f)
-        except (OSError, ValueError) as e:
-            raise DataError(f"{meta_path}: unreadable meta ({e})") from None
-    return SimpleNamespace(**arrays, meta=meta)
-
-
 _CACHE: dict = {}  # (abs path, meta.json mtime) -> data; the last few folders read
 
 
 def read(path) -> object:
-    """One folder -> a TransitionData-like object (perception's loader first).
+    """One folder -> a TransitionData (perception.dataset.load).
 
     Folders read again in the same process (e.g. by a benchmark) come from a small cache
     while their meta.json is unchanged."""
@@ -111,18 +83,14 @@ def read(path) -> object:
 
 
 def _read_uncached(path: str):
+    # imported here: perception.dataset imports pybullet (perception.world), which training need not load
+    from perception.dataset import load as perception_load
+
     try:
-        from perception.dataset import load as perception_load
-    except ImportError:
-        perception_load = None
-    if perception_load is not None:
-        try:
-            return perception_load(path)
-        except (Exception, SystemExit) as e:  # noqa: BLE001 - turned into a one-line error
-            if not glob.glob(os.path.join(path, "*.npz")):
-                msg = (str(e).strip().splitlines() or [type(e).__name__])[0]
-                raise DataError(msg if path in msg else f"{path}: {msg}") from None
-    return _read_plain(path)
+        return perception_load(path)
+    except (ValueError, OSError) as e:  # DatasetError is a ValueError; -> one line naming the folder
+        msg = (str(e).strip().splitlines() or [type(e).__name__])[0]
+        raise DataError(msg if path in msg else f"{path}: {msg}") from None
 
 
 def check(d, path: str) -> dict:
@@ -184,10 +152,9 @@ def split_episodes(episode: np.ndarray, seed: int, fractions=(0.8, 0.1)) -> dict
 
 
 def _ground(meta: dict):
-    for k in GROUND_KEYS:
-        v = meta.get(k)
-        if isinstance(v, (int, float)) and not isinstance(v, bool):
-            return float(v)
+    v = meta.get(GROUND_KEY)
+    if isinstance(v, (int, float)) and not isinstance(v, bool):
+        return float(v)
     return None
 
 

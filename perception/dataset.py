@@ -31,7 +31,8 @@ folder, then `os.replace`), so a reader never sees half a file.
 `load(path)` merges the shards into one `TransitionData`, padded to the largest object
 count with a mask, in a fixed order (object count, then shard index). Whatever is wrong
 with the folder raises `DatasetError` (a `ValueError`) with a one-line message that names
-the file and the problem.
+the file and the problem, including a meta.json that disagrees with the shards on disk
+(counts, shard list, finished flags, checksums: `check_shard_list`).
 """
 
 from __future__ import annotations
@@ -274,6 +275,83 @@ def read_meta(folder) -> dict:
     return meta
 
 
+def _shard_files_on_disk(folder: str) -> set[str]:
+    """Relative paths ('/'-separated) of the `.npz` files under folder (temporaries excluded)."""
+    found = set()
+    for root, dirs, files in os.walk(folder):
+        dirs[:] = sorted(d for d in dirs if not d.startswith("."))
+        rel = os.path.relpath(root, folder)
+        for name in files:
+            if name.endswith(".npz") and not name.startswith("."):
+                found.add(name if rel == "." else "/".join((*rel.split(os.sep), name)))
+    return found
+
+
+def check_shard_list(folder, meta: dict, partial: bool = False) -> None:
+    """Check that meta.json's shard list, counts and the shard files on disk agree.
+
+    Every entry names a distinct file and has an integer sample count; a finished entry has
+    its file on disk and a sha256; a dataset marked complete has every shard finished; the
+    top-level `counts` (object count -> samples) and `stats` sample counts equal the sums
+    over the shard entries (required in a meta.json written by perception.collect, checked
+    wherever present). Unless `partial`, every `.npz` file under the folder must be listed.
+    The sample counts of the shards themselves are checked against the entries when they
+    are read. Raises DatasetError naming meta.json and the shard.
+    """
+    folder = os.fspath(folder)
+    meta_path = os.path.join(folder, META_NAME)
+    shards = meta["shards"]
+    seen = set()
+    for s in shards:
+        if s["file"] in seen:
+            raise DatasetError(f"{meta_path}: shard {s['file']} is listed twice")
+        seen.add(s["file"])
+        samples = s.get("samples")
+        if not isinstance(samples, int) or isinstance(samples, bool) or samples < 0:
+            raise DatasetError(f"{meta_path}: shard {s['file']} has no valid sample count ({samples!r})")
+        if meta.get("complete") and not s.get("done"):
+            raise DatasetError(f"{meta_path}: marked complete, but shard {s['file']} is not finished")
+        if s.get("done") and not os.path.isfile(os.path.join(folder, *s["file"].split("/"))):
+            raise DatasetError(f"{os.path.join(folder, *s['file'].split('/'))}: shard file is missing (listed as finished in {meta_path})")
+    if not partial:
+        unlisted = sorted(_shard_files_on_disk(folder) - seen)
+        if unlisted:
+            more = f" (and {len(unlisted) - 1} more)" if len(unlisted) > 1 else ""
+            raise DatasetError(f"{meta_path}: shard file {unlisted[0]}{more} is on disk but not listed in meta.json")
+
+    by_objects: dict[str, int] = {}
+    finished: dict[str, int] = {}
+    for s in shards:
+        key = str(s["objects"])
+        by_objects[key] = by_objects.get(key, 0) + s["samples"]
+        if s.get("done"):
+            finished[key] = finished.get(key, 0) + s["samples"]
+    from_collector = meta.get("created_by") == "perception.collect"
+    counts = meta.get("counts")
+    if counts is not None or from_collector:
+        if not isinstance(counts, dict):
+            raise DatasetError(f"{meta_path}: no valid top-level counts (object count -> samples)")
+        if counts != by_objects:
+            wrong = sorted(set(counts) | set(by_objects), key=lambda k: (len(k), k))
+            k = next(k for k in wrong if counts.get(k) != by_objects.get(k))
+            raise DatasetError(f"{meta_path}: counts says {counts.get(k)!r} samples of {k} objects, "
+                               f"the shard list holds {by_objects.get(k, 0)}")
+    stats = meta.get("stats")
+    if stats is not None or from_collector:
+        total = stats.get("total") if isinstance(stats, dict) else None
+        if not isinstance(total, dict) or "samples" not in total:
+            raise DatasetError(f"{meta_path}: no valid stats (stats.total.samples)")
+        if total["samples"] != sum(finished.values()):
+            raise DatasetError(f"{meta_path}: stats.total.samples is {total['samples']!r}, "
+                               f"the finished shards hold {sum(finished.values())}")
+        per = stats.get("per_objects") if isinstance(stats.get("per_objects"), dict) else {}
+        for k in sorted(set(per) | set(finished), key=lambda k: (len(k), k)):
+            value = per[k].get("samples") if isinstance(per.get(k), dict) else None
+            if value != finished.get(k, 0):
+                raise DatasetError(f"{meta_path}: stats.per_objects.{k}.samples is {value!r}, "
+                                   f"the finished shards of {k} objects hold {finished.get(k, 0)}")
+
+
 # --- the loader ------------------------------------------------------------------------------------
 @dataclass(frozen=True)
 class TransitionData:
@@ -305,7 +383,8 @@ def load(path, objects=None, n_max: int | None = None, partial: bool = False) ->
     objects: only these object counts (default: all in the dataset).
     n_max: pad to this many objects (default: the largest loaded object count).
     partial: accept an unfinished collection (only its finished shards are loaded);
-        otherwise an unfinished one is an error.
+        otherwise an unfinished one is an error. Either way meta.json must agree with the
+        shards (`check_shard_list`) and every loaded shard must match its sha256.
     """
     folder = os.fspath(path)
     meta = read_meta(folder)
@@ -316,6 +395,7 @@ def load(path, objects=None, n_max: int | None = None, partial: bool = False) ->
             f"{meta_path}: collection unfinished ({len(done)} of {len(meta['shards'])} shards); "
             f"complete it with `python -m perception.collect --resume --out {folder}`"
         )
+    check_shard_list(folder, meta, partial)
     available = sorted({s["objects"] for s in meta["shards"]})
     if objects is None:
         wanted = available
@@ -334,7 +414,10 @@ def load(path, objects=None, n_max: int | None = None, partial: bool = False) ->
     parts = []
     for entry in chosen:
         file = os.path.join(folder, *entry["file"].split("/"))
-        arrays = read_shard(file, entry["objects"], entry.get("samples"), entry.get("sha256"))
+        sha = entry.get("sha256")
+        arrays = read_shard(file, entry["objects"], entry["samples"], sha if isinstance(sha, str) else None)
+        if not isinstance(sha, str):  # after reading, so that a broken shard is named as such first
+            raise DatasetError(f"{meta_path}: finished shard {entry['file']} has no sha256 (its checksum cannot be checked)")
         parts.append((entry["objects"], arrays))
     total = sum(len(a["action"]) for _, a in parts)
 
@@ -366,6 +449,6 @@ def load(path, objects=None, n_max: int | None = None, partial: bool = False) ->
 
 __all__ = [
     "ACTION_FIELDS", "CARRY_NAMES", "DatasetError", "EFFECT_NAMES", "FEATURES", "FORMAT_VERSION",
-    "META_NAME", "TransitionData", "atomic_write_bytes", "episode_id", "load", "read_meta",
+    "META_NAME", "TransitionData", "atomic_write_bytes", "check_shard_list", "episode_id", "load", "read_meta",
     "read_shard", "remove_temporaries", "shard_name", "write_meta", "write_shard",
 ]

@@ -155,9 +155,8 @@ def test_load_unreadable_meta(tmp_path):
 @pytest.mark.parametrize("keep_sha", [True, False])
 def test_load_truncated_shard(tmp_path, keep_sha):
     meta = make_dataset(tmp_path, {2: [3], 3: [4, 4]})
-    if not keep_sha:  # without the checksum the zip structure itself must catch it
-        for s in meta["shards"]:
-            s.pop("sha256")
+    if not keep_sha:  # without the victim's checksum the zip structure itself must catch it
+        meta["shards"][2].pop("sha256")
         ds.write_meta(tmp_path, meta)
     victim = tmp_path / "n3" / "shard_00001.npz"
     data = victim.read_bytes()
@@ -263,3 +262,96 @@ def test_episode_ids_unique():
     assert len(ids) == 27 and max(ids) < 2**63
     with pytest.raises(ValueError):
         ds.episode_id(2, ds.MAX_SHARDS, 0)
+
+
+# --- meta.json must agree with the shards (issue 16) ------------------------------------------
+def make_collected(folder) -> dict:
+    """A tiny finished dataset with the bookkeeping perception.collect writes (counts, stats)."""
+    meta = make_dataset(folder, {2: [3, 3], 3: [4]})
+    meta.update(created_by="perception.collect", counts={"2": 6, "3": 4},
+                stats={"total": {"samples": 10}, "per_objects": {"2": {"samples": 6}, "3": {"samples": 4}}})
+    ds.write_meta(folder, meta)
+    return meta
+
+
+def _drop_entry(meta):
+    meta["shards"].pop(1)
+    meta["counts"]["2"] = 3  # the counts made to agree: the file on disk still betrays it
+    meta["stats"]["total"]["samples"] = 7
+    meta["stats"]["per_objects"]["2"]["samples"] = 3
+
+
+BREAKS = {
+    "wrong counts": (lambda m: m["counts"].update({"2": 60}), r"meta.json: counts says 60 samples of 2 objects, the shard list holds 6"),
+    "counts removed": (lambda m: m.pop("counts"), r"meta.json: no valid top-level counts"),
+    "wrong total": (lambda m: m["stats"]["total"].update(samples=11), r"meta.json: stats.total.samples is 11, the finished shards hold 10"),
+    "wrong per-object stats": (lambda m: m["stats"]["per_objects"]["3"].update(samples=1), r"stats.per_objects.3.samples is 1"),
+    "shard unfinished": (lambda m: m["shards"][1].update(done=False), r"meta.json: marked complete, but shard n2/shard_00001.npz is not finished"),
+    "entry removed": (_drop_entry, r"meta.json: shard file n2/shard_00001.npz is on disk but not listed in meta.json"),
+    "entry twice": (lambda m: m["shards"].append(dict(m["shards"][0])), r"meta.json: shard n2/shard_00000.npz is listed twice"),
+    "no sample count": (lambda m: m["shards"][2].pop("samples"), r"meta.json: shard n3/shard_00000.npz has no valid sample count"),
+    "one sha256 removed": (lambda m: m["shards"][2].pop("sha256"), r"meta.json: finished shard n3/shard_00000.npz has no sha256"),
+    "all sha256 removed": (lambda m: [s.pop("sha256") for s in m["shards"]], r"meta.json: finished shard n2/shard_00000.npz has no sha256"),
+}
+
+
+@pytest.mark.parametrize("case", list(BREAKS))
+def test_load_refuses_meta_that_disagrees_with_the_shards(tmp_path, case):
+    from learning import data as training_data
+
+    meta = make_collected(tmp_path)
+    assert len(ds.load(tmp_path)) == 10
+    breaker, match = BREAKS[case]
+    breaker(meta)
+    ds.write_meta(tmp_path, meta)
+    with pytest.raises(ds.DatasetError, match=match) as e:
+        ds.load(tmp_path)
+    assert str(tmp_path / "meta.json") in one_line(e.value)
+    with pytest.raises(training_data.DataError, match=match) as e:  # training reads through the same loader
+        training_data.load(tmp_path)
+    one_line(e.value)
+
+
+def test_intact_datasets_load(tmp_path):
+    make_collected(tmp_path / "collected")
+    d = ds.load(tmp_path / "collected")
+    assert len(d) == 10 and d.meta["counts"] == {"2": 6, "3": 4}
+    assert len(ds.load(tmp_path / "collected", objects=[3])) == 4
+    make_dataset(tmp_path / "plain", {2: [3]})  # no counts or stats: not a collector's meta.json, nothing to compare
+    assert len(ds.load(tmp_path / "plain")) == 3
+
+
+def test_listed_shard_missing_even_when_not_loaded(tmp_path):
+    make_collected(tmp_path)
+    victim = tmp_path / "n2" / "shard_00001.npz"
+    victim.unlink()
+    with pytest.raises(ds.DatasetError, match="shard file is missing") as e:
+        ds.load(tmp_path, objects=[3])
+    assert str(victim) in one_line(e.value)
+
+
+def test_sha256_refused_only_after_the_shard_itself_is_checked(tmp_path):
+    meta = make_collected(tmp_path)
+    victim = tmp_path / "n2" / "shard_00000.npz"
+    victim.write_bytes(victim.read_bytes()[:100])
+    meta["shards"][0].pop("sha256")
+    ds.write_meta(tmp_path, meta)
+    with pytest.raises(ds.DatasetError, match="truncated") as e:  # the broken file is named, not the bookkeeping
+        ds.load(tmp_path)
+    assert str(victim) in one_line(e.value)
+
+
+def test_partial_load_of_a_collection_in_progress(tmp_path):
+    # mid-collection: shard 1 written to disk but not yet recorded (the run stopped in between);
+    # --resume adopts it, and partial=True loads the recorded finished shards only
+    meta = make_collected(tmp_path)
+    meta["complete"] = False
+    meta["shards"][1]["done"] = False
+    meta["shards"][1].pop("sha256")
+    meta["stats"] = {"total": {"samples": 7}, "per_objects": {"2": {"samples": 3}, "3": {"samples": 4}}}
+    ds.write_meta(tmp_path, meta)
+    with pytest.raises(ds.DatasetError, match="collection unfinished.*--resume"):
+        ds.load(tmp_path)
+    assert len(ds.load(tmp_path, partial=True)) == 7
+    (tmp_path / "n2" / "shard_00001.npz").unlink()  # a shard not yet written at all
+    assert len(ds.load(tmp_path, partial=True)) == 7
