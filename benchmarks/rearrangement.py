@@ -177,6 +177,8 @@ def parse_args(argv=None):
     p.add_argument("--obs-noise", type=float, default=0.0, metavar="MM",
                    help="Gaussian noise (mm) on the positions (and yaw) the domains observe")
     p.add_argument("--max-replans", type=int, default=3, help="replanning rounds per problem (planning.solve's default: 3)")
+    p.add_argument("--failure-memory", default="context", choices=("context", "state", "none"),
+                   help="what a step whose outcome broke the plan is banned by (planning.execute.run)")
     p.add_argument("--workers", type=int, default=1)
     p.add_argument("--quick", action="store_true", help="a few 3-object problems (the default test run)")
     p.add_argument("--name", default=None, help="results name (default rearrangement, or rearrangement_quick)")
@@ -233,6 +235,7 @@ def main(argv=None) -> int:
         return 2
     noise = f"|noise={args.obs_noise:g}mm" if args.obs_noise else ""
     noise += f"|replans={args.max_replans}" if args.max_replans != 3 else ""
+    noise += f"|memory={args.failure_memory}"
     model_id = "|".join(learned_paths + (args.actions,)) + noise if learned_paths else ""
     tag = lambda d: model_id if d == "learned" else "reference" + noise  # noqa: E731
     done = {}
@@ -245,7 +248,7 @@ def main(argv=None) -> int:
             for i in range(args.first, args.first + args.problems) for d in domains]
     pending = [t for t in todo if (*t, tag(t[3])) not in done]
     options = dict(planner=args.planner, timeout=args.timeout, actions=args.actions, obs_noise=args.obs_noise / 1000,
-                   max_replans=args.max_replans)
+                   max_replans=args.max_replans, failure_memory=args.failure_memory)
     from tqdm import tqdm
 
     with raw.open("a") as log:
@@ -268,7 +271,7 @@ def main(argv=None) -> int:
     meta = {"command": "python -m benchmarks.rearrangement " + " ".join(argv if argv is not None else sys.argv[1:]),
             "machine": machine(), "git_head": git_head(), "planner": args.planner, "run": args.run,
             "domain": args.domain, "actions": args.actions, "obs_noise_mm": args.obs_noise,
-            "max_replans": args.max_replans, "families": args.families, "objects": args.objects,
+            "max_replans": args.max_replans, "failure_memory": args.failure_memory, "families": args.families, "objects": args.objects,
             "problem_indices": [args.first, args.first + args.problems - 1]}
     (out / f"{args.name}.json").write_text(json.dumps({"meta": meta, "summary": summary, "rows": rows}, indent=1))
     (out / f"{args.name}.md").write_text(markdown(summary, meta))

@@ -95,7 +95,7 @@ def goal_features(goal_world: TabletopWorld, scene: goals.Scene, goal: goals.Goa
 def run_problem(worlds, domain: str, scene: goals.Scene, goal: goals.Goal, seed: int, learned=None,
                 planner: str = "fast-downward", timeout: float = 30.0, goal_mode: str = "adjacent",
                 actions: str = "centred-first", monitor: str = "plan", max_replans: int = 3,
-                obs_noise: float = 0.0) -> dict:
+                obs_noise: float = 0.0, failure_memory: str = "context") -> dict:
     """Plan and execute one problem in `domain` ("learned": `learned` = (model, operators),
     or "reference"); `worlds` = (goal world, execution world), reused across problems;
     `obs_noise` (m): noise on what the domain observes (planning.execute.run)."""
@@ -112,7 +112,7 @@ def run_problem(worlds, domain: str, scene: goals.Scene, goal: goals.Goal, seed:
         adapter = LearnedAdapter(learned[0], learned[1], target, goal, goal_mode, actions)
     start = time.perf_counter()
     report = execute.run(world, adapter, goal, target, planner, timeout, max_replans=max_replans,
-                         monitor=monitor, obs_noise=obs_noise, noise_seed=seed)
+                         monitor=monitor, obs_noise=obs_noise, noise_seed=seed, failure_memory=failure_memory)
     final = world.observe()
     distances = goal.distances(final, target)
     return {

@@ -20,11 +20,17 @@ an atom that changed and that no later step or goal needs is no reason to stop. 
 (the towers stand, or every block rests as in the goal scene). A table placement that finds
 no free spot (`perception.world.TableFullError`) ends the run, not reached.
 
-Failure memory: a step whose outcome broke the plan (the rest of it no longer reaches the
-goal from what was observed) is not planned again from the observed state it was taken in,
-unless no plan is left without it (a chance failure, e.g. a block that slipped, is then
-tried again). The domain's operators are deterministic and so, nearly, is the physics:
-replanning from a state seen before would otherwise repeat the same plan and the same failure.
+Failure memory (`failure_memory="context"`, the default): a step whose outcome broke the plan
+(the rest of it no longer reaches the goal from what was observed) is banned from every later
+plan in every state in which the atoms naming its objects are as they were when it failed
+(`planner.local_context`, a precondition added by `planner.forbid`); when the same ground
+step fails again, in another context, its ban keeps only the atoms that were the same both
+times (the most specific generalisation of the contexts it failed in). Unless no plan is left
+without the bans: a chance failure (a block that slipped) is then tried again. The domain's
+operators are deterministic and so, nearly, is the physics: without a memory, replanning
+would repeat the same plan and the same failure; banning a step only from the very state it
+failed in (`"state"`) still let the planner walk back into it from a neighbouring state (e.g.
+a release onto a block that something still stands on, tried again after a put-down).
 """
 
 from __future__ import annotations
@@ -36,9 +42,13 @@ import numpy as np
 
 from perception.world import Action, TableFullError, TabletopWorld
 from planning.goals import Goal
-from planning.planner import forbid, plan, plan_reaches_goal, predicted_trajectory, pretty
+from planning.planner import forbid, local_context, plan, plan_reaches_goal, predicted_trajectory, pretty
 
 MONITORS = ("plan", "state")
+# what a step whose outcome broke the plan is banned by: "context" (default) in every state in
+# which the atoms naming its objects are as they were, anywhere in later plans; "state": only
+# as the first step from the same observed state; "none": nothing is remembered
+FAILURE_MEMORIES = ("context", "state", "none")
 
 
 @dataclass
@@ -89,7 +99,8 @@ def plan_preferred(adapter, features, planner: str = "fast-downward", timeout: f
 
 def run(world: TabletopWorld, adapter, goal, goal_features: np.ndarray | None = None,
         planner: str = "fast-downward", timeout: float = 30.0, max_replans: int = 3, max_steps: int = 40,
-        on_step=None, monitor: str = "plan", obs_noise: float = 0.0, noise_seed: int = 0) -> ExecutionReport:
+        on_step=None, monitor: str = "plan", obs_noise: float = 0.0, noise_seed: int = 0,
+        failure_memory: str = "context") -> ExecutionReport:
     """Plan from the world's current scene to the goal, execute, monitor and replan.
 
     `goal`: a `planning.goals.Goal` (or towers, as index tuples); `goal_features`: the
@@ -105,6 +116,8 @@ def run(world: TabletopWorld, adapter, goal, goal_features: np.ndarray | None = 
 
     if monitor not in MONITORS:
         raise ValueError(f"unknown monitor {monitor!r}; expected one of {MONITORS}")
+    if failure_memory not in FAILURE_MEMORIES:
+        raise ValueError(f"unknown failure memory {failure_memory!r}; expected one of {FAILURE_MEMORIES}")
     goal = Goal.of(goal)
     if goal_features is not None and (isinstance(goal_features, str) or np.ndim(goal_features) != 2):
         raise TypeError("run(world, adapter, goal, goal_features, planner, ...): goal_features is the (N, 9) "
@@ -116,8 +129,14 @@ def run(world: TabletopWorld, adapter, goal, goal_features: np.ndarray | None = 
     executed = 0
     exec_start = None
     failed: dict[frozenset, set] = {}  # observed atoms -> ground actions whose outcome broke the plan there
+    # (name, args) of a step whose outcome broke the plan -> the atoms naming its objects that
+    # were the same every time it did (the first failure's local context, narrowed by each next one)
+    in_context: dict[tuple, dict] = {}
     for attempt in range(max_replans + 1):
-        banned = sorted(failed.get(frozenset(adapter.atoms(features)), ()))
+        if failure_memory == "context":
+            banned = sorted((name, args, tuple(sorted(ctx.items()))) for (name, args), ctx in in_context.items())
+        else:
+            banned = sorted(failed.get(frozenset(adapter.atoms(features)), ()))
         problem, result, seconds, fallback = plan_preferred(adapter, features, planner, timeout, banned)
         if banned and result.status == "unsolvable":  # only through what failed: try it again
             problem, result, more, fallback = plan_preferred(adapter, features, planner, timeout)
@@ -164,8 +183,14 @@ def run(world: TabletopWorld, adapter, goal, goal_features: np.ndarray | None = 
                                            sorted(predicted), sorted(observed), match, still_valid))
             if on_step is not None:
                 on_step(world)
-            if not still_valid:
+            if not still_valid and failure_memory == "state":
                 failed.setdefault(before, set()).add((step[0], tuple(step[1])))
+            if not still_valid and failure_memory == "context":
+                ctx = dict(local_context(problem, set(before), step[1]))
+                key = (step[0], tuple(step[1]))
+                seen = in_context.get(key)
+                in_context[key] = ctx if seen is None else {a: v for a, v in seen.items() if ctx.get(a) == v}
+            if not still_valid:
                 mismatch = True
                 break
         if table_full or not mismatch or executed >= max_steps or attempt == max_replans:

@@ -106,18 +106,43 @@ def predicted_atoms(problem: up.Problem, plan_prefix) -> set[str]:
         return true_atoms(state, problem)
 
 
+def local_context(problem: up.Problem, atoms: set[str], args) -> tuple[tuple[str, bool], ...]:
+    """Every ground atom of `problem`'s fluents that names one of `args`, with its truth in
+    `atoms` ('name(a, b)' strings): what an action on those objects sees of the state."""
+    args = set(args)
+    out = []
+    for fluent in problem.fluents:
+        domains = [list(problem.objects(p.type)) for p in fluent.signature]
+        for combo in itertools.product(*domains):
+            names = [o.name for o in combo]
+            if args & set(names):
+                text = f"{fluent.name}({', '.join(names)})"
+                out.append((text, text in atoms))
+    return tuple(sorted(out))
+
+
 def forbid(problem: up.Problem, steps) -> up.Problem:
-    """A copy of `problem` in which the ground actions `steps` ((name, args)) cannot be
-    applied (an extra precondition on each lifted action: not all its parameters equal
-    those arguments); steps of actions the problem does not have are ignored. `problem`
-    itself is left as it is."""
+    """A copy of `problem` in which the ground actions `steps` cannot be applied: each step
+    is (name, args), banned everywhere, or (name, args, context) with `context` pairs
+    (atom 'name(a, b)', truth) from `local_context`, banned only in states where every one of
+    those atoms has that truth (an extra precondition on the lifted action: not all its
+    parameters equal those arguments and the context holds). Steps of actions the problem
+    does not have are ignored; `problem` itself is left as it is."""
     names = {a.name for a in problem.actions}
-    steps = [(name, args) for name, args in steps if name in names]
+    steps = [step for step in steps if step[0] in names]
     if not steps:
         return problem
     out = problem.clone()
-    for name, args in steps:
+    fluents = {f.name: f for f in out.fluents}
+    for step in steps:
+        name, args = step[0], step[1]
+        context = step[2] if len(step) > 2 else ()
         act = out.action(name)
         same = [up.Equals(p, out.object(a)) for p, a in zip(act.parameters, args)]
+        for text, value in context:
+            fname, rest = text.split("(", 1)
+            objs = [out.object(o.strip()) for o in rest.rstrip(")").split(",") if o.strip()]
+            atom = fluents[fname](*objs)
+            same.append(atom if value else up.Not(atom))
         act.add_precondition(up.Not(up.And(*same)))
     return out

@@ -274,6 +274,28 @@ def test_forbid_leaves_a_ground_action_out_of_the_plan():
     assert forbid(problem, [("no-such-action", ("o1",))]) is problem
 
 
+def test_forbid_in_a_context_bans_the_action_only_where_the_context_holds():
+    from planning import reference
+    from planning.planner import forbid, local_context, plan, true_atoms
+
+    import unified_planning.shortcuts as up
+
+    # o3 on o0; goal: o0 on o1. Ban "put-down o3" while o3 stands on o0: the plan moves o3 elsewhere
+    f = features((SHORT,) * 4, ((0.6, -0.2, ON_TABLE), (0.8, 0.2, ON_TABLE), (0.6, 0.3, ON_TABLE),
+                                (0.6, -0.2, ON_SHORT)))
+    problem = reference.reference_problem(f, [(1, 0)])
+    with up.SequentialSimulator(problem) as sim:
+        atoms = true_atoms(sim.get_initial_state(), problem)
+    context = local_context(problem, atoms, ("o3",))
+    assert ("on(o3, o0)", True) in context and ("on(o0, o3)", False) in context
+    assert all("o3" in text for text, _ in context)
+    other = plan(forbid(problem, [("put-down", ("o3",), context)]))
+    assert other.status == "solved" and ("put-down", ("o3",)) not in other.actions[:1]
+    # a context that does not hold in the start bans nothing there
+    elsewhere = tuple((t, not v) if t == "on(o3, o0)" else (t, v) for t, v in context)
+    assert plan(forbid(problem, [("put-down", ("o3",), elsewhere)])).actions[0] == ("put-down", ("o3",))
+
+
 @pytest.mark.sim
 @pytest.mark.parametrize("positions, expect", [
     (((0.6, 0.0, Z + 0.08), (0.8, 0.2, ON_TABLE)), "does not rest as given: o0"),  # floating
