@@ -22,7 +22,6 @@ Writes benchmarks/results/collect_throughput.json and collect_throughput.md.
 
 from __future__ import annotations
 
-import argparse
 import dataclasses
 import json
 import os
@@ -32,8 +31,11 @@ import tempfile
 import time
 
 from benchmarks.common import git_head, machine
+from common.cli import Parser, exit_code
 from perception.collect import CollectConfig, collect
 from perception.world import WorldConfig
+
+PROG = "benchmarks.collect_throughput"
 
 RESULTS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "results")
 PAPER_COUNTS = {2: 120_000, 3: 180_000, 4: 240_000}
@@ -92,7 +94,12 @@ def write(result: dict, out: str) -> str:
 
 
 def main(argv=None) -> int:
-    p = argparse.ArgumentParser(prog="python -m benchmarks.collect_throughput", description=__doc__.split("\n\n")[0])
+    """-> the exit code (common.exit_codes): 0 done, 2 bad input (one line on stderr), 130 Ctrl-C."""
+    return exit_code(PROG, _main, argv)
+
+
+def _main(argv) -> int:
+    p = Parser(prog=PROG, description=__doc__.split("\n\n")[0])
     p.add_argument("--quick", action="store_true", help="small runs, one repeat (about half a minute)")
     p.add_argument("--repeats", type=int, default=None, help="repeats per configuration (default 3, quick 1)")
     p.add_argument("--seed", type=int, default=0)
@@ -251,4 +258,4 @@ def markdown(r: dict) -> str:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    raise SystemExit(main())

@@ -24,7 +24,8 @@ from pathlib import Path
 
 from benchmarks.common import git_head, machine, machine_text
 from learning import evaluate as lev, train as ltrain
-from learning.cli import Parser, write_json, write_text
+from common.cli import Parser, exit_code, exit_with, write_json, write_text
+from common.exit_codes import BAD_INPUT
 
 PROG = "benchmarks.effect_frames"
 RESULTS = Path(__file__).resolve().parent / "results"
@@ -55,7 +56,10 @@ def parse(argv=None) -> Config:
     p.add_argument("--time-budget", type=float, default=d.time_budget)
     p.add_argument("--seed", type=int, default=d.seed)
     p.add_argument("--results", default=d.results)
-    return Config(**vars(p.parse_args(argv)))
+    cfg = Config(**vars(p.parse_args(argv)))
+    if not os.path.isdir(cfg.data):
+        raise exit_with(PROG, BAD_INPUT, f"--data {cfg.data}: no such data folder")
+    return cfg
 
 
 def one(cfg: Config, variant: str) -> dict:
@@ -64,8 +68,8 @@ def one(cfg: Config, variant: str) -> dict:
     train_argv = ["--data", cfg.data, "--model", "relational", "--relation", relation, "--frame", frame,
                   "--seed", str(cfg.seed), "--time-budget", str(cfg.time_budget), "--threads", "1",
                   "--out", run, "--resume", "--no-progress"]
-    ltrain.main(train_argv)  # a finished run stops at once; an interrupted one continues
-    metrics = lev.main(["--run", run, "--data", cfg.data, "--no-plots", "--threads", "1"])
+    ltrain.run_argv(train_argv)  # a finished run stops at once; an interrupted one continues
+    metrics = lev.run_argv(["--run", run, "--data", cfg.data, "--no-plots", "--threads", "1"])
     info = json.loads(Path(run, "config.json").read_text())
     curve = [json.loads(l) for l in open(os.path.join(run, "metrics.jsonl")) if l.strip()]
     return {"variant": variant, "relation": relation, "frame": frame, "run": run,
@@ -98,7 +102,9 @@ def markdown(cfg: Config, rows: list, meta: dict) -> str:
     return "\n".join(lines) + "\n"
 
 
-def main(argv=None) -> dict:
+def run_argv(argv=None) -> dict:
+    """Parse argv, train, evaluate and tabulate -> {"meta", "rows"}; failures raise
+    common.cli.Exit (bad input 2, a failed stage 1)."""
     cfg = parse(argv)
     rows = [one(cfg, v) for v in cfg.variants]
     name = Path(cfg.data.rstrip("/")).name
@@ -112,5 +118,10 @@ def main(argv=None) -> dict:
     return {"meta": meta, "rows": rows}
 
 
+def main(argv=None) -> int:
+    """-> the exit code (common.exit_codes) of run_argv(argv)."""
+    return exit_code(PROG, run_argv, argv)
+
+
 if __name__ == "__main__":
-    main()
+    raise SystemExit(main())

@@ -37,7 +37,8 @@ import numpy as np
 
 from benchmarks.common import git_head, machine, machine_text
 from learning import evaluate as lev, train as ltrain
-from learning.cli import Parser, fail, note, write_json, write_text
+from common.cli import Parser, exit_code, exit_with, fail, note, write_json, write_text
+from common.exit_codes import BAD_INPUT
 
 PROG = "benchmarks.effect_prediction"
 MODELS = ("deepsym", "attentive", "relational", "relational-pair")
@@ -102,6 +103,11 @@ def parse(argv=None) -> Config:
         cfg.time_budget, cfg.epochs = min(cfg.time_budget, 15.0), None
     if not cfg.data and not (cfg.data_2 or cfg.data_3 or cfg.data_4 or cfg.data_2_4):
         p.error("give --data DIR or --data-2/--data-3/--data-4 [--data-2-4]")
+    for flag, folders in (("--data", [cfg.data] if cfg.data else []), ("--data-2", cfg.data_2),
+                          ("--data-3", cfg.data_3), ("--data-4", cfg.data_4), ("--data-2-4", cfg.data_2_4)):
+        for d in folders:
+            if not os.path.isdir(d):
+                raise exit_with(PROG, BAD_INPUT, f"{flag} {d}: no such data folder")
     return cfg
 
 
@@ -133,15 +139,15 @@ def one_run(cfg: Config, data_args: list, model: str, seed: int, run_dir: str, m
         with open(done_path) as f:
             out = json.load(f)
         if mixed and "by_objects" not in out:  # finished before per-count scores existed: add them
-            res = lev.main(["--run", run_dir, "--no-plots", "--threads", str(cfg.threads)])
+            res = lev.run_argv(["--run", run_dir, "--no-plots", "--threads", str(cfg.threads)])
             out["by_objects"] = by_objects(res)
             write_json(done_path, out)
         return out
     length = ["--epochs", str(cfg.epochs)] if cfg.epochs else ["--time-budget", str(cfg.time_budget)]
-    summary = ltrain.main([*data_args, *TRAIN_FLAGS[model], "--seed", str(seed), "--out", run_dir,
-                           *length, "--frame", cfg.frame, "--threads", str(cfg.threads), "--resume", "--no-progress",
-                           *cfg.train_args])
-    res = lev.main(["--run", run_dir, "--no-plots", "--threads", str(cfg.threads)])
+    summary = ltrain.run_argv([*data_args, *TRAIN_FLAGS[model], "--seed", str(seed), "--out", run_dir,
+                               *length, "--frame", cfg.frame, "--threads", str(cfg.threads), "--resume", "--no-progress",
+                               *cfg.train_args])
+    res = lev.run_argv(["--run", run_dir, "--no-plots", "--threads", str(cfg.threads)])
     curve = [json.loads(l) for l in open(os.path.join(run_dir, "metrics.jsonl")) if l.strip()]
     out = {"model": model, "seed": seed, "test_error_cm": res["effect"]["sum_cm"],
            "test_error_padded_cm": res["effect"]["sum_cm_padded"],
@@ -296,7 +302,9 @@ def plots(runs: dict, prefix: str) -> list:
     return out
 
 
-def main(argv=None) -> dict:
+def run_argv(argv=None) -> dict:
+    """Parse argv, train, evaluate and tabulate -> the result; failures raise common.cli.Exit
+    (bad input 2, a failed run 1)."""
     cfg = parse(argv)
     t0 = time.perf_counter()
     name = cfg.name
@@ -320,7 +328,7 @@ def main(argv=None) -> dict:
         try:
             r = one_run(cfg, data_args, m, s, run_dir, mixed=ds == "2-4")
         except SystemExit as e:
-            raise fail(PROG, f"{ds} objects, {m}, seed {s}: {e.code}") from None
+            raise fail(PROG, f"{ds} objects, {m}, seed {s}: {e}") from None
         runs.setdefault(ds, {}).setdefault(m, []).append(r)
     if not runs:
         raise fail(PROG, "no dataset to run")
@@ -336,5 +344,10 @@ def main(argv=None) -> dict:
     return result
 
 
+def main(argv=None) -> int:
+    """-> the exit code (common.exit_codes) of run_argv(argv)."""
+    return exit_code(PROG, run_argv, argv)
+
+
 if __name__ == "__main__":
-    main()
+    raise SystemExit(main())

@@ -18,19 +18,20 @@ depend on the worker count. Writes benchmarks/results/fidelity_agreement.json an
 
 from __future__ import annotations
 
-import argparse
 import dataclasses
 import json
 import multiprocessing as mp
 import os
-import sys
 import time
 
 import numpy as np
 
 from benchmarks.common import git_head
+from common.cli import Parser, exit_code
 from perception.predicates import on
 from perception.world import Action, TabletopWorld, WorldConfig
+
+PROG = "benchmarks.fidelity_agreement"
 
 RESULTS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "results")
 MOVED_TOL = 0.02  # m
@@ -100,7 +101,12 @@ def rates(rows: list[dict]) -> dict:
 
 
 def main(argv=None) -> int:
-    p = argparse.ArgumentParser(prog="python -m benchmarks.fidelity_agreement", description=__doc__.split("\n\n")[0])
+    """-> the exit code (common.exit_codes): 0 done, 2 bad input (one line on stderr), 130 Ctrl-C."""
+    return exit_code(PROG, _main, argv)
+
+
+def _main(argv) -> int:
+    p = Parser(prog=PROG, description=__doc__.split("\n\n")[0])
     p.add_argument("--quick", action="store_true", help="50 pairs")
     p.add_argument("--pairs", type=int, default=None, help="paired interactions (default 300, quick 50)")
     p.add_argument("--workers", type=int, default=2)
@@ -168,4 +174,4 @@ def markdown(r: dict) -> str:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    raise SystemExit(main())

@@ -27,6 +27,9 @@ import sys
 import numpy as np
 
 from benchmarks.common import git_head, load_learned, machine, machine_text, median_p95
+from common.cli import Parser, exit_code
+
+PROG = "benchmarks.planning"
 
 RESULTS = pathlib.Path(__file__).resolve().parent / "results"
 SEED_BASE = 10_000
@@ -100,10 +103,15 @@ def markdown(summary: dict, meta: dict) -> str:
 
 
 def main(argv=None) -> int:
+    """-> the exit code (common.exit_codes): 0 done, 2 bad input (one line on stderr), 130 Ctrl-C."""
+    return exit_code(PROG, _main, argv)
+
+
+def _main(argv) -> int:
     from planning.execute import MONITORS
     from planning.learned import ACTION_SETS, GOAL_MODES
 
-    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p = Parser(prog=PROG, description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--run", help="trained model folder (model.pt)")
     p.add_argument("--domain", help="extracted domain folder (operators.json)")
     p.add_argument("--reference-only", action="store_true", help="only the reference domain")

@@ -25,6 +25,9 @@ from pathlib import Path
 
 from benchmarks import planning as bench
 from benchmarks.common import git_head, machine, machine_text
+from common.cli import Parser, exit_code, require_dir
+
+PROG = "benchmarks.planning_ablation"
 
 RESULTS = Path(__file__).resolve().parent / "results"
 VARIANTS = {
@@ -55,7 +58,12 @@ def _seed_rows(out: Path, problems: int, learned_too: bool) -> None:
 
 
 def main(argv=None) -> int:
-    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    """-> the exit code (common.exit_codes): 0 done, 2 bad input (one line on stderr), 130 Ctrl-C."""
+    return exit_code(PROG, _main, argv)
+
+
+def _main(argv) -> int:
+    p = Parser(prog=PROG, description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--run", required=True)
     p.add_argument("--domain", required=True)
     p.add_argument("--problems", type=int, default=20)
@@ -64,6 +72,8 @@ def main(argv=None) -> int:
     p.add_argument("--timeout", type=float, default=10.0)
     p.add_argument("--results", default=str(RESULTS))
     a = p.parse_args(argv)
+    require_dir(a.run, "--run", "run folder")
+    require_dir(a.domain, "--domain", "domain folder")
     results = Path(a.results)
     table = {}
     for name in a.variants:

@@ -25,6 +25,9 @@ import time
 import numpy as np
 
 from benchmarks.common import git_head, load_learned, machine, machine_text, median_p95
+from common.cli import Parser, exit_code
+
+PROG = "benchmarks.planning_time"
 
 RESULTS = pathlib.Path(__file__).resolve().parent / "results"
 SEED_BASE = 70_000
@@ -94,7 +97,12 @@ def markdown(summary: dict, meta: dict) -> str:
 
 
 def main(argv=None) -> int:
-    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    """-> the exit code (common.exit_codes): 0 done, 2 bad input (one line on stderr), 130 Ctrl-C."""
+    return exit_code(PROG, _main, argv)
+
+
+def _main(argv) -> int:
+    p = Parser(prog=PROG, description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--run", help="trained model folder (default: the embedded default model)")
     p.add_argument("--domain", help="extracted domain folder (default: the embedded default domain)")
     p.add_argument("--objects", type=int, nargs="+", default=[4, 6, 8, 10, 12, 14, 16])

@@ -30,7 +30,6 @@ Bad input: one line, exit 2.
 """
 from __future__ import annotations
 
-import argparse
 import hashlib
 import json
 import sys
@@ -42,6 +41,9 @@ from pathlib import Path
 import numpy as np
 
 from benchmarks.common import git_head, machine, machine_text
+from common.cli import Parser, exit_code
+
+PROG = "benchmarks.replay"
 
 
 @dataclass
@@ -64,7 +66,7 @@ class ReplayError(Exception):
 
 
 def parse(argv=None) -> Config:
-    p = argparse.ArgumentParser(prog="python -m benchmarks.replay", description=__doc__.split("\n")[0])
+    p = Parser(prog=PROG, description=__doc__.split("\n")[0])
     p.add_argument("--data", required=True)
     p.add_argument("--run", default=None)
     p.add_argument("--domain", default=None)
@@ -289,6 +291,11 @@ def markdown(r: dict) -> str:
 
 
 def main(argv=None) -> int:
+    """-> the exit code (common.exit_codes): 0 done, 2 bad input (one line on stderr), 130 Ctrl-C."""
+    return exit_code(PROG, _main, argv)
+
+
+def _main(argv) -> int:
     try:
         cfg = parse(argv)
         run(cfg, argv)
@@ -299,4 +306,4 @@ def main(argv=None) -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    raise SystemExit(main())

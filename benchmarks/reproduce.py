@@ -34,9 +34,9 @@ benchmarks/results/reproduce_quick.{json,md} only with --write-results.
 At the end: OUT/summary.json and OUT/summary.md (one row per stage: its main figure and its
 wall time), also printed.
 
-Exit codes: 0 done; 2 bad input (one line on stderr, e.g. a negative --samples or an OUT
-that holds something else); 1 a stage failed (one line naming the stage; finished stages
-are kept, rerun the same command to resume).
+Exit codes (common.exit_codes): 0 done; 2 bad input (one line on stderr, e.g. a negative
+--samples or an OUT that holds something else); 1 a stage failed (one line naming the stage;
+finished stages are kept, rerun the same command to resume); 130 Ctrl-C.
 """
 from __future__ import annotations
 
@@ -50,7 +50,8 @@ from dataclasses import asdict, dataclass
 from pathlib import Path
 
 from benchmarks.common import git_head, machine, machine_text
-from learning.cli import Parser, write_text
+from common.cli import Exit, Parser, dumps, exit_code, exit_with, write_text
+from common.exit_codes import BAD_INPUT, FAILED, INTERRUPTED, OK
 from learning.models import RELATIONS
 
 PROG = "benchmarks.reproduce"
@@ -264,20 +265,25 @@ def _clear(cfg: ReproduceConfig, stage: str) -> None:
 
 
 def _call(stage: str, argv: list[str], log: Path):
-    """Run one entry point in-process; its one-line errors become StageFailed."""
+    """Run one entry point in-process (its run_argv when it has one: the result, else its
+    main: the exit code); its one-line errors become StageFailed."""
     mod = importlib.import_module(STAGE_MODULES[stage])
-    return _check(stage, mod, lambda: mod.main(argv), log)
+    call = getattr(mod, "run_argv", mod.main)
+    return _check(stage, mod, lambda: call(argv), log)
 
 
 def _check(stage: str, mod, call, log: Path):
     try:
         result = call()
     except SystemExit as e:
-        if e.code in (0, None):
-            return 0
-        if e.code == 130:  # the stage was interrupted (Ctrl-C): the run stops as interrupted, resumable
+        if e.code in (OK, None):
+            return OK
+        if e.code == INTERRUPTED:  # the stage was interrupted (Ctrl-C): the run stops as interrupted, resumable
             raise KeyboardInterrupt from None
-        msg = str(e.code).strip().splitlines()[0] if isinstance(e.code, str) else f"exit code {e.code}"
+        if isinstance(e, Exit):  # its line is on stderr already
+            msg = e.message
+        else:
+            msg = str(e.code).strip().splitlines()[0] if isinstance(e.code, str) else f"exit code {e.code}"
         raise StageFailed(f"{stage} failed: {msg}") from None
     except (KeyboardInterrupt, StageFailed):
         raise
@@ -287,7 +293,9 @@ def _check(stage: str, mod, call, log: Path):
         log.write_text(traceback.format_exc())
         first = str(e).strip().splitlines()[0] if str(e).strip() else ""
         raise StageFailed(f"{stage} crashed: {type(e).__name__}: {first} (traceback in {log})") from None
-    if isinstance(result, int) and result != 0:
+    if isinstance(result, int) and result == INTERRUPTED:
+        raise KeyboardInterrupt
+    if isinstance(result, int) and result != OK:
         raise StageFailed(f"{stage} failed: {mod.__name__}.main returned exit code {result} (see its message above)")
     return result
 
@@ -491,7 +499,7 @@ def markdown(s: dict) -> str:
 
 def write_summary(cfg: ReproduceConfig, summary: dict) -> list[Path]:
     out = Path(cfg.out)
-    text_json = json.dumps(summary, indent=1, default=str) + "\n"
+    text_json = dumps(summary, indent=1) + "\n"
     text_md = markdown(summary)
     targets = [out]
     if not cfg.quick:
@@ -512,8 +520,9 @@ def write_summary(cfg: ReproduceConfig, summary: dict) -> list[Path]:
 # ------------------------------------------------------------------------------------------
 # Entry point
 # ------------------------------------------------------------------------------------------
-def main(argv=None) -> dict:
-    """Run the pipeline; -> the summary dict. Bad input: SystemExit(2); a failed stage: SystemExit(1)."""
+def run_argv(argv=None) -> dict:
+    """Run the pipeline; -> the summary dict. Failures raise common.cli.Exit, its one line
+    already on stderr: bad input 2, a failed stage 1, Ctrl-C 130."""
     argv = list(sys.argv[1:] if argv is None else argv)
     cfg = parse(argv)
     start = time.perf_counter()
@@ -525,14 +534,13 @@ def main(argv=None) -> dict:
         summary = summarise(cfg, record, time.perf_counter() - start, argv)
         written = write_summary(cfg, summary)
     except BadInput as e:
-        print(f"{PROG}: error: {e}", file=sys.stderr)
-        raise SystemExit(2) from None
+        raise exit_with(PROG, BAD_INPUT, e) from None
     except StageFailed as e:
-        print(f"{PROG}: error: {e}; finished stages are kept in {cfg.out}, rerun to resume", file=sys.stderr)
-        raise SystemExit(1) from None
+        raise exit_with(PROG, FAILED, f"{e}; finished stages are kept in {cfg.out}, rerun to resume") from None
     except KeyboardInterrupt:
-        print(f"{PROG}: interrupted; finished stages are kept in {cfg.out}, rerun to resume", file=sys.stderr)
-        raise SystemExit(130) from None
+        msg = f"{PROG}: interrupted; finished stages are kept in {cfg.out}, rerun to resume"
+        print(msg, file=sys.stderr)
+        raise Exit(INTERRUPTED, msg) from None
     finally:
         torch.set_num_threads(torch_state[0])
         torch.use_deterministic_algorithms(torch_state[1])
@@ -541,6 +549,10 @@ def main(argv=None) -> dict:
     return summary
 
 
+def main(argv=None) -> int:
+    """-> the exit code (common.exit_codes) of run_argv(argv)."""
+    return exit_code(PROG, run_argv, argv)
+
+
 if __name__ == "__main__":
-    main()
-    sys.exit(0)
+    raise SystemExit(main())

@@ -24,7 +24,6 @@ Bad input: one line, exit 2.
 """
 from __future__ import annotations
 
-import argparse
 import json
 import os
 import sys
@@ -35,6 +34,9 @@ from pathlib import Path
 import numpy as np
 
 from benchmarks.common import git_head, machine, machine_text
+from common.cli import Parser, exit_code
+
+PROG = "benchmarks.symbol_training"
 
 DEFAULT_VARIANTS = ["paper-loss=", "symbolic-1=--symbolic-weight=1"]
 COMMON_TRAIN = ["--model", "relational", "--relation", "pairwise", "--frame", "state", "--no-progress"]
@@ -60,7 +62,7 @@ class BenchError(Exception):
 
 
 def parse(argv=None) -> Config:
-    p = argparse.ArgumentParser(prog="python -m benchmarks.symbol_training", description=__doc__.split("\n")[0])
+    p = Parser(prog=PROG, description=__doc__.split("\n")[0])
     p.add_argument("--data", required=True, help="transition data folder")
     p.add_argument("--variant", dest="variants", action="append",
                    help="NAME=FLAGS: learning.train flags, comma-separated (repeatable; default: "
@@ -130,12 +132,12 @@ def one_run(cfg: Config, flags: list, seed: int, folder: Path) -> dict:
     done = _read(folder / "done.json")
     if done is not None:
         return done
-    summary = ltrain.main(["--data", cfg.data, *COMMON_TRAIN, "--seed", str(seed), "--out", str(run),
-                           "--epochs", str(cfg.epochs), "--threads", str(cfg.threads), "--resume", *flags])
+    summary = ltrain.run_argv(["--data", cfg.data, *COMMON_TRAIN, "--seed", str(seed), "--out", str(run),
+                               "--epochs", str(cfg.epochs), "--threads", str(cfg.threads), "--resume", *flags])
     if not summary.get("finished"):
         raise BenchError(f"{run}: training did not finish")
-    ev = _read(run / "eval" / "metrics.json") or lev.main(["--run", str(run), "--no-plots",
-                                                             "--threads", str(cfg.threads)])
+    ev = _read(run / "eval" / "metrics.json") or lev.run_argv(["--run", str(run), "--no-plots",
+                                                                 "--threads", str(cfg.threads)])
     if _read(domain / "operators.json") is None:
         if extract.main(["--run", str(run), "--data", cfg.data, "--out", str(domain), "--no-progress"]) != 0:
             raise BenchError(f"{domain}: extraction failed")
@@ -248,6 +250,11 @@ def run(cfg: Config, argv=None) -> dict:
 
 
 def main(argv=None) -> int:
+    """-> the exit code (common.exit_codes): 0 done, 2 bad input (one line on stderr), 130 Ctrl-C."""
+    return exit_code(PROG, _main, argv)
+
+
+def _main(argv) -> int:
     argv = sys.argv[1:] if argv is None else list(argv)
     cfg = parse(argv)
     try:
@@ -262,4 +269,4 @@ def main(argv=None) -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    raise SystemExit(main())

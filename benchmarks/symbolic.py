@@ -45,7 +45,6 @@ Bad input (missing run, domain or data folder, a mismatch between them): one lin
 """
 from __future__ import annotations
 
-import argparse
 import dataclasses
 import json
 import os
@@ -58,6 +57,9 @@ from pathlib import Path
 import numpy as np
 
 from benchmarks.common import git_head, machine
+from common.cli import Parser, exit_code, write_json, write_text
+
+PROG = "benchmarks.symbolic"
 
 ROOT = Path(__file__).resolve().parent.parent
 RESULTS = Path(__file__).resolve().parent / "results"
@@ -87,7 +89,7 @@ BINARY = ("on(x,y)", "on(y,x)", "same_stack", "aligned_y")
 
 def parse_args(argv=None) -> BenchConfig:
     d = BenchConfig("", "", "")
-    p = argparse.ArgumentParser(prog="python -m benchmarks.symbolic", description=__doc__.split("\n")[0])
+    p = Parser(prog=PROG, description=__doc__.split("\n")[0])
     p.add_argument("--run", default=None, help="training run folder with model.pt (default: default_model/)")
     p.add_argument("--domain", default=None,
                    help="domain folder of symbolic.extract (default: default_model/domain)")
@@ -741,12 +743,8 @@ def run(cfg: BenchConfig, argv=None) -> dict:
         "fresh": fresh_info, "notes": notes, "files": files,
         "seconds": time.perf_counter() - t_start,
     }
-    with open(files["json"], "w") as f:
-        json.dump(result, f, indent=1, default=_json_default)
-        f.write("\n")
-    md = markdown(result)
-    with open(files["markdown"], "w") as f:
-        f.write(md)
+    write_json(files["json"], result, indent=1)
+    write_text(files["markdown"], markdown(result))
     return result
 
 
@@ -757,15 +755,12 @@ def _read_json(path: Path):
         return None
 
 
-def _json_default(o):
-    if isinstance(o, np.generic):
-        return o.item()
-    if isinstance(o, np.ndarray):
-        return o.tolist()
-    raise TypeError(f"not JSON serialisable: {type(o).__name__}")
-
-
 def main(argv=None) -> int:
+    """-> the exit code (common.exit_codes): 0 done, 2 bad input (one line on stderr), 130 Ctrl-C."""
+    return exit_code(PROG, _main, argv)
+
+
+def _main(argv) -> int:
     cfg = parse_args(argv)
     try:
         r = run(cfg, argv)
@@ -784,4 +779,4 @@ def main(argv=None) -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    raise SystemExit(main())

@@ -33,7 +33,6 @@ Writes OUT/symbolic_ceiling.json and .md. Bad input: one line, exit 2.
 """
 from __future__ import annotations
 
-import argparse
 import json
 import sys
 import time
@@ -44,6 +43,9 @@ from pathlib import Path
 import numpy as np
 
 from benchmarks.common import git_head, machine, machine_text
+from common.cli import Parser, exit_code
+
+PROG = "benchmarks.symbolic_ceiling"
 
 NEAR_M = 0.03  # tolerance of offset_neighbour (m)
 WELL_SEEN = 20  # a key fit on at least this many transitions has a well-estimated majority outcome
@@ -58,7 +60,7 @@ class Config:
 
 
 def parse(argv=None) -> Config:
-    p = argparse.ArgumentParser(prog="python -m benchmarks.symbolic_ceiling", description=__doc__.split("\n")[0])
+    p = Parser(prog=PROG, description=__doc__.split("\n")[0])
     p.add_argument("--data", required=True, help="transition data folder")
     p.add_argument("--run", help="training run folder (default: the embedded default_model/)")
     p.add_argument("--domain", help="symbolic.extract output whose operators are scored on the same transitions")
@@ -359,6 +361,11 @@ class CeilingError(Exception):
 
 
 def main(argv=None) -> int:
+    """-> the exit code (common.exit_codes): 0 done, 2 bad input (one line on stderr), 130 Ctrl-C."""
+    return exit_code(PROG, _main, argv)
+
+
+def _main(argv) -> int:
     from symbolic.extract import ExtractError
 
     cfg = parse(argv)
@@ -376,4 +383,4 @@ def main(argv=None) -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    raise SystemExit(main())

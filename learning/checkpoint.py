@@ -18,6 +18,8 @@ import threading
 
 import torch
 
+from common.cli import atomic_file
+
 from .models import EffectModel, build_model, config_dict
 
 
@@ -46,20 +48,11 @@ def _interrupts_deferred():
 def save(path, model: EffectModel, **extra) -> None:
     ckpt = {"model_config": config_dict(model.config), "model": model.state_dict(),
             "normaliser": model.normaliser(), **extra}
-    tmp = f"{path}.tmp"
     with _interrupts_deferred():  # a Ctrl-C during the save is raised once the file is in place
-        try:
-            with open(tmp, "wb") as f:
-                torch.save(ckpt, f)
-                f.flush()
-                os.fsync(f.fileno())  # on disk before it replaces the previous checkpoint
-            os.replace(tmp, path)
-        except BaseException:  # a failed write: the previous checkpoint stays as it was
-            try:
-                os.remove(tmp)
-            except OSError:
-                pass
-            raise
+        # fsync: on disk before it replaces the previous checkpoint; a failed write removes
+        # the temporary file and leaves the previous checkpoint as it was
+        with atomic_file(path, "wb", fsync=True) as f:
+            torch.save(ckpt, f)
 
 
 def load(path) -> dict:

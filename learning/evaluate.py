@@ -14,6 +14,10 @@ Writes RUN/eval/:
   metrics.md     the same as markdown tables
   sequence_error.png, symbols.png, relations.png (the latter two when the model has
                  object symbols / relation heads)
+
+Exit codes (common.exit_codes): 0 done; 2 bad input (flags, a missing run or data folder),
+1 unreadable data or checkpoint, OS errors; one line on stderr. In-process: main(argv) ->
+the exit code, run_argv(argv) -> the metrics (raises common.cli.Exit instead).
 """
 from __future__ import annotations
 
@@ -25,8 +29,10 @@ from typing import Optional
 import numpy as np
 import torch
 
+from common.cli import Parser, UsageError, exit_code, exit_with, note, require_dir, run_reporting, write_json, write_text
+from common.exit_codes import BAD_INPUT
+
 from . import checkpoint, data as dataio, plots
-from .cli import Parser, note, run_reporting, write_json, write_text
 from .features import object_inputs
 from .metrics import LIFT_FRACTION, effect_errors, sequence_errors
 from .models import KINDS
@@ -62,6 +68,13 @@ def parse(argv=None) -> Config:
     cfg = Config(**vars(p.parse_args(argv)))
     if cfg.max_actions < 1:
         p.error("--max-actions must be at least 1")
+    try:  # missing input folders are bad input (exit 2), found before anything is loaded
+        if not os.path.isdir(cfg.run):
+            raise UsageError(f"{cfg.run}: no such run folder")
+        for d in cfg.data:
+            require_dir(d, "--data", "data folder")
+    except UsageError as e:
+        raise exit_with(PROG, BAD_INPUT, e) from None
     return cfg
 
 
@@ -167,10 +180,18 @@ def run(cfg: Config) -> dict:
     return res
 
 
-def main(argv=None) -> dict:
+def run_argv(argv=None) -> dict:
+    """Parse argv and evaluate -> the metrics. Failures raise common.cli.Exit, its one line
+    already on stderr: 2 bad input (flags, a missing run or data folder), 1 unreadable data
+    or checkpoint, OS errors."""
     cfg = parse(argv)
     return run_reporting(PROG, run, cfg, cfg.run, (dataio.DataError, checkpoint.CheckpointError))
 
 
+def main(argv=None) -> int:
+    """-> the exit code (common.exit_codes) of run_argv(argv)."""
+    return exit_code(PROG, run_argv, argv)
+
+
 if __name__ == "__main__":
-    main()
+    raise SystemExit(main())

@@ -20,8 +20,10 @@ from pathlib import Path
 
 import torch
 
+from common.cli import Parser, UsageError, atomic_file, exit_code, exit_with, require_dir, run_reporting, write_json
+from common.exit_codes import BAD_INPUT
+
 from . import checkpoint
-from .cli import Parser, run_reporting
 
 PROG = "learning.export"
 DOMAIN_FILES = ("operators.json", "domain.pddl", "domain_prob.pddl", "report.md", "config.json")
@@ -36,9 +38,8 @@ def export(run: str | os.PathLike, domain: str | os.PathLike, out: str | os.Path
         raise checkpoint.CheckpointError(f"{domain}: not a domain folder (missing {', '.join(missing)})")
     (out / "domain").mkdir(parents=True, exist_ok=True)
     slim = {**{k: meta[k] for k in KEEP if k in meta}, "model": model.state_dict()}
-    tmp = out / "model.pt.tmp"
-    torch.save(slim, tmp)
-    os.replace(tmp, out / "model.pt")
+    with atomic_file(out / "model.pt", "wb") as f:
+        torch.save(slim, f)
     info = {"source_run": str(run), "source_domain": str(domain)}
     for name, path in (("config", run / "config.json"), ("eval", run / "eval" / "metrics.json")):
         if path.is_file():
@@ -46,23 +47,36 @@ def export(run: str | os.PathLike, domain: str | os.PathLike, out: str | os.Path
             if name == "eval":  # the headline figures only; the per-sample arrays stay behind
                 data = {k: data[k] for k in ("effect", "sequence", "split", "epoch") if k in data}
             info[name] = data
-    (out / "run.json").write_text(json.dumps(info, indent=1, default=str) + "\n")
+    write_json(out / "run.json", info, indent=1)
     for f in DOMAIN_FILES:
         shutil.copyfile(domain / f, out / "domain" / f)
     return out
 
 
-def main(argv=None) -> Path:
+def run_argv(argv=None) -> Path:
+    """Parse argv and export -> the output folder. Failures raise common.cli.Exit, its one
+    line already on stderr: 2 bad input (flags, a missing run or domain folder), 1 an
+    unreadable checkpoint, an incomplete domain folder, OS errors."""
     p = Parser(prog=PROG, description="Export a run and its domain as a small model folder.")
     p.add_argument("--run", required=True, help="training run folder (model.pt)")
     p.add_argument("--domain", required=True, help="symbolic.extract output folder")
     p.add_argument("--out", required=True, help="output folder, e.g. default_model")
     a = p.parse_args(argv)
+    try:
+        require_dir(a.run, "--run", "run folder")
+        require_dir(a.domain, "--domain", "domain folder")
+    except UsageError as e:
+        raise exit_with(PROG, BAD_INPUT, e) from None
     out = run_reporting(PROG, lambda _: export(a.run, a.domain, a.out), None, a.out,
                         (checkpoint.CheckpointError,))
     print(f"{PROG}: wrote {out}/model.pt, {out}/run.json, {out}/domain/", file=sys.stderr)
     return out
 
 
+def main(argv=None) -> int:
+    """-> the exit code (common.exit_codes) of run_argv(argv)."""
+    return exit_code(PROG, run_argv, argv)
+
+
 if __name__ == "__main__":
-    main()
+    raise SystemExit(main())

@@ -39,7 +39,8 @@ changes are listed in config.json under "resumed_with". Each epoch's metrics row
 Exit codes: 0 done; 2 bad input (flags, numbers, missing data folder, an --out that holds a
 run, a --resume that would change the run), one line on stderr; 1 unreadable data or
 checkpoint, OS errors; 130 Ctrl-C ("interrupted at epoch K; resume with --resume"; last.pt
-holds the last finished epoch).
+holds the last finished epoch) (common.exit_codes). In-process: main(argv) -> the exit code,
+run_argv(argv) -> the training summary (raises common.cli.Exit instead).
 """
 from __future__ import annotations
 
@@ -58,8 +59,11 @@ from typing import Optional
 import torch
 from tqdm import tqdm
 
+from common.cli import (Exit, Parser, UsageError, exit_code, exit_with, note, run_reporting, write_json,
+                        write_text)
+from common.exit_codes import BAD_INPUT, INTERRUPTED
+
 from . import checkpoint, data as dataio
-from .cli import Exit, Parser, UsageError, exit_with, note, run_reporting, write_json
 from .features import FRAMES
 from .metrics import effect_errors, masked_mse
 from .models import KINDS, RELATIONS, build_model, init_weights, make_config
@@ -192,7 +196,7 @@ def parse(argv=None) -> Config:
     try:
         return parse_args(argv)[0]
     except UsageError as e:
-        raise exit_with(PROG, 2, e) from None
+        raise exit_with(PROG, BAD_INPUT, e) from None
 
 
 def lr_at(cfg: Config, progress: float) -> float:
@@ -229,7 +233,9 @@ class Interrupted(Exception):
 
 
 def _own(name: str) -> bool:
-    return name in OWN or (name.endswith(".tmp") and name[:-4] in OWN)
+    """One of the run's own files, or a temporary file of one (common.cli.atomic_file's
+    `<name>.<pid>.<random>.tmp`, or `<name>.tmp`)."""
+    return name in OWN or (name.endswith(".tmp") and any(name.startswith(o + ".") for o in OWN))
 
 
 def _given_by_value(cfg: Config) -> set:
@@ -329,12 +335,7 @@ def _rewrite_metrics(path: str, upto_epoch: int) -> None:
                 continue
             if 1 <= epoch <= upto_epoch:
                 rows[epoch] = line if line.endswith("\n") else line + "\n"
-    tmp = path + ".tmp"
-    with open(tmp, "w") as f:
-        f.writelines(rows[k] for k in sorted(rows))
-        f.flush()
-        os.fsync(f.fileno())
-    os.replace(tmp, path)
+    write_text(path, "".join(rows[k] for k in sorted(rows)), fsync=True)
 
 
 def _append_row(path: str, row: dict) -> None:
@@ -566,24 +567,30 @@ def _train(cfg: Config, ckpt, changed: dict, clear: bool) -> dict:
     return summary
 
 
-def main(argv=None) -> dict:
-    """-> the training summary. Exits with one line on stderr: code 2 for bad input (flags,
-    numbers, missing data, an --out that holds a run, a --resume that would change the run),
-    1 for unreadable data or checkpoints and OS errors, 130 on Ctrl-C."""
+def run_argv(argv=None) -> dict:
+    """Parse argv and train -> the training summary. Failures raise common.cli.Exit, its
+    one line already on stderr: code 2 for bad input (flags, numbers, missing data, an --out
+    that holds a run, a --resume that would change the run), 1 for unreadable data or
+    checkpoints and OS errors, 130 on Ctrl-C."""
     try:
         cfg, given = parse_args(argv)
         return run_reporting(PROG, functools.partial(run, given=given), cfg, cfg.out,
                              (dataio.DataError, checkpoint.CheckpointError))
     except UsageError as e:
-        raise exit_with(PROG, 2, e) from None
+        raise exit_with(PROG, BAD_INPUT, e) from None
     except Interrupted as e:
         note(str(e))
-        raise Exit(130, str(e)) from None
+        raise Exit(INTERRUPTED, str(e)) from None
     except KeyboardInterrupt:
         msg = f"{PROG}: interrupted before training began"
         note(msg)
-        raise Exit(130, msg) from None
+        raise Exit(INTERRUPTED, msg) from None
+
+
+def main(argv=None) -> int:
+    """-> the exit code (common.exit_codes) of run_argv(argv)."""
+    return exit_code(PROG, run_argv, argv)
 
 
 if __name__ == "__main__":
-    main()
+    raise SystemExit(main())

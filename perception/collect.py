@@ -17,6 +17,10 @@ Each finished shard is written atomically by its worker, and meta.json is rewrit
 every finished shard, so Ctrl-C or a killed worker loses no finished shard; `--resume`
 validates the shards on disk, skips the finished ones and completes the run. The on-disk
 format and the loader are in `perception.dataset`.
+
+Exit codes (common.exit_codes): 0 done; 2 bad options or --out; 1 a collection that failed
+(a worker died, an OS error; finished shards are kept); 130 Ctrl-C or SIGTERM (finished shards
+are kept, continue with --resume). One line on stderr.
 """
 
 from __future__ import annotations
@@ -37,6 +41,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from common.cli import Parser, exit_code, exit_with
+from common.exit_codes import BAD_INPUT, FAILED, INTERRUPTED, OK
 from perception import dataset as ds
 from perception.world import FEATURES, MAX_OBJECTS, TABLE_TOP_Z, Action, LONG, TabletopWorld, WorldConfig, sample_layout
 
@@ -99,7 +105,13 @@ class ShardTask:
 
 
 class CollectError(Exception):
-    """A problem that ends the run with a one-line message (no traceback)."""
+    """A problem that ends the run with a one-line message (no traceback); `code` is the exit
+    code (common.exit_codes): BAD_INPUT for the options and --out, FAILED for a collection
+    that failed, INTERRUPTED for Ctrl-C / SIGTERM."""
+
+    def __init__(self, message: str, code: int = BAD_INPUT):
+        super().__init__(message)
+        self.code = code
 
 
 # --- one shard -----------------------------------------------------------------------------------
@@ -344,7 +356,7 @@ def _prepare_out(config: CollectConfig) -> dict | None:
                 else:
                     os.unlink(path)
         except OSError as e:
-            raise CollectError(f"cannot clear --out {out}: {e.strerror or e}") from None
+            raise CollectError(f"cannot clear --out {out}: {e.strerror or e}", FAILED) from None
     try:
         os.makedirs(out, exist_ok=True)
         probe = os.path.join(out, ".write_probe.tmp")
@@ -414,9 +426,9 @@ def _run_pool(pending: list[ShardTask], workers: int, on_progress, on_done) -> N
                     if p.exitcode is not None and p.exitcode != 0:
                         shard = running.get(p.pid)
                         what = f" while collecting {shard}" if shard else ""
-                        raise CollectError(f"worker {p.pid} died (exit code {p.exitcode}){what}")
+                        raise CollectError(f"worker {p.pid} died (exit code {p.exitcode}){what}", FAILED)
                 if all(p.exitcode is not None for p in procs):
-                    raise CollectError("all workers exited with shards left to collect")
+                    raise CollectError("all workers exited with shards left to collect", FAILED)
                 continue
             if kind == "start":
                 running[pid] = payload
@@ -427,7 +439,7 @@ def _run_pool(pending: list[ShardTask], workers: int, on_progress, on_done) -> N
                 remaining -= 1
                 on_done(payload)
             elif kind == "error":
-                raise CollectError(f"worker failed on {payload}")
+                raise CollectError(f"worker failed on {payload}", FAILED)
     except KeyboardInterrupt:
         _drain_finished(results, on_done)
         raise
@@ -483,7 +495,7 @@ def collect(config: CollectConfig) -> dict:
     try:
         save(False, run)
     except OSError as e:
-        raise CollectError(f"--out {config.out} is not writable: {e.strerror or e}") from None
+        raise CollectError(f"--out {config.out} is not writable: {e.strerror or e}", FAILED) from None
 
     bar = None
     if config.progress:
@@ -511,7 +523,7 @@ def collect(config: CollectConfig) -> dict:
                 try:
                     entry = collect_shard(t, progress=on_progress)
                 except (OSError, RuntimeError, ValueError) as e:
-                    raise CollectError(f"collecting {t.file} failed: {type(e).__name__}: {e}") from None
+                    raise CollectError(f"collecting {t.file} failed: {type(e).__name__}: {e}", FAILED) from None
                 on_done(entry)
         else:
             _run_pool(pending, config.workers, on_progress, on_done)
@@ -519,11 +531,11 @@ def collect(config: CollectConfig) -> dict:
         _stop(run, started, "interrupted", save, config.out)
         done = sum(1 for e in entries.values() if e.get("done"))
         raise CollectError(f"interrupted: {done} of {len(tasks)} shards finished and kept in {config.out}; "
-                           "continue with --resume") from None
+                           "continue with --resume", INTERRUPTED) from None
     except (CollectError, OSError) as e:
         _stop(run, started, "failed", save, config.out)
         what = str(e) if isinstance(e, CollectError) else f"cannot write to {config.out}: {e.strerror or e}"
-        raise CollectError(f"{what}; finished shards are kept, continue with --resume") from None
+        raise CollectError(f"{what}; finished shards are kept, continue with --resume", FAILED) from None
     finally:
         if old_term is not None:
             signal.signal(signal.SIGTERM, old_term)
@@ -553,15 +565,13 @@ def _in_main_thread() -> bool:
 
 
 # --- the command line ----------------------------------------------------------------------------
-class _Parser(argparse.ArgumentParser):
-    def error(self, message):  # one line, no usage block
-        raise SystemExit(f"error: {message} (see --help)")
+PROG = "perception.collect"
 
 
 def _parser() -> argparse.ArgumentParser:
     d = CollectConfig()
-    p = _Parser(prog="python -m perception.collect", description=__doc__.split("\n\n")[0],
-                formatter_class=argparse.ArgumentDefaultsHelpFormatter)
+    p = Parser(prog=PROG, description=__doc__.split("\n\n")[0],
+               formatter_class=argparse.ArgumentDefaultsHelpFormatter)
     # Identity options default to None so that --resume can take them from meta.json.
     p.add_argument("--objects", type=int, nargs="+", default=None, help=f"object counts (default {' '.join(map(str, d.objects))})")
     p.add_argument("--samples", type=int, nargs="+", default=None,
@@ -662,11 +672,17 @@ def _fits(n: int) -> bool:
 
 
 def main(argv=None) -> int:
+    """-> the exit code (common.exit_codes): 0 done; 2 bad options or --out; 1 a collection
+    that failed (finished shards are kept); 130 Ctrl-C / SIGTERM. One line on stderr."""
+    return exit_code(PROG, _main, argv)
+
+
+def _main(argv) -> int:
     try:
         config = config_from_args(argv)
         meta = collect(config)
     except CollectError as e:
-        raise SystemExit(f"error: {e}") from None
+        raise exit_with(PROG, e.code, e) from None
     total = meta["stats"]["total"]
     run = meta["runs"][-1]
     rate = run.get("interactions_per_s")
@@ -675,8 +691,8 @@ def main(argv=None) -> int:
         f"grasp success {total['grasp_success_rate']:.1%}, dropped {total['dropped']}"
         + (f", {rate:.1f} interactions/s this run" if rate else "")
     )
-    return 0
+    return OK
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    raise SystemExit(main())

@@ -17,6 +17,8 @@ import imageio.v3 as iio
 import numpy as np
 import pybullet as pb
 
+from common.cli import Parser, atomic_file, exit_code
+from common.exit_codes import BAD_INPUT, OK
 from perception.world import MAX_OBJECTS, TABLE_TOP_Z, Action, TabletopWorld, WorldConfig
 
 
@@ -39,15 +41,20 @@ def render(world: TabletopWorld, width: int = 640, height: int = 480, distance: 
 
 
 def save_png(image: np.ndarray, path) -> None:
-    path = pathlib.Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(path.name + ".tmp.png")
-    iio.imwrite(tmp, image)
-    tmp.replace(path)
+    with atomic_file(path, "wb") as f:
+        iio.imwrite(f, image, extension=".png")
+
+
+PROG = "perception.render"
 
 
 def main(argv=None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    """-> the exit code (common.exit_codes): 0 written, 2 bad input (one line on stderr)."""
+    return exit_code(PROG, _main, argv)
+
+
+def _main(argv) -> int:
+    parser = Parser(prog=PROG, description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--objects", type=int, default=4, help="number of blocks in the random scene")
     parser.add_argument("--seed", type=int, default=0, help="seed of the scene (types, poses) and actions")
     parser.add_argument("--actions", type=int, default=0, help="random actions to execute before rendering")
@@ -58,10 +65,10 @@ def main(argv=None) -> int:
     args = parser.parse_args(argv)
     if not 1 <= args.objects <= MAX_OBJECTS:
         print(f"error: --objects must be in 1..{MAX_OBJECTS}, got {args.objects}", file=sys.stderr)
-        return 2
+        return BAD_INPUT
     if args.actions < 0 or args.width <= 0 or args.height <= 0:
         print("error: --actions must be >= 0 and the image size positive", file=sys.stderr)
-        return 2
+        return BAD_INPUT
 
     rng = np.random.default_rng(args.seed)
     with TabletopWorld(WorldConfig(fidelity=args.fidelity)) as world:
@@ -69,7 +76,7 @@ def main(argv=None) -> int:
             world.reset(args.objects, rng)
         except ValueError as err:
             print(f"error: {err}", file=sys.stderr)
-            return 2
+            return BAD_INPUT
         for _ in range(args.actions) if args.objects >= 2 else ():
             world.execute(Action.random(args.objects, rng))
         image = render(world, args.width, args.height)
@@ -77,9 +84,9 @@ def main(argv=None) -> int:
         save_png(image, args.out)
     except OSError as err:
         print(f"error: cannot write {args.out}: {err.strerror}", file=sys.stderr)
-        return 2
+        return BAD_INPUT
     print(f"wrote {args.out}")
-    return 0
+    return OK
 
 
 if __name__ == "__main__":

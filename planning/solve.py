@@ -14,8 +14,9 @@ the same blocks: reached when every block rests on what it rests on there).
 Writes to --out: config.json, problem.pddl, plan.txt, report.json and, with --render,
 initial.png, goal.png, final.png and execution.gif.
 
-Exit codes: 0 goal reached (or, without --execute, a plan was found), 2 bad input,
-3 no plan in the domain, 4 planner failure or timeout, 5 executed but goal not reached.
+Exit codes (common.exit_codes): 0 goal reached (or, without --execute, a plan was found),
+2 bad input, 3 no plan in the domain, 4 planner failure or timeout, 5 executed but goal not
+reached, 130 Ctrl-C (the outputs are removed).
 """
 
 from __future__ import annotations
@@ -31,7 +32,11 @@ from dataclasses import asdict, dataclass, field
 
 import numpy as np
 
-EXIT_REACHED, EXIT_BAD_INPUT, EXIT_NO_PLAN, EXIT_PLANNER, EXIT_NOT_REACHED = 0, 2, 3, 4, 5
+from common.cli import Parser, dumps, exit_code, write_json, write_text
+from common.exit_codes import BAD_INPUT as EXIT_BAD_INPUT, INTERRUPTED, NO_PLAN as EXIT_NO_PLAN
+from common.exit_codes import NOT_REACHED as EXIT_NOT_REACHED, OK as EXIT_REACHED, PLANNER_FAILED as EXIT_PLANNER
+
+PROG = "planning.solve"
 
 
 @dataclass
@@ -63,7 +68,7 @@ def parse_args(argv=None) -> SolveConfig:
     from planning.goals import STARTS
     from planning.learned import ACTION_SETS, GOAL_MODES
 
-    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p = Parser(prog=PROG, description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     d = SolveConfig()
     p.add_argument("--run", default=d.run, help="trained model folder (model.pt)")
     p.add_argument("--domain", default=d.domain, help="extracted domain folder (operators.json)")
@@ -111,9 +116,7 @@ def _check_numbers(cfg: SolveConfig) -> None:
 
 
 def _write_json(path: pathlib.Path, data) -> None:
-    tmp = path.with_name(path.name + ".tmp")
-    tmp.write_text(json.dumps(data, indent=1, default=str))
-    os.replace(tmp, path)
+    write_json(path, data, indent=1)
 
 
 def load_learned(cfg: SolveConfig):
@@ -253,7 +256,7 @@ def solve(cfg: SolveConfig) -> int:
     text = "\n".join(plan_lines) + "\n"
     for k, later in enumerate(plans[1:], 1):
         text += f"; replan {k}\n" + "".join(f"{line}\n" for line in later)
-    (out / "plan.txt").write_text(text)
+    write_text(out / "plan.txt", text)
     _write_json(out / "report.json", report)
     print("plan:", " ; ".join(plan_lines) if plan_lines else "(none)")
     if cfg.execute:
@@ -290,7 +293,7 @@ def _prepare_out(out: pathlib.Path, cfg: SolveConfig) -> None:
             theirs = json.loads(previous.read_text())
         except (OSError, json.JSONDecodeError):
             theirs = None
-        mine = json.loads(json.dumps(asdict(cfg), default=str))
+        mine = json.loads(dumps(asdict(cfg)))  # as _write_json writes it
         if not isinstance(theirs, dict) or _comparable(theirs) != _comparable(mine):
             raise ValueError(f"--out {out} holds the outputs of another run (its config.json has other "
                              "arguments); pass --force to replace them, or choose another folder")
@@ -309,15 +312,20 @@ def _discard(out: pathlib.Path, code: int) -> int:
 
 
 def main(argv=None) -> int:
+    """-> the exit code (common.exit_codes; see the module docstring)."""
+    return exit_code(PROG, _main, argv)
+
+
+def _main(argv) -> int:
     cfg = parse_args(argv)
     try:
         return solve(cfg)
     except KeyboardInterrupt:
         out = pathlib.Path(cfg.out)
         if out.is_dir() and out.resolve() in _PREPARED:  # a run cut short leaves no partial outputs
-            _discard(out, 130)
-        print(f"planning.solve: interrupted; the outputs in {out} were removed", file=sys.stderr)
-        return 130
+            _discard(out, INTERRUPTED)
+        print(f"{PROG}: interrupted; the outputs in {out} were removed", file=sys.stderr)
+        return INTERRUPTED
 
 
 if __name__ == "__main__":

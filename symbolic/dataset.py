@@ -14,13 +14,14 @@ Stored as ``symbols.npz`` with exactly these keys.
 from __future__ import annotations
 
 import os
-import tempfile
 from collections import Counter
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Sequence
 
 import numpy as np
+
+from common.cli import atomic_file
 
 OFFSETS = (-1, 0, 1)
 KEYS = ("pre_bits", "pre_rel", "action", "post_bits", "post_rel", "mask")
@@ -124,15 +125,8 @@ class SymbolicDataset:
     def save(self, path: str | os.PathLike) -> Path:
         """Write ``symbols.npz`` atomically (temporary name, then rename)."""
         path = Path(path)
-        path.parent.mkdir(parents=True, exist_ok=True)
-        fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=path.name, suffix=".tmp.npz")
-        os.close(fd)
-        try:
-            np.savez_compressed(tmp, **{k: getattr(self, k) for k in KEYS})
-            os.replace(tmp, path)
-        finally:
-            if os.path.exists(tmp):
-                os.unlink(tmp)
+        with atomic_file(path, "wb") as f:
+            np.savez_compressed(f, **{k: getattr(self, k) for k in KEYS})
         return path
 
     @staticmethod

@@ -5,6 +5,7 @@
 
 Writes to OUT: symbols.npz (the symbolic dataset), operators.json, domain.pddl,
 domain_prob.pddl (PPDDL), report.md and config.json (the configuration it ran with).
+Exit codes (common.exit_codes): 0 written; 2 bad input; 3 no operator learned; 130 Ctrl-C.
 
 The model-dependent part is small and separate: ``load_encoder(run)`` turns the checkpoint
 into ``encode_fn(features, mask, action) -> (bits, rel)`` (``learning.checkpoint.load_model``
@@ -15,7 +16,6 @@ positive; the action is needed by models whose inputs are relative to the graspe
 """
 from __future__ import annotations
 
-import argparse
 import json
 import math
 import os
@@ -27,9 +27,15 @@ from typing import Callable
 
 import numpy as np
 
+from common.cli import Parser, exit_code
+from common.exit_codes import BAD_INPUT, INTERRUPTED, NO_PLAN, OK
+
 from .dataset import SymbolicDataset
 from .operators import LearnConfig, OperatorSet, exact_match, learn_operators, write_text_atomic
 from .pddl import write_domain, write_prob_domain
+
+
+PROG = "symbolic.extract"
 
 
 @dataclass
@@ -52,9 +58,9 @@ class ExtractConfig:
 
 
 class ExtractError(Exception):
-    """A user-facing, one-line error; ``code`` is the exit status."""
+    """A user-facing, one-line error; ``code`` is the exit status (common.exit_codes)."""
 
-    def __init__(self, message: str, code: int = 2):
+    def __init__(self, message: str, code: int = BAD_INPUT):
         super().__init__(message)
         self.code = code
 
@@ -216,7 +222,7 @@ def run(cfg: ExtractConfig) -> dict:
     if len(ops) == 0:
         raise ExtractError(f"{cfg.data}: the decision trees yield no operator (every leaf is "
                            f"'no change' or has fewer than --min-support {cfg.min_support} "
-                           f"transitions)", code=3)
+                           f"transitions)", code=NO_PLAN)
     if getattr(encode_fn, "fingerprint", None):
         ops = replace(ops, stats={**ops.stats, "model_fingerprint": encode_fn.fingerprint})
     heldout = None if test is None else exact_match(ops, test)
@@ -236,7 +242,7 @@ def run(cfg: ExtractConfig) -> dict:
 
 def parse_args(argv=None) -> ExtractConfig:
     d = ExtractConfig("", "", "")
-    p = _Parser(prog="python -m symbolic.extract", description=__doc__.split("\n")[0])
+    p = Parser(prog=PROG, description=__doc__.split("\n")[0])
     p.add_argument("--run", default=None,
                    help="training run folder with model.pt (default: the embedded default_model/)")
     p.add_argument("--data", required=True, help="transition dataset folder (perception.collect)")
@@ -290,16 +296,18 @@ def parse_args(argv=None) -> ExtractConfig:
                          batch_size=a.batch_size, seed=a.seed, progress=not a.no_progress)
 
 
-class _Parser(argparse.ArgumentParser):
-    def error(self, message):  # one line, exit 2 (no usage block)
-        print(f"error: {message} (see --help)", file=sys.stderr)
-        raise SystemExit(2)
-
-
 OUTPUTS = ("symbols.npz", "operators.json", "domain.pddl", "domain_prob.pddl", "report.md", "config.json")
 
 
 def main(argv=None) -> int:
+    """-> the exit code (common.exit_codes): 0 written; 2 bad input (flags, numbers, a missing
+    or unreadable run or data folder, data that does not match the model); 3 no operator
+    learned (a domain that can plan nothing); 130 Ctrl-C (no half domain is left). One line
+    on stderr."""
+    return exit_code(PROG, _main, argv)
+
+
+def _main(argv) -> int:
     cfg = parse_args(argv)
     try:
         paths = run(cfg)
@@ -309,11 +317,11 @@ def main(argv=None) -> int:
     except KeyboardInterrupt:  # no half domain (operators.json without domain.pddl) is left behind
         for name in OUTPUTS:
             (Path(cfg.out) / name).unlink(missing_ok=True)
-        print(f"symbolic.extract: interrupted; nothing was kept in {cfg.out}", file=sys.stderr)
-        return 130
+        print(f"{PROG}: interrupted; nothing was kept in {cfg.out}", file=sys.stderr)
+        return INTERRUPTED
     print(f"wrote {', '.join(str(p) for p in paths.values())}")
-    return 0
+    return OK
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    raise SystemExit(main())

@@ -51,13 +51,14 @@ from __future__ import annotations
 
 import json
 import os
-import tempfile
 from collections import Counter
 from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
 from typing import Mapping, Sequence
 
 import numpy as np
+
+from common.cli import write_text as write_text_atomic  # noqa: F401 - also imported from here by symbolic.*
 
 from .dataset import SymbolicDataset
 from .symbols import (BOUND_VARS, W, X, Y, Z, ExistsLiteral, ForallEffect, Literal, bit,
@@ -253,20 +254,6 @@ def _jsonable(o):
     if isinstance(o, np.generic):
         return o.item()
     return o
-
-
-def write_text_atomic(path: str | os.PathLike, text: str) -> Path:
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=path.name, suffix=".tmp")
-    try:
-        with os.fdopen(fd, "w") as f:
-            f.write(text)
-        os.replace(tmp, path)
-    finally:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-    return path
 
 
 def offset_tag(v: int) -> str:

@@ -140,8 +140,8 @@ def test_end_to_end_on_a_tiny_checkpoint(tmp_path, capsys):
 
     data = write_dataset(make_transitions(12, 4, (2, 3), seed=5), tmp_path / "data")
     run = tmp_path / "run"
-    train.main(["--data", str(data), "--out", str(run), "--epochs", "1", "--batch-size", "64", "--hidden", "32",
-                "--no-progress", "--threads", "1"])
+    train.run_argv(["--data", str(data), "--out", str(run), "--epochs", "1", "--batch-size", "64", "--hidden", "32",
+                    "--no-progress", "--threads", "1"])
     domain = tmp_path / "domain"
     domain.mkdir()
     ops = {"format": "symbolic-operators/1", "n_bits": 4, "n_heads": 4, "groups": [], "config": {}, "stats": {},

@@ -2,8 +2,10 @@
 
 from __future__ import annotations
 
+import contextlib
 import dataclasses
 import hashlib
+import io
 import json
 import os
 import shutil
@@ -39,11 +41,14 @@ def hashes(folder) -> dict:
     return out
 
 
-def error_of(argv) -> str:
-    with pytest.raises(SystemExit) as e:
-        col.main(argv)
-    msg = e.value.code
-    assert isinstance(msg, str) and msg.startswith("error: "), msg  # non-zero exit, a message
+def error_of(argv, code=None) -> str:
+    """main(argv) fails: a non-zero exit code (`code` when given) and one line on stderr -> the line."""
+    err = io.StringIO()
+    with contextlib.redirect_stderr(err):
+        got = col.main(argv)
+    msg = err.getvalue().strip()
+    assert got != 0 and (code is None or got == code), (got, msg)
+    assert msg.startswith("perception.collect: error: "), msg
     assert "\n" not in msg and "Traceback" not in msg
     return msg
 
@@ -200,7 +205,7 @@ def test_killed_worker_loses_no_finished_shard(reference, tmp_path, monkeypatch)
         return real(task, progress)
 
     monkeypatch.setattr(col, "collect_shard", dies_on_one_shard)  # inherited by forked workers
-    msg = error_of([*ARGS, "--out", str(out), "--workers", "2"])
+    msg = error_of([*ARGS, "--out", str(out), "--workers", "2"], code=1)  # a failed collection
     assert "died" in msg and "n3/shard_00001.npz" in msg and "--resume" in msg
     meta = json.loads((out / "meta.json").read_text())
     done = {s["file"] for s in meta["shards"] if s["done"]}
@@ -230,7 +235,7 @@ def test_killed_worker_loses_no_finished_shard(reference, tmp_path, monkeypatch)
     ],
 )
 def test_bad_arguments(tmp_path, extra, expect):
-    msg = error_of(["--objects", "2", "--samples", "3", "--out", str(tmp_path / "d"), "--no-progress", *extra])
+    msg = error_of(["--objects", "2", "--samples", "3", "--out", str(tmp_path / "d"), "--no-progress", *extra], code=2)
     assert expect in msg
     assert not (tmp_path / "d").exists()
 
@@ -275,9 +280,9 @@ def test_cli_error_is_one_line_on_stderr(tmp_path):
         [sys.executable, "-m", "perception.collect", "--objects", "1", "--samples", "3", "--out", str(tmp_path / "d")],
         cwd=ROOT, capture_output=True, text=True, timeout=60,
     )
-    assert proc.returncode != 0
+    assert proc.returncode == 2
     lines = [ln for ln in proc.stderr.splitlines() if ln.strip() and not ln.startswith("pybullet build time")]
-    assert len(lines) == 1 and lines[0].startswith("error: --objects 1"), proc.stderr
+    assert len(lines) == 1 and lines[0].startswith("perception.collect: error: --objects 1"), proc.stderr
 
 
 def test_samples_per_object_count(tmp_path):

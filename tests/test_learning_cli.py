@@ -22,7 +22,7 @@ def data_dir(tmp_path_factory):
 
 
 def _train(data_dir, out, *extra):
-    return train.main(["--data", str(data_dir), "--out", str(out), *FAST, *extra])
+    return train.run_argv(["--data", str(data_dir), "--out", str(out), *FAST, *extra])
 
 
 def _state(path):
@@ -64,7 +64,7 @@ def test_train_then_evaluate(data_dir, tmp_path):
     assert cfg["model"]["frame"] == "state" and cfg["train"]["model"] == "relational"
     row = json.loads(open(run / "metrics.jsonl").readline())
     assert {"epoch", "wall_s", "train_loss", "val_error_cm"} <= row.keys()
-    res = evaluate.main(["--run", str(run), "--data", str(data_dir), "--threads", "1"])
+    res = evaluate.run_argv(["--run", str(run), "--data", str(data_dir), "--threads", "1"])
     out = run / "eval"
     for name in ("metrics.json", "metrics.md", "sequence_error.png", "symbols.png", "relations.png"):
         assert (out / name).is_file(), name
@@ -90,7 +90,7 @@ def test_train_then_evaluate(data_dir, tmp_path):
 def test_baselines_through_the_clis(data_dir, tmp_path, kind):
     run = tmp_path / kind
     _train(data_dir, run, "--epochs", "1", "--model", kind, "--frame", "paper", "--bits", "3")
-    res = evaluate.main(["--run", str(run), "--model", kind, "--no-plots", "--max-actions", "2", "--threads", "1"])
+    res = evaluate.run_argv(["--run", str(run), "--model", kind, "--no-plots", "--max-actions", "2", "--threads", "1"])
     assert np.isfinite(res["effect"]["sum_cm"]) and res["frame"] == "paper"
 
 
@@ -99,17 +99,16 @@ def test_time_budget_stops(data_dir, tmp_path):
     assert summary["finished"] and summary["wall_s"] < 5
 
 
-def _one_line_error(capsys, fn, argv, match):
-    with pytest.raises(SystemExit) as e:
-        fn(argv)
-    code = e.value.code
-    msg = code if isinstance(code, str) else capsys.readouterr().err.strip()
-    assert code != 0 and code is not None
-    assert len(msg.strip().splitlines()) == 1 and match in msg, msg
+def _one_line_error(capsys, fn, argv, match, code=None):
+    capsys.readouterr()
+    got = fn(argv)  # main(argv) -> the exit code
+    msg = capsys.readouterr().err.strip()
+    assert type(got) is int and got != 0 and (code is None or got == code), (got, msg)
+    assert len(msg.splitlines()) == 1 and match in msg, msg
 
 
 def test_bad_input_errors(data_dir, tmp_path, capsys):
-    _one_line_error(capsys, train.main, ["--data", str(tmp_path / "nope"), "--out", str(tmp_path / "o")], "no such data folder")
+    _one_line_error(capsys, train.main, ["--data", str(tmp_path / "nope"), "--out", str(tmp_path / "o")], "no such data folder", 2)
     _one_line_error(capsys, train.main, ["--data", str(data_dir), "--out", str(tmp_path / "o"), "--model", "cnn"], "invalid choice")
     _one_line_error(capsys, train.main, ["--data", str(data_dir), "--out", str(tmp_path / "o"), "--frame", "world"], "invalid choice")
     _one_line_error(capsys, train.main, ["--data", str(data_dir), "--out", str(tmp_path / "o"), "--epochs", "0"], "at least 1")
@@ -120,17 +119,17 @@ def test_bad_input_errors(data_dir, tmp_path, capsys):
     run = tmp_path / "r"
     _train(data_dir, run, "--epochs", "1", "--model", "attentive")
     _one_line_error(capsys, evaluate.main, ["--run", str(run), "--model", "relational"], "'attentive' model")
-    _one_line_error(capsys, evaluate.main, ["--run", str(tmp_path / "none")], "no such run")
+    _one_line_error(capsys, evaluate.main, ["--run", str(tmp_path / "none")], "no such run", 2)
     (tmp_path / "junk").mkdir()
     (tmp_path / "junk" / "model.pt").write_bytes(b"not a checkpoint")
-    _one_line_error(capsys, evaluate.main, ["--run", str(tmp_path / "junk")], "not a readable checkpoint")
+    _one_line_error(capsys, evaluate.main, ["--run", str(tmp_path / "junk")], "not a readable checkpoint", 1)
 
 
 def test_exit_code_and_no_traceback_from_the_shell(tmp_path):
     env = {**os.environ, "PYTHONPATH": os.path.dirname(os.path.dirname(os.path.abspath(__file__)))}
     p = subprocess.run([sys.executable, "-m", "learning.evaluate", "--run", str(tmp_path / "none")],
                        capture_output=True, text=True, env=env, timeout=120)
-    assert p.returncode == 1
+    assert p.returncode == 2  # a missing run folder is bad input
     assert p.stderr.strip().count("\n") == 0 and "Traceback" not in p.stderr
 
 
@@ -139,7 +138,7 @@ def test_benchmark_runs_and_resumes(data_dir, tmp_path):
     argv = ["--data-2", str(data_dir), "--datasets", "2", "--models", "relational", "relational-pair", "deepsym",
             "--seeds", "0", "1", "--epochs", "1", "--results", str(tmp_path), "--threads", "1",
             "--train-args=--hidden=32"]
-    res = bench.main(argv)
+    res = bench.run_argv(argv)
     row = res["table"]["2"]
     assert set(row) == {"relational", "relational-pair", "deepsym"} and len(row["relational"]["errors"]) == 2
     assert "p_vs_deepsym" in row["relational"] and "p_vs_deepsym" in row["relational-pair"]
@@ -150,16 +149,16 @@ def test_benchmark_runs_and_resumes(data_dir, tmp_path):
     assert "0.50 ± 0.03" in md and (tmp_path / "effect_prediction_curves.png").is_file()
     done = tmp_path / "raw" / "effect_prediction" / "e1_--hidden=32" / "2" / "relational" / "seed0" / "done.json"
     stamp = os.path.getmtime(done)
-    again = bench.main(argv)  # finished runs are reused, not retrained
+    again = bench.run_argv(argv)  # finished runs are reused, not retrained
     assert os.path.getmtime(done) == stamp
     assert again["table"]["2"]["relational"]["errors"] == row["relational"]["errors"]
 
 
 def test_benchmark_scores_the_mixed_dataset_per_object_count(data_dir, tmp_path):
     from benchmarks import effect_prediction as bench
-    res = bench.main(["--data", str(data_dir), "--datasets", "2-4", "--models", "relational", "deepsym",
-                      "--seeds", "0", "1", "--epochs", "1", "--results", str(tmp_path), "--threads", "1",
-                      "--name", "mixed", "--train-args=--hidden=32"])
+    res = bench.run_argv(["--data", str(data_dir), "--datasets", "2-4", "--models", "relational", "deepsym",
+                          "--seeds", "0", "1", "--epochs", "1", "--results", str(tmp_path), "--threads", "1",
+                          "--name", "mixed", "--train-args=--hidden=32"])
     cell = res["table"]["2-4"]["relational"]
     assert set(cell["by_objects"]) == {"2", "3"} and len(res["runs"]["2-4"]["relational"][0]["by_objects"]) == 2
     md = (tmp_path / "mixed.md").read_text()
@@ -171,6 +170,6 @@ def test_object_count_subset_follows_the_run(data_dir, tmp_path):
     run = tmp_path / "two"
     _train(data_dir, run, "--epochs", "1", "--objects", "2", "--model", "deepsym")
     assert json.load(open(run / "config.json"))["data"]["n_max"] == 2
-    res = evaluate.main(["--run", str(run), "--no-plots", "--threads", "1"])
+    res = evaluate.run_argv(["--run", str(run), "--no-plots", "--threads", "1"])
     assert res["objects"] == [2] and res["effect"]["sum_cm"] == res["effect"]["sum_cm_padded"]
     assert "effect_by_objects" not in res  # one object count: nothing to break down

@@ -21,10 +21,10 @@ def test_collect_train_extract_solve(tmp_path):
     transitions = load(data)
     assert transitions.obj_pre.shape == (1200, 3, 9) and transitions.mask.sum() == 600 * 2 + 600 * 3
 
-    summary = train.main(["--data", str(data), "--model", "relational", "--seed", "0", "--epochs", "15",
-                          "--out", str(run), "--no-progress"])
+    summary = train.run_argv(["--data", str(data), "--model", "relational", "--seed", "0", "--epochs", "15",
+                              "--out", str(run), "--no-progress"])
     assert summary["epochs"] == 15 and (run / "model.pt").is_file()
-    evaluate.main(["--run", str(run), "--data", str(data), "--no-plots"])
+    evaluate.run_argv(["--run", str(run), "--data", str(data), "--no-plots"])
     metrics = json.loads((run / "eval" / "metrics.json").read_text())
     assert json.dumps(metrics)  # written and parseable
 

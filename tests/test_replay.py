@@ -43,8 +43,7 @@ def test_bad_input_is_one_line(tmp_path, capsys):
     err = capsys.readouterr().err.strip()
     assert "no such data folder" in err and len(err.splitlines()) == 1
     assert not out.exists()  # nothing written
-    with pytest.raises(SystemExit):
-        replay.main(["--data", str(tmp_path), "--replays", "0"])
+    assert replay.main(["--data", str(tmp_path), "--replays", "0"]) == 2
 
 
 @pytest.mark.sim

@@ -25,7 +25,7 @@ def test_quick_pipeline(tmp_path):
     from symbolic.pddl import read_domain
 
     out = tmp_path / "repro"
-    summary = reproduce.main(["--quick", "--out", str(out)])
+    summary = reproduce.run_argv(["--quick", "--out", str(out)])
     cfg = summary["config"]
 
     # 1 -> 2: the collected data is complete and is what training read
@@ -72,7 +72,7 @@ def test_quick_pipeline(tmp_path):
     assert per["2"]["learned"]["success_rate"] >= MIN_2_OBJECT_SUCCESS, per
 
     # a rerun skips every finished stage and gives the same summary
-    again = reproduce.main(["--quick", "--out", str(out), "--no-progress"])
+    again = reproduce.run_argv(["--quick", "--out", str(out), "--no-progress"])
     assert all(again["stages"][s]["skipped"] for s in reproduce.STAGES)
     assert again["stages"]["planning"]["per_objects"] == per
 
@@ -88,7 +88,7 @@ def test_bad_input_exits_2_with_one_line(argv, message, tmp_path, capsys):
     from benchmarks import reproduce
 
     with pytest.raises(SystemExit) as exc:
-        reproduce.main(["--quick", "--out", str(tmp_path / "repro"), *argv])
+        reproduce.run_argv(["--quick", "--out", str(tmp_path / "repro"), *argv])
     assert exc.value.code == 2
     err = capsys.readouterr().err.strip()
     assert message in err and len(err.splitlines()) == 1
@@ -100,7 +100,7 @@ def test_out_that_is_not_a_reproduce_folder_is_refused(tmp_path, capsys):
 
     (tmp_path / "notes.txt").write_text("mine")
     with pytest.raises(SystemExit) as exc:
-        reproduce.main(["--quick", "--out", str(tmp_path)])
+        reproduce.run_argv(["--quick", "--out", str(tmp_path)])
     assert exc.value.code == 2
     assert "not a reproduce folder" in capsys.readouterr().err
     assert (tmp_path / "notes.txt").read_text() == "mine"
@@ -115,7 +115,7 @@ def test_a_stage_made_with_other_arguments_is_refused(tmp_path, capsys):
     argv = reproduce._portable(cfg, reproduce.stage_argv(cfg)["collect"])
     reproduce._save_record(cfg, {"collect": {"argv": argv, "done": True, "wall_s": 1.0}})
     with pytest.raises(SystemExit) as exc:  # the default --samples differs from the recorded 100
-        reproduce.main(["--quick", "--out", str(out)])
+        reproduce.run_argv(["--quick", "--out", str(out)])
     assert exc.value.code == 2
     err = capsys.readouterr().err.strip()
     assert "collect stage was run with other arguments" in err and "--force" in err

@@ -34,17 +34,14 @@ def test_variants_are_scored_and_a_rerun_reuses_every_stage(tmp_path, capsys):
 
 @pytest.mark.parametrize("variant", ["no-equals-sign", "=--bits=2"])
 def test_bad_variant_is_a_one_line_error(tmp_path, capsys, variant):
-    with pytest.raises(SystemExit) as e:
-        st.main(["--data", str(tmp_path), "--variant", variant])
-    assert e.value.code == 2
+    assert st.main(["--data", str(tmp_path), "--variant", variant]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert "NAME=FLAGS" in err[-1]
 
 
 def test_variant_seeds_must_name_a_variant(tmp_path, capsys):
-    with pytest.raises(SystemExit) as e:
-        st.main(["--data", str(tmp_path), "--variant", "a=", "--variant-seeds", "b=1"])
-    assert e.value.code == 2 and "one of the variants (a)" in capsys.readouterr().err
+    assert st.main(["--data", str(tmp_path), "--variant", "a=", "--variant-seeds", "b=1"]) == 2
+    assert "one of the variants (a)" in capsys.readouterr().err
 
 
 def test_missing_data_is_a_one_line_error(tmp_path, capsys):

@@ -469,9 +469,7 @@ def test_extract_reports_when_no_operator_is_learned(fake_run, monkeypatch, caps
     ("--max-depth", "x", "invalid int value")])
 def test_extract_bad_numbers_are_one_line_and_exit_2(tmp_path, capsys, flag, value, expect):
     from symbolic.extract import main
-    with pytest.raises(SystemExit) as e:
-        main(["--data", str(tmp_path), "--out", str(tmp_path / "out"), flag, value])
-    assert e.value.code == 2
+    assert main(["--data", str(tmp_path), "--out", str(tmp_path / "out"), flag, value]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and expect in err[0]
     assert not (tmp_path / "out").exists()
@@ -480,9 +478,8 @@ def test_extract_bad_numbers_are_one_line_and_exit_2(tmp_path, capsys, flag, val
 def test_extract_out_under_a_file_is_one_line(tmp_path, capsys):
     from symbolic.extract import main
     (tmp_path / "file").write_text("x")
-    with pytest.raises(SystemExit) as e:
-        main(["--data", str(tmp_path), "--out", str(tmp_path / "file" / "sub")])
-    assert e.value.code == 2 and "is a file" in capsys.readouterr().err
+    assert main(["--data", str(tmp_path), "--out", str(tmp_path / "file" / "sub")]) == 2
+    assert "is a file" in capsys.readouterr().err
 
 
 def test_interrupted_extraction_keeps_no_half_domain(fake_run, monkeypatch, capsys):

@@ -36,14 +36,14 @@ def _argv(data_dir, out, *extra):
 
 
 def _train(data_dir, out, *extra):
-    return train.main(_argv(data_dir, out, *extra))
+    return train.run_argv(_argv(data_dir, out, *extra))
 
 
 def _fail(capsys, argv, code=2):
-    """Run train.main(argv), expect SystemExit(code) with one line on stderr -> that line."""
+    """Run train.run_argv(argv), expect its Exit(code) with one line on stderr -> that line."""
     capsys.readouterr()
     with pytest.raises(SystemExit) as e:
-        train.main(argv)
+        train.run_argv(argv)
     got = e.value.code
     err = got if isinstance(got, str) else capsys.readouterr().err.strip()  # str: exit code 1
     assert (1 if isinstance(got, str) else got) == code, (got, err)
@@ -132,7 +132,7 @@ def test_copied_run_resumes_in_place_with_its_own_settings(data_dir, tmp_path):
     shutil.copytree(a, b)
     original = _snapshot(a)
     # --lr and --bits left out: the run's values; --data left out: the run's data
-    summary = train.main(["--out", str(b), "--resume", "--epochs", "2", "--no-progress"])
+    summary = train.run_argv(["--out", str(b), "--resume", "--epochs", "2", "--no-progress"])
     assert summary["finished"] and summary["epochs"] == 2
     assert _snapshot(a) == original  # the folder it was copied from is untouched
     cfg = json.load(open(b / "config.json"))
@@ -158,8 +158,8 @@ def test_resume_refuses_changed_settings(data_dir, other_dir, tmp_path, capsys):
     assert _snapshot(run) == before
     # the same values given explicitly (the data spelled another way) are fine
     same_data = os.path.join(str(data_dir), ".")
-    summary = train.main(_argv(same_data, run, "--epochs", "2", "--resume", "--lr", "0.002", "--seed", "0",
-                               "--symbolic-weight", "0.5", "--model", "relational"))
+    summary = train.run_argv(_argv(same_data, run, "--epochs", "2", "--resume", "--lr", "0.002", "--seed", "0",
+                                   "--symbolic-weight", "0.5", "--model", "relational"))
     assert summary["finished"] and _epochs(run) == [1, 2]
     # fewer epochs than the run has done cannot take effect
     assert "fewer" in _fail(capsys, _argv(data_dir, run, "--epochs", "1", "--resume"))
@@ -169,14 +169,14 @@ def test_resume_changes_length_and_threads_and_records_them(data_dir, tmp_path, 
     run = tmp_path / "r"
     _train(data_dir, run, "--epochs", "1")
     argv = ["--data", str(data_dir), "--out", str(run), "--no-progress", "--resume"]
-    train.main([*argv, "--epochs", "2", "--threads", "2"])
+    train.run_argv([*argv, "--epochs", "2", "--threads", "2"])
     cfg = json.load(open(run / "config.json"))
     assert cfg["resumed_with"] == [{"epoch": 1, "changes": {"epochs": [1, 2], "threads": [1, 2]}}]
-    summary = train.main(["--out", str(run), "--resume", "--epochs", "3", "--no-progress"])  # threads: the run's 2
+    summary = train.run_argv(["--out", str(run), "--resume", "--epochs", "3", "--no-progress"])  # threads: the run's 2
     cfg = json.load(open(run / "config.json"))
     assert summary["epochs"] == 3 and cfg["train"]["threads"] == 2 and cfg["train"]["epochs"] == 3
     assert [r["epoch"] for r in cfg["resumed_with"]] == [1, 2] and _epochs(run) == [1, 2, 3]
-    train.main([*argv])  # nothing changed, nothing to do: no new entry
+    train.run_argv([*argv])  # nothing changed, nothing to do: no new entry
     assert len(json.load(open(run / "config.json"))["resumed_with"]) == 2 and _epochs(run) == [1, 2, 3]
 
 

@@ -75,11 +75,11 @@ def data_dir(tmp_path_factory):
 
 def test_cli_trains_resumes_and_checkpoint_rebuilds(data_dir, tmp_path):
     base = ["--data", str(data_dir), *FAST, "--relation", "pairwise", "--symbolic-weight", "0.5"]
-    train.main([*base, "--out", str(tmp_path / "full"), "--epochs", "2"])
+    train.run_argv([*base, "--out", str(tmp_path / "full"), "--epochs", "2"])
     rows = [json.loads(l) for l in open(tmp_path / "full" / "metrics.jsonl")]
     assert all(r["transition_loss"] > 0 for r in rows)
-    train.main([*base, "--out", str(tmp_path / "part"), "--epochs", "2", "--stop-after", "1"])
-    train.main([*base, "--out", str(tmp_path / "part"), "--epochs", "2", "--resume"])
+    train.run_argv([*base, "--out", str(tmp_path / "part"), "--epochs", "2", "--stop-after", "1"])
+    train.run_argv([*base, "--out", str(tmp_path / "part"), "--epochs", "2", "--resume"])
     assert _same(_state(tmp_path / "full" / "last.pt"), _state(tmp_path / "part" / "last.pt"))
     model, _ = checkpoint.load_model(str(tmp_path / "full" / "model.pt"))
     assert model.config.transition and hasattr(model, "transition")
@@ -87,7 +87,7 @@ def test_cli_trains_resumes_and_checkpoint_rebuilds(data_dir, tmp_path):
     bits, rel = encode(model, d.obj_pre[:5], d.mask[:5])
     assert bits.shape[:2] == (5, d.n_max) and rel.shape[1] == model.config.n_heads
     # without the flag the paper's model has no transition head
-    train.main(["--data", str(data_dir), *FAST, "--out", str(tmp_path / "plain"), "--epochs", "1"])
+    train.run_argv(["--data", str(data_dir), *FAST, "--out", str(tmp_path / "plain"), "--epochs", "1"])
     plain, _ = checkpoint.load_model(str(tmp_path / "plain" / "model.pt"))
     assert not plain.config.transition and not hasattr(plain, "transition")
 
@@ -109,7 +109,7 @@ def test_trained_targets_get_gradients_frozen_ones_do_not(data_dir):
                                         (["--symbolic-weight", "1", "--model", "deepsym"], "relational")])
 def test_bad_symbolic_weight_is_a_one_line_error(data_dir, tmp_path, capsys, argv, match):
     with pytest.raises(SystemExit) as e:
-        train.main(["--data", str(data_dir), "--out", str(tmp_path / "x"), *FAST, *argv])
+        train.run_argv(["--data", str(data_dir), "--out", str(tmp_path / "x"), *FAST, *argv])
     assert e.value.code != 0
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and match in err[0]
