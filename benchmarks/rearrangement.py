@@ -39,6 +39,7 @@ import sys
 import numpy as np
 
 from benchmarks.common import git_head, load_learned, machine, machine_text, median_p95
+from common.cli import Parser, exit_code
 
 RESULTS = pathlib.Path(__file__).resolve().parent / "results"
 FAMILIES = ("flat-towers", "stacked-towers", "stacked-piles") + tuple(f"random-k{k}" for k in range(1, 6))
@@ -160,8 +161,11 @@ def markdown(summary: dict, meta: dict) -> str:
     return "\n".join(lines) + "\n"
 
 
+PROG = "benchmarks.rearrangement"
+
+
 def parse_args(argv=None):
-    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p = Parser(prog=PROG, description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--run", help="trained model folder (default: the embedded default model)")
     p.add_argument("--domain", help="extracted domain folder (default: the embedded default domain)")
     p.add_argument("--reference-only", action="store_true")
@@ -192,6 +196,11 @@ def parse_args(argv=None):
 
 
 def main(argv=None) -> int:
+    """-> the exit code (common.exit_codes): 0 done, 2 bad input (one line on stderr), 130 Ctrl-C."""
+    return exit_code(PROG, _main, argv)
+
+
+def _main(argv) -> int:
     from perception.world import MAX_OBJECTS
 
     args = parse_args(argv)
