@@ -2,7 +2,11 @@
 
 - ``symbolic.symbols``   predicates ``b<i>`` / ``r<h>``, literals, quantified effects (print PDDL)
 - ``symbolic.dataset``   ``SymbolicDataset`` (symbols.npz), validation, summary statistics
-- ``symbolic.operators`` decision-tree operator learning, ``apply_operators`` / ``predict``
+- ``symbolic.operators`` ``Operator`` / ``OperatorSet`` (operators.json), action kinds, names
+- ``symbolic.learn``     decision-tree operator learning (``learn_operators``)
+- ``symbolic.features``  the literals the trees split on, atom changes
+- ``symbolic.cart``      the CART tree (simplest split on ties, merged siblings)
+- ``symbolic.successor`` the successor function: ``predict`` / ``apply_operators`` / ``exact_match``
 - ``symbolic.pddl``      unified-planning domain, PDDL / PPDDL writers, problems, planners
 - ``symbolic.extract``   ``python -m symbolic.extract``: model + data -> domain folder
 """
