@@ -79,14 +79,16 @@ class ExecutionReport:
 
 
 def plan_preferred(adapter, features, planner: str = "fast-downward", timeout: float = 30.0, banned=()):
-    """Plan with the adapter's preferred actions, then, while that finds no plan, with its
-    less preferred ones (e.g. the learned domain's centred operators first); the ground
+    """Plan with the adapter's preferred actions, then, while that finds no plan (none exists,
+    or none within `timeout`: a goal the preferred actions cannot reach may take the search
+    longer to prove so than a wider set takes to reach it), with its less preferred ones (e.g.
+    the learned domain's centred operators first), each with its own `timeout`; the ground
     actions in `banned` ((name, args)) are left out (`planner.forbid`).
     -> (problem, PlanResult, planning seconds in all, index of the action set)."""
     problem = forbid(adapter.problem(features), banned)
     result = plan(problem, planner, timeout)
     seconds, fallback = result.time_s, 0
-    while result.status == "unsolvable":
+    while result.status in ("unsolvable", "timeout"):
         wider = adapter.problem(features, fallback + 1)
         if wider is None:
             break

@@ -12,7 +12,10 @@ Tower goals (`goal.towers`):
   atom of every relation head in both directions, positive or negated, as it is in the goal
   scene; and for each tower's bottom block b and every other object o, the atoms r_h(b, o)
   as they are in the goal scene, where b rests on the table: what pins the bottom to the
-  table (a one-block tower is that pin alone). A tower is a chain of such pairs, and the
+  table (a one-block tower is that pin alone); and for each tower block t and every object o
+  outside the tower, the atoms r_h(o, t) as in the goal scene: nothing else stands on or above
+  t (a block that rode along when t was moved would otherwise sit between two tower blocks
+  while their own atoms, "above", still held). A tower is a chain of such pairs, and the
   atoms do not depend on where on the table it stands. Pairs two or more levels apart are
   left out: the operators were fit on 2-4 object scenes where such pairs are rare, and
   asking for them made every 4-high tower unsolvable in the default domain.
@@ -124,6 +127,12 @@ class LearnedAdapter:
                 if o != bottom and not (len(tower) > 1 and o == tower[1]):  # (bottom, next): below
                     for h in range(rel.shape[0]):
                         add(f"(r{h} o{bottom} o{o})", bool(rel[h, bottom, o]))
+            if goal_mode == "adjacent":  # nothing else stands on (or above) a tower block
+                for t in tower:
+                    for o in range(N):
+                        if o not in tower:
+                            for h in range(rel.shape[0]):
+                                add(f"(r{h} o{o} o{t})", bool(rel[h, o, t]))
             adjacent = {(a, b) for a, b in zip(tower[:-1], tower[1:])}
             adjacent |= {(b, a) for a, b in adjacent}
             for a in tower:

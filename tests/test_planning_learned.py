@@ -41,7 +41,17 @@ def test_adjacent_goal_names_only_neighbouring_pairs(default):
 def test_one_block_tower_pins_it_to_the_table(default):
     model, ops, goal_features, _ = default
     literals = LearnedAdapter(model, ops, goal_features, [(2,)]).goal_literals
-    assert len(literals) == 3 * ops.n_heads and all(" o2 o" in l for l in literals)
+    # o2's relations to the three others (the pin), and theirs to o2 (nothing on it)
+    assert len(literals) == 2 * 3 * ops.n_heads and all(" o2 o" in l or l.rstrip(")").endswith(" o2") for l in literals)
+
+
+def test_tower_goal_says_nothing_else_stands_on_a_tower_block(default):
+    model, ops, goal_features, _ = default
+    literals = LearnedAdapter(model, ops, goal_features, [(0, 1)]).goal_literals
+    for outside in ("o2", "o3"):
+        for block in ("o0", "o1"):
+            assert sum(f" {outside} {block})" in l for l in literals) == ops.n_heads
+    assert not any(" o2 o3)" in l or " o3 o2)" in l for l in literals)  # the others' own relations are free
 
 
 def test_goal_scene_asks_for_every_pair(default):
