@@ -165,6 +165,8 @@ PROG = "benchmarks.rearrangement"
 
 
 def parse_args(argv=None):
+    from planning.execute import MAX_REPLANS
+
     p = Parser(prog=PROG, description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--run", help="trained model folder (default: the embedded default model)")
     p.add_argument("--domain", help="extracted domain folder (default: the embedded default domain)")
@@ -180,7 +182,8 @@ def parse_args(argv=None):
                    help="learned operators the planner may use (planning.learned.ACTION_SETS)")
     p.add_argument("--obs-noise", type=float, default=0.0, metavar="MM",
                    help="Gaussian noise (mm) on the positions (and yaw) the domains observe")
-    p.add_argument("--max-replans", type=int, default=3, help="replanning rounds per problem (planning.solve's default: 3)")
+    p.add_argument("--max-replans", type=int, default=MAX_REPLANS,
+                   help=f"replanning rounds per problem (planning.solve's default: {MAX_REPLANS})")
     p.add_argument("--failure-memory", default="context", choices=("context", "state", "none"),
                    help="what a step whose outcome broke the plan is banned by (planning.execute.run)")
     p.add_argument("--workers", type=int, default=1)
@@ -243,7 +246,7 @@ def _main(argv) -> int:
         print("error: --max-replans must be >= 0", file=sys.stderr)
         return 2
     noise = f"|noise={args.obs_noise:g}mm" if args.obs_noise else ""
-    noise += f"|replans={args.max_replans}" if args.max_replans != 3 else ""
+    noise += f"|replans={args.max_replans}"
     noise += f"|memory={args.failure_memory}"
     model_id = "|".join(learned_paths + (args.actions,)) + noise if learned_paths else ""
     tag = lambda d: model_id if d == "learned" else "reference" + noise  # noqa: E731

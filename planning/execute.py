@@ -49,6 +49,9 @@ MONITORS = ("plan", "state")
 # which the atoms naming its objects are as they were, anywhere in later plans; "state": only
 # as the first step from the same observed state; "none": nothing is remembered
 FAILURE_MEMORIES = ("context", "state", "none")
+# replanning rounds after a step broke the plan: with the failure memory each round rules out
+# what failed, so a few more rounds than a planner without one would need
+MAX_REPLANS = 8
 
 
 @dataclass
@@ -100,7 +103,7 @@ def plan_preferred(adapter, features, planner: str = "fast-downward", timeout: f
 
 
 def run(world: TabletopWorld, adapter, goal, goal_features: np.ndarray | None = None,
-        planner: str = "fast-downward", timeout: float = 30.0, max_replans: int = 3, max_steps: int = 40,
+        planner: str = "fast-downward", timeout: float = 30.0, max_replans: int = MAX_REPLANS, max_steps: int = 40,
         on_step=None, monitor: str = "plan", obs_noise: float = 0.0, noise_seed: int = 0,
         failure_memory: str = "context") -> ExecutionReport:
     """Plan from the world's current scene to the goal, execute, monitor and replan.
