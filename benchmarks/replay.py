@@ -42,6 +42,8 @@ import numpy as np
 
 from benchmarks.common import git_head, machine, machine_text
 from common.cli import Parser, exit_code
+from symbolic.evaluation import match_rows
+from symbolic.grounding import truth_state
 
 PROG = "benchmarks.replay"
 
@@ -181,8 +183,6 @@ def _cache_key(cfg: Config, source: str, n: int, noise: float, idx: np.ndarray) 
 
 
 def run(cfg: Config, argv=None) -> dict:
-    from benchmarks.symbolic import match_rows
-    from benchmarks.symbolic_ceiling import truth_state
     from learning.data import DataError, load as load_split
     from learning.default import run_or_default
     from perception.dataset import DatasetError, load as load_data

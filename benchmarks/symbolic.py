@@ -8,7 +8,7 @@ e.g. ``python -m benchmarks.symbolic --run runs/main_rel --domain domains/main_r
 
 1. **Exact match.** The model in RUN/model.pt (``symbolic.extract.load_encoder``; state-frame
    symbols need no action) encodes the pre- and post-state of every held-out transition; the
-   operators in DOMAIN_DIR/operators.json (``symbolic.operators.predict``) are applied to the
+   operators in DOMAIN_DIR/operators.json (``symbolic.successor.predict``) are applied to the
    encoded pre-state and the result is compared with the encoded post-state. Reported per
    object count: exact match of the whole symbolic state (every bit and every relation), of
    the bits alone and of the relations alone, the share of transitions where an operator
@@ -29,16 +29,13 @@ e.g. ``python -m benchmarks.symbolic --run runs/main_rel --domain domains/main_r
    literals (plain, existential, quantified conditional effects) from the OperatorSet; PDDL
    file sizes; extraction time where DOMAIN_DIR records it (else an estimate from file times).
 
-3. **Grounding**: every learned bit ``b<k>(x)``, self-relation ``r<h>(x, x)`` and relation head
-   ``r<h>(x, y)`` (x != y) against ground-truth predicates of the same pre-states computed from
-   the simulator's poses (``perception.predicates``): on_table(x), clear(x), long(x) (block
-   type), upright(x); on(x, y), on(y, x), same_stack(x, y), aligned_y(x, y). Per (symbol,
-   predicate): agreement = share of entries where they are equal, taken as the best of
-   agreement and 1 - agreement (``negated`` when the symbol encodes the predicate's negation),
-   Matthews correlation (MCC) and F1 of the (possibly negated) symbol. The best-matching
-   predicate of a symbol is the one with the largest MCC (agreement alone favours rare
-   predicates: a constant symbol agrees with a rare one most of the time). With unbalanced
-   rates the oriented MCC can be negative: the agreement then comes from the base rates.
+3. **Grounding** (``symbolic.grounding``): every learned bit, self-relation and relation head
+   against the simulator's predicates of the same pre-states: agreement (oriented: ``negated``
+   when the symbol encodes the predicate's negation), MCC and F1; a symbol's best match is the
+   predicate with the largest MCC (agreement alone favours rare predicates).
+
+The scoring is library code (``symbolic.evaluation``, ``symbolic.grounding``); this module
+gathers the inputs and writes the report.
 
 Writes OUT/symbolic.json, OUT/symbolic.md and OUT/symbolic_grounding.png.
 Bad input (missing run, domain or data folder, a mismatch between them): one line, exit 2.
@@ -48,7 +45,6 @@ from __future__ import annotations
 import dataclasses
 import json
 import os
-import re
 import sys
 import time
 from dataclasses import dataclass
@@ -58,10 +54,16 @@ import numpy as np
 
 from benchmarks.common import git_head, machine
 from common.cli import Parser, exit_code, write_json, write_text
+from symbolic.evaluation import (InputError, check_domain_symbols, domain_size, encode_transitions,
+                                 exact_match_by_objects, extraction_holdout, match_rows, reproduced_holdout,
+                                 summarise_rows)
+from symbolic.evaluation import extraction_time  # noqa: F401 - part of this benchmark's API (tests)
+from symbolic.evaluation import fresh_transitions as collect_fresh
+from symbolic.grounding import BINARY, UNARY, ground_truth, grounding, stack_states
+from symbolic.grounding import score  # noqa: F401 - part of this benchmark's API (tests)
 
 PROG = "benchmarks.symbolic"
 
-ROOT = Path(__file__).resolve().parent.parent
 RESULTS = Path(__file__).resolve().parent / "results"
 
 
@@ -83,8 +85,6 @@ class BenchConfig:
 
 
 TARGETS = {2: 0.95, 3: 0.95, 4: 0.95, 5: 0.90, 6: 0.90}  # issue 4, exact match of the whole state
-UNARY = ("on_table", "clear", "long", "upright")
-BINARY = ("on(x,y)", "on(y,x)", "same_stack", "aligned_y")
 
 
 def parse_args(argv=None) -> BenchConfig:
@@ -120,239 +120,6 @@ class BenchError(Exception):
 
 
 # ------------------------------------------------------------------------------------------
-# Exact match
-# ------------------------------------------------------------------------------------------
-def match_rows(ops, ds, ignore_offsets: bool = False) -> dict:
-    """Per transition of a SymbolicDataset: which parts of the predicted post-state match.
-
-    -> dict of (S,) bool arrays: exact, bits, rel, fired, unchanged (post == pre, the
-    'nothing changes' baseline), (S,) int objects (real objects per transition), and the
-    predicted post-state itself: predicted_bits (S, N, B), predicted_rel (S, H, N, N)."""
-    from symbolic.operators import predict
-
-    b, r, fired = predict(ops, ds.pre_bits, ds.pre_rel, ds.action, ds.mask, ignore_offsets)
-    bits_ok = (b == ds.post_bits).all(axis=(1, 2))
-    rel_ok = (r == ds.post_rel).all(axis=(1, 2, 3))
-    unchanged = (ds.pre_bits == ds.post_bits).all(axis=(1, 2)) & (ds.pre_rel == ds.post_rel).all(axis=(1, 2, 3))
-    return {"exact": bits_ok & rel_ok, "bits": bits_ok, "rel": rel_ok, "fired": fired >= 0,
-            "unchanged": unchanged, "objects": ds.mask.sum(axis=1), "predicted_bits": b, "predicted_rel": r}
-
-
-def summarise_rows(rows: dict, select=None) -> dict:
-    """Rates over the transitions in `select` (bool or index array; default all)."""
-    idx = np.arange(len(rows["exact"])) if select is None else np.asarray(select)
-    if idx.dtype == bool:
-        idx = np.flatnonzero(idx)
-    n = int(idx.size)
-    if n == 0:
-        return {"n": 0}
-    rate = lambda a: float(a[idx].mean())
-    fired = rows["fired"][idx]
-    return {"n": n, "exact": rate(rows["exact"]), "bits_exact": rate(rows["bits"]),
-            "rel_exact": rate(rows["rel"]), "fired": rate(rows["fired"]),
-            "exact_when_fired": float(rows["exact"][idx][fired].mean()) if fired.any() else None,
-            "exact_when_not_fired": float(rows["exact"][idx][~fired].mean()) if (~fired).any() else None,
-            "no_change_baseline": rate(rows["unchanged"]),
-            "exact_count": int(rows["exact"][idx].sum())}
-
-
-def exact_match_by_objects(ops, ds, select=None) -> dict:
-    """{object count: summarise_rows(...)} over the transitions in `select`."""
-    rows = match_rows(ops, ds)
-    keep = np.ones(len(rows["exact"]), bool) if select is None else _as_mask(select, len(rows["exact"]))
-    return {int(n): summarise_rows(rows, keep & (rows["objects"] == n))
-            for n in sorted(set(rows["objects"][keep].tolist()))}
-
-
-def _as_mask(select, n: int) -> np.ndarray:
-    select = np.asarray(select)
-    if select.dtype == bool:
-        return select
-    m = np.zeros(n, bool)
-    m[select] = True
-    return m
-
-
-# ------------------------------------------------------------------------------------------
-# Ground truth and grounding
-# ------------------------------------------------------------------------------------------
-def ground_truth(obj: np.ndarray, mask: np.ndarray) -> tuple[dict, dict]:
-    """Ground-truth predicates of states (perception.predicates on the real objects' poses).
-
-    obj (S, N, 9) world-frame features, mask (S, N). -> (unary {name: (S, N) bool},
-    binary {name: (S, N, N) bool}); binary[name][s, i, j] is the predicate with x = i, y = j."""
-    from perception import predicates as P
-
-    obj = np.asarray(obj, dtype=np.float64)
-    mask = np.asarray(mask, dtype=bool)
-    S, N = mask.shape
-    un = {k: np.zeros((S, N), bool) for k in UNARY}
-    bi = {k: np.zeros((S, N, N), bool) for k in BINARY}
-    for s in range(S):
-        real = np.flatnonzero(mask[s])
-        f = obj[s, real]
-        on = P.on(f)
-        ix = np.ix_(real, real)
-        un["on_table"][s, real] = P.on_table(f)
-        un["clear"][s, real] = P.clear(f)
-        un["long"][s, real] = P.block_types(f) == P.LONG
-        un["upright"][s, real] = P.upright(f)
-        bi["on(x,y)"][s][ix] = on
-        bi["on(y,x)"][s][ix] = on.T
-        bi["same_stack"][s][ix] = P.same_stack(f)
-        bi["aligned_y"][s][ix] = P.aligned_y(f)
-    return un, bi
-
-
-def score(symbol: np.ndarray, truth: np.ndarray) -> dict:
-    """Agreement of a binary symbol with a binary predicate over the same entries (1-D).
-
-    agreement: the best of P(symbol == truth) and P(symbol != truth); negated: the latter won
-    (the symbol encodes the predicate's negation); mcc, f1: of the (possibly negated) symbol
-    against the predicate (mcc 0 when either is constant)."""
-    s = np.asarray(symbol, dtype=bool).ravel()
-    t = np.asarray(truth, dtype=bool).ravel()
-    n = s.size
-    if n == 0:
-        return {"n": 0, "agreement": None, "negated": False, "mcc": None, "f1": None,
-                "symbol_rate": None, "predicate_rate": None, "majority_baseline": None}
-    a = float((s == t).mean())
-    negated = (1.0 - a) > a
-    if negated:
-        s = ~s
-    tp = float((s & t).sum())
-    fp = float((s & ~t).sum())
-    fn = float((~s & t).sum())
-    tn = float(n) - tp - fp - fn
-    den = np.sqrt((tp + fp) * (tp + fn) * (tn + fp) * (tn + fn))
-    mcc = float((tp * tn - fp * fn) / den) if den > 0 else 0.0
-    f1 = float(2 * tp / (2 * tp + fp + fn)) if (2 * tp + fp + fn) > 0 else 1.0
-    p = float(t.mean())
-    return {"n": int(n), "agreement": max(a, 1.0 - a), "negated": bool(negated), "mcc": mcc, "f1": f1,
-            "symbol_rate": float(np.asarray(symbol, bool).mean()), "predicate_rate": p,
-            "majority_baseline": max(p, 1.0 - p)}
-
-
-def symbol_table(bits: np.ndarray, rel: np.ndarray, mask: np.ndarray) -> tuple[dict, dict]:
-    """The learned symbols as flat value arrays over their valid entries.
-
-    -> (unary {name: values over real objects}, binary {name: values over ordered pairs of
-    distinct real objects}); unary: b<k>(x) and r<h>(x,x); binary: r<h>(x,y)."""
-    bits, rel, mask = np.asarray(bits, bool), np.asarray(rel, bool), np.asarray(mask, bool)
-    S, N = mask.shape
-    pairs = mask[:, :, None] & mask[:, None, :] & ~np.eye(N, dtype=bool)[None]
-    un = {f"b{k}(x)": bits[..., k][mask] for k in range(bits.shape[2])}
-    diag = np.diagonal(rel, axis1=2, axis2=3)  # (S, H, N)
-    un.update({f"r{h}(x,x)": diag[:, h][mask] for h in range(rel.shape[1])})
-    bi = {f"r{h}(x,y)": rel[:, h][pairs] for h in range(rel.shape[1])}
-    return un, bi
-
-
-def grounding(bits, rel, mask, truth_unary: dict, truth_binary: dict) -> dict:
-    """Score every learned symbol against every ground-truth predicate of its arity.
-
-    -> {"unary": {symbol: {predicate: score}}, "binary": ..., "best": {symbol: {...}}};
-    best: the predicate with the largest MCC of the oriented symbol (ties: higher agreement)."""
-    mask = np.asarray(mask, bool)
-    N = mask.shape[1]
-    pairs = mask[:, :, None] & mask[:, None, :] & ~np.eye(N, dtype=bool)[None]
-    su, sb = symbol_table(bits, rel, mask)
-    tu = {k: np.asarray(v, bool)[mask] for k, v in truth_unary.items()}
-    tb = {k: np.asarray(v, bool)[pairs] for k, v in truth_binary.items()}
-    out = {"unary": {s: {p: score(v, t) for p, t in tu.items()} for s, v in su.items()},
-           "binary": {s: {p: score(v, t) for p, t in tb.items()} for s, v in sb.items()}}
-    best = {}
-    for arity in ("unary", "binary"):
-        for sym, row in out[arity].items():
-            if not row:
-                continue
-            name = max(row, key=lambda p: (row[p]["mcc"] or 0.0, row[p]["agreement"] or 0.0))
-            r = row[name]
-            rate = r["symbol_rate"]
-            if rate in (0.0, 1.0):  # a constant symbol means nothing, whatever it agrees with
-                reads = f"constant ({'always' if rate else 'never'} on)"
-            else:
-                reads = ("not " if r["negated"] else "") + name
-            best[sym] = {"predicate": name, "reads_as": reads, "constant": rate in (0.0, 1.0), **r}
-    out["best"] = best
-    return out
-
-
-# ------------------------------------------------------------------------------------------
-# Domain size
-# ------------------------------------------------------------------------------------------
-def domain_size(ops, domain_dir: str | Path | None = None) -> dict:
-    """Counts of the learned domain (from the OperatorSet) and, if known, its extraction time."""
-    from symbolic.symbols import ExistsLiteral
-
-    pre = sum(len(op.preconditions) for op in ops.operators)
-    pre_exists = sum(isinstance(c, ExistsLiteral) for op in ops.operators for c in op.preconditions)
-    eff = sum(len(op.effects) for op in ops.operators)
-    lifted = [le for op in ops.operators for le in op.lifted_effects]
-    lifted_cond = sum(len(le.condition) for le in lifted)
-    lifted_eff = sum(len(le.effects) for le in lifted)
-    out = {
-        "predicates": ops.n_bits + ops.n_heads, "unary_predicates": ops.n_bits, "binary_predicates": ops.n_heads,
-        "actions": len(ops), "action_groups": len(ops.groups),
-        "precondition_literals": pre, "existential_preconditions": pre_exists,
-        "effect_literals": eff, "lifted_effects": len(lifted),
-        "lifted_condition_literals": lifted_cond, "lifted_effect_literals": lifted_eff,
-        "total_literals": pre + eff + lifted_cond + lifted_eff,
-        "support_total": sum(op.support for op in ops.operators),
-        "mean_probability": float(np.mean([op.probability for op in ops.operators])) if len(ops) else None,
-        "train_exact_match": ops.stats.get("train_exact_match"),
-        "extract_heldout_exact_match": ops.stats.get("heldout_exact_match"),
-    }
-    if domain_dir is not None:
-        d = Path(domain_dir)
-        for name in ("domain.pddl", "domain_prob.pddl", "operators.json"):
-            if (d / name).is_file():
-                out[f"{name}_bytes"] = (d / name).stat().st_size
-        out["extraction_time"] = extraction_time(d)
-    return out
-
-
-_TIME_KEY = re.compile(r"(second|time|wall|elapsed|duration)", re.I)
-_TIME_MD = re.compile(r"(?:extraction|wall|took|elapsed|time)[^\n]*?(\d+(?:\.\d+)?)\s*(s|seconds|sec)\b", re.I)
-
-
-def extraction_time(domain_dir: Path) -> dict:
-    """Extraction time as recorded in config.json / report.md, else an estimate from file times.
-
-    The estimate is config.json's mtime minus symbols.npz's mtime: operator learning and
-    writing (binarisation, written before symbols.npz, is not in it)."""
-    cfg = domain_dir / "config.json"
-    if cfg.is_file():
-        try:
-            c = json.loads(cfg.read_text())
-        except ValueError:
-            c = {}
-        stack = [("", c)]
-        while stack:
-            prefix, node = stack.pop()
-            if isinstance(node, dict):
-                for k, v in node.items():
-                    if isinstance(v, dict):
-                        stack.append((f"{prefix}{k}.", v))
-                    elif _TIME_KEY.search(k) and isinstance(v, (int, float)) and not isinstance(v, bool):
-                        return {"seconds": float(v), "source": f"config.json: {prefix}{k}"}
-    rep = domain_dir / "report.md"
-    if rep.is_file():
-        with open(rep) as f:
-            head = f.read(20000)
-        m = _TIME_MD.search(head)
-        if m:
-            return {"seconds": float(m.group(1)), "source": f"report.md: {m.group(0).strip()[:80]}"}
-    sym = domain_dir / "symbols.npz"
-    if sym.is_file() and cfg.is_file():
-        return {"seconds": None, "source": "not recorded",
-                "estimate_seconds": round(cfg.stat().st_mtime - sym.stat().st_mtime, 1),
-                "estimate_source": "mtime(config.json) - mtime(symbols.npz): operator learning + writing, "
-                                   "binarisation excluded"}
-    return {"seconds": None, "source": "not recorded"}
-
-
-# ------------------------------------------------------------------------------------------
 # Inputs
 # ------------------------------------------------------------------------------------------
 def _one_line(e: BaseException) -> str:
@@ -384,67 +151,8 @@ def load_inputs(cfg: BenchConfig):
     return encode_fn, ops, data
 
 
-def encode_transitions(encode_fn, obj_pre, obj_post, action, mask, ops, batch_size: int, source: str):
-    """Encoded pre/post symbols (symbolic.extract.binarise), checked against the operator set."""
-    from symbolic.extract import binarise
-
-    try:
-        ds = binarise(encode_fn, obj_pre, obj_post, action, mask, batch_size, source=source)
-    except ValueError as e:
-        raise BenchError(_one_line(e)) from None
-    except Exception as e:  # noqa: BLE001 - a shape mismatch inside the model etc.
-        raise BenchError(f"{source}: does not match the model ({type(e).__name__}: {_one_line(e)})") from None
-    if (ds.n_bits, ds.n_heads) != (ops.n_bits, ops.n_heads):
-        raise BenchError(f"{source}: the model gives {ds.n_bits} bits / {ds.n_heads} heads, the domain has "
-                         f"{ops.n_bits} / {ops.n_heads}: not the model the domain was extracted from")
-    return ds
-
-
-def extraction_holdout(domain_dir: Path, n_samples: int) -> tuple[np.ndarray | None, str]:
-    """Indices of the transitions symbolic.extract held out of operator learning (its random
-    `holdout` share, ``SymbolicDataset.split([holdout, 1 - holdout], default_rng(seed))``)."""
-    try:
-        c = json.loads((domain_dir / "config.json").read_text())
-    except (OSError, ValueError):
-        return None, "no readable config.json in the domain folder"
-    h, seed = c.get("holdout"), c.get("seed", 0)
-    if not isinstance(h, (int, float)) or not 0 < h < 1 or n_samples < 20:
-        return None, f"extraction held nothing out (holdout {h!r})"
-    perm = np.random.default_rng(seed).permutation(n_samples)
-    return np.sort(perm[: int(round(h * n_samples))]), f"random {h:.0%} of the transitions (seed {seed})"
-
-
-def check_domain_symbols(domain_dir: Path, ds_test, test_idx: np.ndarray, n_samples: int):
-    """Do the domain's stored symbols (symbols.npz) equal ours at the test-split indices?
-    Tells whether the domain was extracted with this model from this data (same order).
-    -> (info dict, the stored symbols of the test split or None)."""
-    from symbolic.dataset import SymbolicDataset
-
-    path = domain_dir / "symbols.npz"
-    if not path.is_file():
-        return {"checked": False, "why": "no symbols.npz"}, None
-    try:
-        stored = SymbolicDataset.load(path)
-    except ValueError as e:
-        return {"checked": False, "why": _one_line(e)}, None
-    if stored.n_samples != n_samples or stored.n_objects != ds_test.n_objects:
-        return {"checked": True, "same": False,
-                "why": f"symbols.npz has {stored.n_samples} samples x {stored.n_objects} objects, "
-                       f"the data {n_samples} x {ds_test.n_objects}"}, None
-    sub = stored.subset(test_idx)
-    same = ((sub.pre_bits == ds_test.pre_bits).all(axis=(1, 2)) & (sub.pre_rel == ds_test.pre_rel).all(axis=(1, 2, 3))
-            & (sub.post_bits == ds_test.post_bits).all(axis=(1, 2))
-            & (sub.post_rel == ds_test.post_rel).all(axis=(1, 2, 3)) & (sub.action == ds_test.action).all(axis=1))
-    frac = float(same.mean()) if same.size else float("nan")
-    return {"checked": True, "same": bool(frac >= 0.999), "identical_fraction": frac}, sub
-
-
 def fresh_transitions(cfg: BenchConfig, data_meta: dict):
     """Collect (or reuse) the fresh transitions; -> (TransitionData, folder, meta)."""
-    from perception.collect import CollectConfig, CollectError, collect
-    from perception.dataset import DatasetError, load as load_perception, read_meta
-    from perception.world import WorldConfig
-
     objects = tuple(sorted(set(cfg.fresh_objects)))
     train_objects = set(int(n) for n in data_meta.get("objects", []) or [])
     if data_meta.get("seed") == cfg.fresh_seed and train_objects & set(objects):
@@ -453,33 +161,7 @@ def fresh_transitions(cfg: BenchConfig, data_meta: dict):
     folder = Path(cfg.fresh_dir) if cfg.fresh_dir else (
         Path(cfg.out) / "raw" / "symbolic_fresh"
         / f"n{'-'.join(map(str, objects))}_s{cfg.fresh_samples}_seed{cfg.fresh_seed}")
-    cc = CollectConfig(objects=objects, samples=cfg.fresh_samples, workers=cfg.workers, seed=cfg.fresh_seed,
-                       out=str(folder), resume=True, fidelity="fast", progress=sys.stderr.isatty())
-    world = dataclasses.asdict(WorldConfig(fidelity="fast"))
-    meta = None
-    if (folder / "meta.json").is_file():
-        try:
-            meta = read_meta(str(folder))
-        except DatasetError:
-            meta = None
-    fresh = (meta is not None and meta.get("complete") and meta.get("config") == cc.identity()
-             and meta.get("world_config") == world)
-    if not fresh:
-        stale = meta is not None and (meta.get("config") != cc.identity() or meta.get("world_config") != world)
-        cc = dataclasses.replace(cc, resume=not stale, force=stale)
-        print(f"collecting {cfg.fresh_samples} fresh transitions per object count {list(objects)} "
-              f"(seed {cfg.fresh_seed}) into {folder}", file=sys.stderr)
-        t0 = time.perf_counter()
-        try:
-            meta = collect(cc)
-        except CollectError as e:
-            raise BenchError(f"fresh collection: {_one_line(e)}") from None
-        print(f"collected in {time.perf_counter() - t0:.0f} s", file=sys.stderr)
-    try:
-        d = load_perception(str(folder))
-    except (DatasetError, ValueError) as e:
-        raise BenchError(_one_line(e)) from None
-    return d, folder, meta
+    return collect_fresh(objects, cfg.fresh_samples, cfg.fresh_seed, folder, cfg.workers)
 
 
 # ------------------------------------------------------------------------------------------
@@ -631,12 +313,7 @@ def run(cfg: BenchConfig, argv=None) -> dict:
     reproduced = None
     if ext_hold is not None and chk.get("same"):
         strict = np.isin(test, ext_hold)
-        # check of the reproduced holdout: the extraction's own held-out exact match, recomputed
-        from symbolic.dataset import SymbolicDataset
-        from symbolic.operators import exact_match
-        held = SymbolicDataset.load(domain_dir / "symbols.npz").subset(ext_hold)
-        reproduced = {"recomputed": exact_match(ops, held), "recorded": ops.stats.get("heldout_exact_match"),
-                      "n": int(held.n_samples), "recorded_n": ops.stats.get("heldout_samples")}
+        reproduced = reproduced_holdout(ops, domain_dir, ext_hold)
         strict_how = (f"the test-split transitions that symbolic.extract also kept out of operator learning "
                       f"({ext_how}; the domain's symbols.npz equals this encoding, so it came from this model and "
                       f"data; the extraction's held-out exact match recomputed on the reproduced share: "
@@ -709,13 +386,7 @@ def run(cfg: BenchConfig, argv=None) -> dict:
         row["meets_target"] = bool(row.get("n") and row["exact"] >= row["target"])
 
     print("grounding", file=sys.stderr)
-    N = max(x[1].shape[1] for x in g_states)
-    pad2 = lambda a: np.pad(a, [(0, 0), (0, N - a.shape[1])] + [(0, 0)] * (a.ndim - 2))
-    obj_g = np.concatenate([pad2(x[0]) for x in g_states])
-    mask_g = np.concatenate([pad2(x[1]) for x in g_states])
-    bits_g = np.concatenate([pad2(x[2]) for x in g_states])
-    rel_g = np.concatenate([np.pad(x[3], [(0, 0), (0, 0), (0, N - x[3].shape[2]), (0, N - x[3].shape[3])])
-                            for x in g_states])
+    obj_g, mask_g, bits_g, rel_g = stack_states([x[:4] for x in g_states])
     tu, tb = ground_truth(obj_g, mask_g)
     scores = grounding(bits_g, rel_g, mask_g, tu, tb)
 
@@ -764,7 +435,7 @@ def _main(argv) -> int:
     cfg = parse_args(argv)
     try:
         r = run(cfg, argv)
-    except BenchError as e:
+    except (BenchError, InputError) as e:
         print(f"error: {e}", file=sys.stderr)
         return 2
     for row in r["exact_match"]:

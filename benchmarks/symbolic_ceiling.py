@@ -20,9 +20,9 @@ The same table is fit on the simulator's own predicates (perception.predicates: 
 on_table, upright per block; on(x, y) per pair), predicting the next state of those
 predicates, once from them alone and once with two finer relations added to the key:
 aligned_y(x, y) and offset_neighbour(x, y) (y's centre one action offset, 7.5 cm, from x's
-along y, within 3 cm, and within 3 cm in x). They tell how much of the remaining
-non-determinism lies in the physics at this granularity rather than in the learned symbols
-(benchmarks.replay measures the physics' own repeatability directly).
+along y, within 3 cm, and within 3 cm in x; symbolic.grounding.truth_state). They tell how
+much of the remaining non-determinism lies in the physics at this granularity rather than in
+the learned symbols (benchmarks.replay measures the physics' own repeatability directly).
 Then the learned operators' exact match as a function of the amount of data (operators
 learned from 1/8, 1/4, 1/2 and all of the fit transitions: data_size_curve). Last, for the
 objects an action neither grasps nor releases on: how far they moved and how often one of
@@ -44,10 +44,11 @@ import numpy as np
 
 from benchmarks.common import git_head, machine, machine_text
 from common.cli import Parser, exit_code
+from symbolic.evaluation import match_rows
+from symbolic.grounding import truth_state
 
 PROG = "benchmarks.symbolic_ceiling"
 
-NEAR_M = 0.03  # tolerance of offset_neighbour (m)
 WELL_SEEN = 20  # a key fit on at least this many transitions has a well-estimated majority outcome
 
 
@@ -118,26 +119,6 @@ def lookup_ceiling(keys, values, fit_idx, test_idx, min_seen: int = 1) -> tuple[
     return covered, correct
 
 
-# ------------------------------------------------------------------------------------------
-# The simulator's predicates as a symbolic state
-# ------------------------------------------------------------------------------------------
-def truth_state(obj: np.ndarray, mask: np.ndarray):
-    """-> bits (S, N, 3) long/on_table/upright, rel (S, 1, N, N) on(x, y), fine (S, 2, N, N)
-    aligned_y, offset_neighbour: the simulator's predicates of every state."""
-    from benchmarks.symbolic import ground_truth
-    from perception.world import OFFSET  # the action's offset unit along y (m)
-
-    un, bi = ground_truth(obj, mask)
-    bits = np.stack([un["long"], un["on_table"], un["upright"]], axis=-1)  # (S, N, 3)
-    rel = bi["on(x,y)"][:, None]  # (S, 1, N, N)
-    dx = obj[:, None, :, 2] - obj[:, :, None, 2]  # (S, N, N): x_j - x_i
-    dy = obj[:, None, :, 3] - obj[:, :, None, 3]
-    near = (np.abs(dx) < NEAR_M) & (np.abs(np.abs(dy) - OFFSET) < NEAR_M)
-    pair = mask[:, :, None] & mask[:, None, :] & ~np.eye(mask.shape[1], dtype=bool)[None]
-    fine = np.stack([bi["aligned_y"], near & pair], axis=1)  # (S, 2, N, N)
-    return bits, rel, fine
-
-
 DATA_SHARES = (0.125, 0.25, 0.5, 1.0)
 
 
@@ -145,8 +126,7 @@ def data_size_curve(ds, keys, values, fit_idx, test_idx, objects, shares=DATA_SH
     """Operators learned (symbolic.operators defaults) from a random share of the fit
     transitions, scored on the test transitions; with the lookup table's coverage at that
     share. Exact match that still grows with the data says more data would move it."""
-    from symbolic.operators import learn_operators
-    from benchmarks.symbolic import match_rows
+    from symbolic.learn import learn_operators
 
     rng = np.random.default_rng(seed)
     order = rng.permutation(fit_idx)
@@ -224,7 +204,6 @@ def rate(a: np.ndarray):
 
 
 def run(cfg: Config, argv=None) -> dict:
-    from benchmarks.symbolic import match_rows
     from learning.data import DataError, load
     from learning.default import run_or_default
     from symbolic.extract import binarise, load_encoder
