@@ -41,12 +41,13 @@ import hashlib
 import io
 import json
 import os
-import tempfile
+import re
 import zipfile
 from dataclasses import dataclass, field
 
 import numpy as np
 
+from common.cli import atomic_file, dumps
 from perception.world import FEATURES, N_FEATURES
 
 FORMAT_VERSION = 1
@@ -92,31 +93,23 @@ def shard_name(n_objects: int, shard_index: int) -> str:
 
 # --- atomic, deterministic writing ------------------------------------------------------------
 def atomic_write_bytes(path, data: bytes) -> None:
-    """Write `data` to `path` through a temporary file in the same folder and os.replace."""
-    path = os.fspath(path)
-    folder = os.path.dirname(os.path.abspath(path))
-    fd, tmp = tempfile.mkstemp(prefix="." + os.path.basename(path) + ".", suffix=".tmp", dir=folder)
-    try:
-        with os.fdopen(fd, "wb") as f:
-            f.write(data)
-            f.flush()
-            os.fsync(f.fileno())
-        os.chmod(tmp, 0o644)
-        os.replace(tmp, path)
-    except BaseException:
-        try:
-            os.unlink(tmp)
-        except OSError:
-            pass
-        raise
+    """Write `data` to `path` through a temporary file in the same folder, fsync and
+    os.replace (common.cli.atomic_file: the file mode is the umask's, as for `open`)."""
+    with atomic_file(path, "wb", fsync=True) as f:
+        f.write(data)
+
+
+# a temporary of common.cli.atomic_file: <name>.<pid>.<8 hex digits>.tmp
+_TEMPORARY = re.compile(r".+\.\d+\.[0-9a-f]{8}\.tmp")
 
 
 def remove_temporaries(folder) -> int:
-    """Delete leftovers of interrupted atomic writes (`.<name>.<random>.tmp`) under folder."""
+    """Delete leftovers of interrupted atomic writes under folder: `<name>.<pid>.<random>.tmp`
+    (common.cli.atomic_file) and `.<name>.<random>.tmp` (written by earlier versions)."""
     removed = 0
     for root, _dirs, files in os.walk(folder):
         for name in files:
-            if name.startswith(".") and name.endswith(".tmp"):
+            if (name.startswith(".") and name.endswith(".tmp")) or _TEMPORARY.fullmatch(name):
                 try:
                     os.unlink(os.path.join(root, name))
                     removed += 1
@@ -233,19 +226,10 @@ def read_shard(path, n_objects: int | None = None, samples: int | None = None, s
 
 # --- meta.json -----------------------------------------------------------------------------------
 def write_meta(folder, meta: dict) -> None:
-    """Atomically write DIR/meta.json (sorted keys, stable formatting)."""
-    text = json.dumps(meta, indent=1, sort_keys=True, default=_json_default) + "\n"
+    """Atomically write DIR/meta.json (sorted keys, stable formatting; numpy values as
+    common.cli.json_default writes them)."""
+    text = dumps(meta, indent=1, sort_keys=True) + "\n"
     atomic_write_bytes(os.path.join(os.fspath(folder), META_NAME), text.encode())
-
-
-def _json_default(value):
-    if isinstance(value, np.integer):
-        return int(value)
-    if isinstance(value, np.floating):
-        return float(value)
-    if isinstance(value, np.ndarray):
-        return value.tolist()
-    raise TypeError(f"not JSON serialisable: {type(value).__name__}")
 
 
 def read_meta(folder) -> dict:
