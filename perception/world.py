@@ -11,21 +11,45 @@ Phases of one action and what is measured:
 
 1. approach: the open gripper is placed above the grasp point, clear of every object
    (a free-space move), then descends with a guarded move: it stops early if a finger or
-   the palm touches anything (and the grasp may then fail).
+   the palm touches anything (and the grasp may then fail). In the fast mode the descent is
+   instantaneous when the open gripper's swept volume meets no object's bounding box.
 2. grasp: the fingers close until they stop. The grasp succeeds only if both fingers touch
    the commanded object; the object is then fixed to the palm (a rigid constraint, as a
    firm grip would hold it).
 3. lift: the palm rises `lift_height`; blocks resting on the grasped one ride along or
    slide off as friction decides. `effect[:, :3]` = position change over this phase.
+   In the fast mode the lift is instantaneous when nothing but the fingers and its support
+   touches the held block (or the grasp failed) and the volume swept by the gripper (palm
+   and both fingers, as they are) and the held block meets no other block's bounding box;
+   otherwise (e.g. failed fingers closed on a neighbour) it is simulated, as always in the
+   full mode.
    The table placement (`Action.put_down`, ours) is the same skill with another target: the
    free table spot nearest to the block's own place (`free_table_spot`).
 4. carry: up to a safe height, across, down to the hover pose above the target: the held
-   block's bottom `hover_gap` above the highest object under it. With nothing riding on
-   the held block this free-space move is instantaneous in the fast mode (nothing can
-   touch it); otherwise, and always in the full mode, it is simulated. `carry` = palm
-   displacement from the end of the lift to the hover pose.
-5. release: the fingers open, the gripper retracts, the blocks settle.
+   block's bottom `hover_gap` above the highest object under it. In the fast mode this
+   free-space move is instantaneous when nothing rides on the held block and the boxes
+   swept by the gripper (palm and fingers, which reach beyond the held block's footprint)
+   and the held block along the three segments, the hover pose included, meet no other
+   block's bounding box; otherwise, and always in the full mode, it is simulated. The
+   simulated descent to the hover pose is guarded: it stops (and the block is released
+   there) where the gripper first touches something new, e.g. the top of a stack beside
+   the target that the fingers reach over. `carry` = palm displacement from the end of
+   the lift to the commanded hover pose.
+5. release: the fingers open, the gripper retracts (the full mode rises 8 cm first; then,
+   in both modes, it is put back home), the blocks settle.
    `effect[:, 3:]` = position change from the hover pose to the settled state.
+
+The two fidelities (`WorldConfig.fidelity`):
+
+- fast: the gripper alone is dragged by a constraint along waypoint paths (the UR10 is
+  kinematic and touches nothing); free-space moves whose path is clear are instantaneous.
+- full: every contact phase (the approach's descent, grasp, lift, carry, release and the
+  first 8 cm of the retreat) is motor-controlled through the UR10's joints and simulated,
+  every arm link colliding; the free-space moves before the approach (to above the grasp
+  point) and back home are teleports, in both modes.
+
+`StepResult.simulated` names the moves ("approach", "lift", "carry") that were simulated
+rather than teleported in one action.
 
 Positions are metres in the world frame; the table top is at z = TABLE_TOP_Z.
 """
@@ -60,6 +84,7 @@ N_FEATURES = len(FEATURES)
 MAX_OBJECTS = 10
 TABLE_MARGIN = 0.03  # m: a table placement keeps at least this clear of every other block
 TABLE_GRID = 0.01  # m: spacing of the candidate spots of a table placement
+FIDELITIES = ("fast", "full")  # WorldConfig.fidelity (see the module docstring)
 
 
 class TableFullError(ValueError):
@@ -110,7 +135,9 @@ class Action:
 
 @dataclass(frozen=True)
 class WorldConfig:
-    fidelity: str = "fast"  # "fast": kinematic arm, dragged gripper; "full": motor-controlled arm
+    # "fast": kinematic arm, dragged gripper, clear free-space moves teleported; "full":
+    # motor-controlled arm through every contact phase (see the module docstring).
+    fidelity: str = "fast"
     gui: bool = False
     time_step: float = 1.0 / 120.0
     solver_iterations: int = 50  # fewer lets tall towers sag and topple within seconds
@@ -125,7 +152,7 @@ class WorldConfig:
     friction: float = 0.6
 
     def __post_init__(self):
-        if self.fidelity not in ("fast", "full"):
+        if self.fidelity not in FIDELITIES:
             raise ValueError(f"fidelity must be 'fast' or 'full', got {self.fidelity!r}")
 
 
@@ -138,6 +165,9 @@ class StepResult:
     grasp_ok: bool
     valid: bool  # every object still on the table, nothing exploded
     sim_steps: int
+    # The moves simulated rather than teleported, of ("approach", "lift", "carry"): all
+    # three in the full mode; in the fast mode those whose path was not clear.
+    simulated: tuple = ()
 
 
 class TabletopWorld:
@@ -246,17 +276,18 @@ class TabletopWorld:
         kwargs = {} if link is None else dict(linkIndexA=link)
         return len(pb.getContactPoints(self.arm.gripper, other, **kwargs, **self._cid)) > 0
 
-    def _gripper_touches_any(self) -> bool:
-        """Does the gripper touch a block or the table?"""
+    def _gripper_touches_any(self, ignore=()) -> bool:
+        """Does the gripper touch a block (`ignore` aside) or the table?"""
         arm = self.arm.ur10 if self.config.fidelity == "full" else None  # fast: not in this client
-        return any(c[2] != arm for c in pb.getContactPoints(bodyA=self.arm.gripper, **self._cid))
+        return any(c[2] != arm and c[2] not in ignore for c in pb.getContactPoints(bodyA=self.arm.gripper, **self._cid))
 
-    def _move(self, start, goal, guarded: bool = False, speed: float | None = None, max_accel: float | None = None) -> bool:
+    def _move(self, start, goal, guarded: bool = False, speed: float | None = None, max_accel: float | None = None,
+              ignore=()) -> bool:
         """Drive the palm along a straight line with a smooth (cosine) position profile.
 
         The duration is set by the average `speed`, or, with `max_accel`, by the profile's
         peak acceleration pi^2 d / (2 T^2). With `guarded`, stop as soon as the gripper
-        touches anything; returns False then.
+        touches anything but the bodies in `ignore`; returns False then.
         """
         start, goal = np.asarray(start, float), np.asarray(goal, float)
         distance = float(np.linalg.norm(goal - start))
@@ -274,7 +305,7 @@ class TabletopWorld:
             q = self.arm.ik(target) if (k % q_every == 0 or k == n) else None
             self.arm.command_palm(target, q)
             self.step()
-            if guarded and self._gripper_touches_any():
+            if guarded and self._gripper_touches_any(ignore):
                 return False
         if not fast:  # let the motor-controlled arm catch up with the last target
             for _ in range(60):
@@ -322,12 +353,14 @@ class TabletopWorld:
         palm_above = palm_grasp.copy()
         palm_above[2] = max(palm_grasp[2], self._top_under(grasp_xy, footprint) + 0.01 + finger_reach + PALM_HALF[2])
         self.arm.set_fingers(FINGER_OPEN)
+        simulated = []
         if fast and self._path_clear(palm_above, palm_grasp):
             self.arm.teleport_palm(palm_grasp)  # nothing in the swept volume of the gripper
         else:
             self.arm.teleport_palm(palm_above)
             self.step(2)
             self._move(palm_above, palm_grasp, guarded=palm_above[2] > palm_grasp[2] + 1e-6)
+            simulated.append("approach")
 
         # 2. grasp: close until the fingers stop; success needs both fingers on the block.
         self.arm.set_fingers(0.0)
@@ -340,11 +373,15 @@ class TabletopWorld:
         # 3. lift, then wait for what it set in motion.
         palm_now = self.arm.palm_position()
         palm_lift = palm_now + (0.0, 0.0, cfg.lift_height)
-        if fast and (alone or not grasp_ok):
-            self._teleport_holding(held if grasp_ok else None, palm_lift)
+        holding = held if grasp_ok else None
+        # After a failed grasp the commanded block stays behind: the empty gripper must clear it too.
+        mine = [held] if grasp_ok else []
+        if fast and (alone or not grasp_ok) and self._sweep_clear(holding, [palm_now, palm_lift], exclude=mine):
+            self._teleport_holding(holding, palm_lift)
         else:
             self._move(palm_now, palm_lift, max_accel=cfg.gentle_accel)
             self._settle_except(held, max_steps=60)
+            simulated.append("lift")
         after_lift = self.positions()
         lift = after_lift - pre[:, 2:5]
 
@@ -364,11 +401,13 @@ class TabletopWorld:
         else:
             palm_hover = np.array((*target_xy, palm_lift[2]))
         carry = palm_hover - palm_start
-        if fast and not riders:
-            # Nothing rides on the held block: the free-space path touches nothing.
-            self._teleport_holding(held if grasp_ok else None, palm_hover)
+        path = self._carry_path(held, riders, palm_start, palm_hover)
+        if fast and not riders and self._sweep_clear(holding, path, exclude=mine):
+            # Nothing rides on the held block and the free-space path touches nothing.
+            self._teleport_holding(holding, palm_hover)
         else:
-            self._carry(held, riders, palm_start, palm_hover)
+            self._carry(path, moving=[held, *riders])
+            simulated.append("carry")
         at_hover = self.positions()
 
         # 5. release, retract, settle.
@@ -387,7 +426,7 @@ class TabletopWorld:
         release = post[:, 2:5] - at_hover
         effect = np.concatenate([lift, release], axis=1)
         valid = self.all_on_table() and bool(np.all(np.abs(effect) < 1.0))
-        return StepResult(pre, post, effect, carry, bool(grasp_ok), valid, self.sim_steps - steps_before)
+        return StepResult(pre, post, effect, carry, bool(grasp_ok), valid, self.sim_steps - steps_before, tuple(simulated))
 
     def free_table_spot(self, index: int, exclude=(), origin=None, margin: float = TABLE_MARGIN) -> np.ndarray:
         """(x, y) for the centre of block `index` on the table: of the spots on a TABLE_GRID
@@ -491,6 +530,34 @@ class TabletopWorld:
                     return False
         return True
 
+    def _sweep_clear(self, held: int | None, waypoints, exclude=()) -> bool:
+        """Does the gripper (palm and both fingers, at their present opening) and the block it
+        holds (if any), carried with the palm along the straight segments between the palm
+        `waypoints`, stay clear of every block's bounding box (`exclude` aside)?
+
+        Each part's bounding box now, relative to the palm, is swept along each segment: the
+        box spanning it at both ends of the segment (exact for the vertical segments, a
+        little conservative for the horizontal one), the last waypoint (the hover pose)
+        included. Boxes that meet by less than 1 mm (resting contacts) do not count.
+        """
+        cid = self._cid
+        palm = self.arm.palm_position()
+        parts = [pb.getAABB(self.arm.gripper, link, **cid) for link in (-1, 0, 1)]
+        if held is not None:
+            parts.append(pb.getAABB(held, **cid))
+        parts = [(np.asarray(lo) - palm, np.asarray(hi) - palm) for lo, hi in parts]
+        others = [pb.getAABB(b, **cid) for b in self.bodies if b not in exclude]
+        others = [(np.asarray(lo) + 1e-3, np.asarray(hi) - 1e-3) for lo, hi in others]
+        points = [np.asarray(p, float) for p in waypoints]
+        for a, b in zip(points[:-1], points[1:]):
+            seg_lo, seg_hi = np.minimum(a, b), np.maximum(a, b)
+            for rel_lo, rel_hi in parts:
+                swept_lo, swept_hi = seg_lo + rel_lo, seg_hi + rel_hi
+                for lo, hi in others:
+                    if np.all(lo < swept_hi) and np.all(hi > swept_lo):
+                        return False
+        return True
+
     def _settle_except(self, held: int, max_steps: int) -> None:
         """Let whatever the lift set in motion come to rest (the held block excepted)."""
         others = [b for b in self.bodies if b != held]
@@ -501,8 +568,9 @@ class TabletopWorld:
             if self._max_speed(others) < 0.02:
                 break
 
-    def _carry(self, held: int, riders, start, hover) -> None:
-        """Up to a height clear of every stack, across, and down to the hover pose (simulated)."""
+    def _carry_path(self, held: int, riders, start, hover) -> list:
+        """Palm waypoints of the carry: up to a height where what moves clears every stack by
+        3 cm (if higher than the palm is), across, and down to the hover pose."""
         cid = self._cid
         moving = {held, *riders}
         tallest = max([pb.getAABB(b, **cid)[1][2] for b in self.bodies if b not in moving], default=TABLE_TOP_Z)
@@ -510,12 +578,25 @@ class TabletopWorld:
         palm_z = np.asarray(start)[2]
         safe_z = max(palm_z, palm_z + (tallest + 0.03 - lowest_moving), hover[2])
         above_target = np.array((hover[0], hover[1], safe_z))
-        accel = self.config.gentle_accel
+        path = [start]
         if safe_z > palm_z + 1e-6:
-            self._move(start, (start[0], start[1], safe_z), max_accel=accel)
-            start = np.array((start[0], start[1], safe_z))
-        self._move(start, above_target, max_accel=accel)
-        self._move(above_target, hover, max_accel=accel)
+            path.append(np.array((start[0], start[1], safe_z)))
+        return [*path, above_target, hover]
+
+    def _carry(self, path, moving) -> None:
+        """Drive the palm along the carry's waypoints (simulated), gently. The last segment, the
+        descent to the hover pose, is guarded: it stops where the gripper first touches
+        anything new (neither what it carries, `moving`, nor what touched it already), e.g. a
+        stack beside the target that the fingers reach over, and holds there rather than
+        pressing into it."""
+        last = len(path) - 2
+        for k, (a, b) in enumerate(zip(path[:-1], path[1:])):
+            guarded = k == last and float(np.linalg.norm(np.subtract(a, b))) > 1e-6
+            ignore = set(moving)
+            if guarded:
+                ignore |= {c[2] for c in pb.getContactPoints(bodyA=self.arm.gripper, **self._cid)}
+            if not self._move(a, b, max_accel=self.config.gentle_accel, guarded=guarded, ignore=ignore):
+                self.arm.command_palm(self.arm.palm_position())  # stop there: hold, do not press on
         self.step(4)
 
     # --- lifetime ----------------------------------------------------------------------------

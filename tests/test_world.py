@@ -126,3 +126,82 @@ def test_random_layouts_do_not_overlap():
             w.settle()
             assert np.abs(w.observe()[:, 2:5] - before[:, 2:5]).max() < 0.003
             assert not predicates.on(w.observe()).any()
+
+
+# --- fast mode's free-space moves are checked (issue 14, item 2) ------------------------------
+STACK_X = 0.65 + 0.051  # a tall stack 1 mm beside the target: the fingers at the hover pose reach into it
+
+
+def _target_scene(world, stack: bool):
+    positions = [(0.6, -0.2, Z + 0.025), (0.65, 0.1, Z + 0.025)]
+    if stack:
+        positions += [(STACK_X, 0.1, Z + 0.025 + 0.051 * k) for k in range(3)]
+    world.place([SHORT] * len(positions), positions)
+    world.settle()
+
+
+def _record_at_hover(world, monkeypatch) -> dict:
+    """After each lift/carry (simulated or teleported): the fingers' lowest point and x reach
+    towards the stack, the stack's top, and the deepest gripper-stack penetration."""
+    import pybullet as pb
+
+    cid = dict(physicsClientId=world.client)
+    seen = {}
+
+    def measure():
+        fingers = [pb.getAABB(world.arm.gripper, link, **cid) for link in (0, 1)]
+        stack = [pb.getAABB(b, **cid) for b in world.bodies[2:]]
+        seen["fingertip_z"] = min(lo[2] for lo, _ in fingers)
+        seen["finger_reach_x"] = max(hi[0] for _, hi in fingers)
+        seen["stack_top"] = max(hi[2] for _, hi in stack)
+        seen["stack_face_x"] = min(lo[0] for lo, _ in stack)
+        seen["depth"] = min([p[8] for b in world.bodies[2:] for p in pb.getClosestPoints(world.arm.gripper, b, 0.0, **cid)], default=0.0)
+
+    for name in ("_carry", "_teleport_holding"):
+        original = getattr(world, name)
+
+        def wrapped(*args, _original=original, **kwargs):
+            out = _original(*args, **kwargs)
+            measure()
+            return out
+
+        monkeypatch.setattr(world, name, wrapped)
+    return seen
+
+
+def test_clear_scene_teleports_in_fast_mode(world):
+    _target_scene(world, stack=False)
+    r = world.execute(Action(0, 0, 1, 0))
+    assert r.grasp_ok and r.valid and predicates.on(r.post)[0, 1]
+    assert r.simulated == (("approach", "lift", "carry") if world.config.fidelity == "full" else ())
+
+
+def test_stack_beside_the_target_gives_a_simulated_carry(world, monkeypatch):
+    _target_scene(world, stack=True)
+    before = world.positions()
+    seen = _record_at_hover(world, monkeypatch)
+    r = world.execute(Action(0, 0, 1, 0))
+    assert r.grasp_ok and r.valid
+    assert "carry" in r.simulated
+    if world.config.fidelity == "fast":
+        assert r.simulated == ("carry",)  # the approach and the lift were clear
+    # At the hover pose the fingers rest on the stack's top (the guarded descent stopped there,
+    # a few mm of contact penetration) instead of reaching 8 cm down into it...
+    assert seen["fingertip_z"] > seen["stack_top"] - 0.01
+    assert seen["depth"] > -0.008
+    # ...and after the release the stack still stands where it stood.
+    on = predicates.on(r.post)
+    assert on[3, 2] and on[4, 3]
+    assert np.abs(r.post[2:, 2:5] - before[2:]).max() < 0.02
+
+
+def test_forced_teleport_would_put_the_fingers_inside_the_stack(monkeypatch):
+    """The scene above bites: teleported (the old fast mode), the fingers end inside the stack."""
+    with TabletopWorld() as w:
+        _target_scene(w, stack=True)
+        seen = _record_at_hover(w, monkeypatch)
+        monkeypatch.setattr(w, "_sweep_clear", lambda *args, **kwargs: True)
+        r = w.execute(Action(0, 0, 1, 0))
+    assert r.simulated == ()
+    assert seen["fingertip_z"] < seen["stack_top"] - 0.05  # 5 cm and more below its top...
+    assert seen["finger_reach_x"] > seen["stack_face_x"] + 0.003  # ...and more than 3 mm inside it
