@@ -1,7 +1,7 @@
 """Planning benchmark: stacking problems solved and executed, learned vs reference domain.
 
     python -m benchmarks.planning --run runs/rel --domain domains/rel [--problems 100] [--objects 2 3 4 5 6]
-    python -m benchmarks.planning --reference-only --problems 20
+    python -m benchmarks.planning --reference-only --problems 20 [--fidelity full]
 
 For each object count, `--problems` problems: a random scene (seeded) and a goal of one
 tower of random height (2..N objects, random order), or for N >= 4 in every other problem
@@ -14,8 +14,11 @@ find no plan, the fallback). Problem seeds start at 10_000 (10_000 + 1000 n + in
 0..99 unless --first moves them), away from the
 collection seeds. The learned domain is used as `planning.solve` uses it: --goal-mode
 (adjacent), --actions (centred-first), --monitor (plan); benchmarks.planning_ablation
-switches them one at a time. Writes benchmarks/results/planning.json and planning.md; finished
-problems are kept in benchmarks/results/raw/planning.jsonl, so a rerun resumes.
+switches them one at a time. --fidelity is the execution world's (perception.world: fast, or
+full with the motor-controlled UR10; the goal scenes are settled in a fast world either way).
+Writes benchmarks/results/planning.json and planning.md; finished problems are kept in
+benchmarks/results/raw/planning.jsonl, so a rerun resumes (a row counts only for the
+fidelity it was made in).
 """
 
 from __future__ import annotations
@@ -86,7 +89,7 @@ def markdown(summary: dict, meta: dict) -> str:
         f"Command: `{meta['command']}`  ",
         f"Machine: {machine_text(meta['machine'])}; code {meta['git_head']}; planner {meta['planner']}; "
         f"learned domain with --goal-mode {meta.get('goal_mode')} --actions {meta.get('actions')} "
-        f"--monitor {meta.get('monitor')}.",
+        f"--monitor {meta.get('monitor')}; executed in the {meta.get('fidelity', 'fast')} fidelity.",
         "",
         "| domain | objects | problems | success (physical) | symbolic success | plan found | plan length / min moves | replans | planning s median | p95 |",
         "|---|---|---|---|---|---|---|---|---|---|",
@@ -108,6 +111,7 @@ def main(argv=None) -> int:
 
 
 def _main(argv) -> int:
+    from perception.world import FIDELITIES
     from planning.execute import MONITORS
     from planning.learned import ACTION_SETS, GOAL_MODES
 
@@ -128,6 +132,8 @@ def _main(argv) -> int:
                    help="when to replan (planning.execute)")
     p.add_argument("--actions", default="centred-first", choices=ACTION_SETS,
                    help="learned operators the planner may use (planning.learned.centred_only)")
+    p.add_argument("--fidelity", default="fast", choices=FIDELITIES,
+                   help="execution world: fast (kinematic arm) or full (motor-controlled UR10)")
     p.add_argument("--out", default=str(RESULTS), help="results folder")
     args = p.parse_args(argv)
     from perception.world import MAX_OBJECTS
@@ -154,7 +160,9 @@ def _main(argv) -> int:
     raw.parent.mkdir(parents=True, exist_ok=True)
     key = lambda r: (r["domain"], r["objects"], r["index"], r.get("model", ""))  # noqa: E731
     # a row counts only for the experiment it was made in: model, domain, and the choices
-    ref_id = "" if args.monitor == "plan" else f"monitor={args.monitor}"
+    # (the defaults add nothing, so the rows made before an option existed keep their keys)
+    ref_id = "|".join(filter(None, ("" if args.monitor == "plan" else f"monitor={args.monitor}",
+                                    "" if args.fidelity == "fast" else f"fidelity={args.fidelity}")))
     model_id = "|".join(filter(None, (args.run, args.domain, args.goal_mode, args.actions, ref_id))) if learned else ""
     done = {}
     if raw.exists():
@@ -164,9 +172,9 @@ def _main(argv) -> int:
     from tqdm import tqdm
 
     todo = [(d, n, i) for n in args.objects for i in range(args.first, args.first + args.problems) for d in domains]
-    from perception.world import TabletopWorld
+    from perception.world import TabletopWorld, WorldConfig
 
-    with raw.open("a") as log, TabletopWorld() as goal_world, TabletopWorld() as world:
+    with raw.open("a") as log, TabletopWorld() as goal_world, TabletopWorld(WorldConfig(fidelity=args.fidelity)) as world:
         for d, n, i in tqdm(todo, desc="problems"):
             k = (d, n, i, model_id if d == "learned" else ref_id)
             if k in done:
@@ -174,6 +182,7 @@ def _main(argv) -> int:
             row = run_one((goal_world, world), d, n, i, learned, args.planner, args.timeout, args.goal_mode,
                          args.actions, args.monitor)
             row["model"] = k[3]
+            row["fidelity"] = args.fidelity
             log.write(json.dumps(row) + "\n")
             log.flush()
             done[k] = row
@@ -183,7 +192,7 @@ def _main(argv) -> int:
         "command": "python -m benchmarks.planning " + " ".join(argv if argv is not None else sys.argv[1:]),
         "machine": machine(), "git_head": git_head(),
         "planner": args.planner, "run": args.run, "domain": args.domain, "goal_mode": args.goal_mode,
-        "actions": args.actions, "monitor": args.monitor, "problem_indices": [args.first, args.first + args.problems - 1],
+        "actions": args.actions, "monitor": args.monitor, "fidelity": args.fidelity, "problem_indices": [args.first, args.first + args.problems - 1],
     }
     (out / "planning.json").write_text(json.dumps({"meta": meta, "summary": summary}, indent=1))
     (out / "planning.md").write_text(markdown(summary, meta))

@@ -4,12 +4,15 @@
         --goal "o2 o0 o3" --execute --render --out plans/demo
     python -m planning.solve --reference --objects 5 --start stacked --seed 1 --goal "o3 o1" --execute
     python -m planning.solve --reference --scene start.json --goal-scene goal.json --execute
+    python -m planning.solve --reference --objects 3 --goal "o0 o1" --execute --fidelity full
 
 Without --run and --domain, the embedded default model and domain (default_model/) are used.
 The start is --scene FILE, or a random scene of --objects blocks (--start flat: all on the
 table; stacked: random piles). The goal is towers (--goal, bottom first, repeatable; a
 one-block tower puts that block on the table) or --goal-scene FILE (the JSON of --scene,
 the same blocks: reached when every block rests on what it rests on there).
+--fidelity is the execution world's (perception.world: fast, or full with the motor-controlled
+UR10); the goal scene is settled in a fast world either way.
 
 Writes to --out: config.json, problem.pddl, plan.txt, report.json and, with --render,
 initial.png, goal.png, final.png and execution.gif.
@@ -58,13 +61,16 @@ class SolveConfig:
     max_replans: int = 3
     obs_noise: float = 0.0  # mm: Gaussian noise on the observed positions (and yaw) the domain sees
     monitor: str = "plan"  # replan when the rest of the plan no longer reaches the goal ("plan") or on any mismatch ("state")
+    failure_memory: str = "context"  # how a failed step is banned on replanning (planning.execute.FAILURE_MEMORIES)
+    fidelity: str = "fast"  # the execution world's fidelity (perception.world.FIDELITIES)
     render: bool = False  # write PNGs of the initial, goal and final scenes and a GIF
     out: str = "plans/latest"
     force: bool = False  # replace the outputs of another run (other arguments) in --out
 
 
 def parse_args(argv=None) -> SolveConfig:
-    from planning.execute import MONITORS
+    from perception.world import FIDELITIES
+    from planning.execute import FAILURE_MEMORIES, MONITORS
     from planning.goals import STARTS
     from planning.learned import ACTION_SETS, GOAL_MODES
 
@@ -93,6 +99,13 @@ def parse_args(argv=None) -> SolveConfig:
                         "skills act and success is judged on the true poses")
     p.add_argument("--monitor", choices=MONITORS, default=d.monitor,
                    help="replan when the rest of the plan fails from the observed state (plan) or on any mismatch (state)")
+    p.add_argument("--failure-memory", choices=FAILURE_MEMORIES, default=d.failure_memory,
+                   help="a step whose outcome broke the plan is banned wherever the atoms naming its objects are "
+                        "as they were (context), only as the first step from the same observed state (state), "
+                        "or not remembered (none)")
+    p.add_argument("--fidelity", choices=FIDELITIES, default=d.fidelity,
+                   help="execution world: fast (kinematic arm, clear free-space moves teleported) or full "
+                        "(motor-controlled UR10 through every contact phase)")
     p.add_argument("--render", action="store_true")
     p.add_argument("--out", default=d.out)
     p.add_argument("--force", action="store_true",
@@ -113,6 +126,13 @@ def _check_numbers(cfg: SolveConfig) -> None:
         raise ValueError(f"--max-replans must be an integer >= 0, got {cfg.max_replans}")
     if not (math.isfinite(cfg.obs_noise) and cfg.obs_noise >= 0):
         raise ValueError(f"--obs-noise must be a finite number of millimetres >= 0, got {cfg.obs_noise}")
+    from perception.world import FIDELITIES
+    from planning.execute import FAILURE_MEMORIES, MONITORS
+
+    for flag, value, choices in (("--fidelity", cfg.fidelity, FIDELITIES), ("--monitor", cfg.monitor, MONITORS),
+                                 ("--failure-memory", cfg.failure_memory, FAILURE_MEMORIES)):
+        if value not in choices:
+            raise ValueError(f"{flag} must be one of {', '.join(choices)}, got {value!r}")
 
 
 def _write_json(path: pathlib.Path, data) -> None:
@@ -147,7 +167,7 @@ def load_learned(cfg: SolveConfig):
 
 def solve(cfg: SolveConfig) -> int:
     from perception.render import render, save_png
-    from perception.world import TabletopWorld
+    from perception.world import TabletopWorld, WorldConfig
     from planning import execute, goals
     from planning.planner import PLANNERS, check_installed, pretty
 
@@ -190,7 +210,7 @@ def solve(cfg: SolveConfig) -> int:
             return _discard(out, EXIT_BAD_INPUT)  # a refused problem leaves no outputs
         goal_image = render(goal_world) if cfg.render else None
 
-    with TabletopWorld() as world:
+    with TabletopWorld(WorldConfig(fidelity=cfg.fidelity)) as world:
         if cfg.scene:  # a user's scene must rest as given; a generated one is placed and settled
             try:
                 goals.place_resting(world, scene, f"scene {cfg.scene}")
@@ -226,12 +246,15 @@ def solve(cfg: SolveConfig) -> int:
             start = time.perf_counter()
             rep = execute.run(world, adapter, goal, goal_features, cfg.planner, cfg.timeout, cfg.max_replans,
                               monitor=cfg.monitor, obs_noise=cfg.obs_noise / 1000.0, noise_seed=cfg.seed,
+                              failure_memory=cfg.failure_memory,
                               on_step=(lambda w: frames.append(render(w))) if cfg.render else None)
             report = rep.to_json()
             report["wall_seconds"] = time.perf_counter() - start
             report["min_moves"] = goal.min_moves(initial, goal_features)
             code = {"reached": EXIT_REACHED, "no-plan": EXIT_NO_PLAN, "planner-failed": EXIT_PLANNER}.get(
                 rep.status, EXIT_NOT_REACHED)
+        report["fidelity"] = cfg.fidelity
+        report["failure_memory"] = cfg.failure_memory
         report["goal"] = goal.to_json()
         report["towers"] = [[f"o{i}" for i in t] for t in towers]
         report["scene"] = scene.to_json()
@@ -272,6 +295,8 @@ OUTPUTS = ("config.json", "problem.pddl", "plan.txt", "report.json", "initial.pn
 
 
 def _comparable(config: dict) -> dict:
+    # a config.json written before an option existed ran with its default
+    config = {**json.loads(dumps(asdict(SolveConfig()))), **config}
     return {k: v for k, v in config.items() if k not in ("out", "force")}
 
 

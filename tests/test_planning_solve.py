@@ -24,6 +24,26 @@ def test_reference_solve_executes_and_writes_outputs(tmp_path):
         assert (out / name).stat().st_size > 0, name
 
 
+def test_full_fidelity_plans_and_executes_a_two_block_tower(tmp_path):
+    out = tmp_path / "plan"
+    code = solve.main(["--reference", "--objects", "2", "--seed", "0", "--goal", "o1 o0", "--execute",
+                       "--fidelity", "full", "--failure-memory", "state", "--out", str(out)])
+    assert code == solve.EXIT_REACHED
+    report = json.loads((out / "report.json").read_text())
+    assert report["success"] and report["fidelity"] == "full" and report["failure_memory"] == "state"
+    assert report["plans"][0] == ["stack(o0, o1)"]
+    config = json.loads((out / "config.json").read_text())
+    assert config["fidelity"] == "full" and config["failure_memory"] == "state"
+
+
+def test_bad_choices_given_in_code_exit_2(tmp_path, capsys):
+    for field, value in (("fidelity", "medium"), ("failure_memory", "forever")):
+        cfg = solve.SolveConfig(reference=True, objects=3, goal=["o0 o1"], out=str(tmp_path / "o"), **{field: value})
+        assert solve.solve(cfg) == solve.EXIT_BAD_INPUT
+        err = capsys.readouterr().err.strip()
+        assert value in err and "\n" not in err
+
+
 @pytest.mark.parametrize(
     "argv, message",
     [
@@ -32,6 +52,8 @@ def test_reference_solve_executes_and_writes_outputs(tmp_path):
         (["--reference", "--objects", "1", "--goal", "o0 o1"], "--objects"),
         (["--run", "runs/x", "--objects", "3", "--goal", "o0 o1"], "--run and --domain"),
         (["--run", "no/such/run", "--domain", "no/such/domain", "--objects", "3", "--goal", "o0 o1"], "does not exist"),
+        (["--reference", "--objects", "3", "--goal", "o0 o1", "--fidelity", "medium"], "--fidelity"),
+        (["--reference", "--objects", "3", "--goal", "o0 o1", "--failure-memory", "forever"], "--failure-memory"),
     ],
 )
 def test_bad_input_exits_2_with_one_line(tmp_path, capsys, argv, message):
