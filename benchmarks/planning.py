@@ -5,7 +5,7 @@
 
 For each object count, `--problems` problems: a random scene (seeded) and a goal of one
 tower of random height (2..N objects, random order), or for N >= 4 in every other problem
-two towers. Each problem is planned (Fast Downward, symbolic.pddl.SEARCH) and executed in the
+two towers. Each problem is planned (Fast Downward, planning.planner.SEARCH) and executed in the
 simulator with monitoring and replanning, in the learned domain and in the reference
 domain over true predicates. Reported per object count and domain: physical success rate,
 plan-found rate, plan length vs the minimum number of moves, replans, planning time

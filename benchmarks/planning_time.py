@@ -7,7 +7,7 @@ types; 11+ blocks are laid out in perception.world.WIDE_WORKSPACE) and one goal 
 first six objects (o0 at the bottom), as in the issue that asked for it. The goal scene is
 built and settled in the simulator and encoded with the model, the start scene too; then the
 learned domain (default: the embedded one, `--actions centred-first` as planning.solve) is
-planned with Fast Downward (symbolic.pddl.SEARCH) through unified-planning: nothing is executed.
+planned with Fast Downward (planning.planner.SEARCH) through unified-planning: nothing is executed.
 Reported per count: median and p95 of the whole planning call (problem building, PDDL
 writing, Fast Downward's translator and search) and of the problem building alone, the plan
 length and the share solved. Wall-clock times depend on the load: the machine line gives it.

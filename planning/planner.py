@@ -1,18 +1,27 @@
 """Off-the-shelf planners through unified-planning, and the symbolic successor function.
 
-`plan()` runs Fast Downward (`symbolic.pddl.SEARCH`, through up-fast-downward) or pyperplan (with the
-problem compiled down to what it supports) by way of `symbolic.pddl.solve`.
+`solve()` runs Fast Downward (search `SEARCH`, or `COST_SEARCH` with action costs, translator
+`TRANSLATE_OPTIONS`, through up-fast-downward) or pyperplan (with the problem compiled down to
+what it supports) in a private working folder; `plan()` is the same for the known `PLANNERS`.
+`plan_to_actions()` turns a plan into robot actions.
 `predicted_trajectory()` (and `predicted_atoms()`) apply plan steps with unified-planning's SequentialSimulator: the
 state the domain predicts, compared with what the robot then observes.
 """
 
 from __future__ import annotations
 
+import contextlib
 import itertools
+import os
+import tempfile
+import time
+import warnings
+from dataclasses import dataclass, field
+from typing import Sequence
 
 import unified_planning.shortcuts as up
 
-from symbolic.pddl import PlanResult, solve
+from symbolic.operators import OperatorSet
 
 PLANNERS = ("fast-downward", "pyperplan")
 up.get_environment().credits_stream = None  # the engines' banners would clutter the CLI
@@ -29,6 +38,133 @@ def check_installed(planner: str) -> None:
         other = next(p for p in PLANNERS if p != planner)
         raise RuntimeError(f"planner {planner!r} is not installed: run `{INSTALL_HINT[planner]}` "
                            f"(or make venv), or use --planner {other}")
+
+
+@dataclass
+class PlanResult:
+    status: str  # "solved" | "unsolvable" | "timeout" | "error"
+    actions: list[tuple[str, tuple[str, ...]]] = field(default_factory=list)
+    planner: str = ""
+    time_s: float = 0.0
+    message: str = ""
+
+    @property
+    def solved(self) -> bool:
+        return self.status == "solved"
+
+    def __str__(self):
+        return "\n".join(f"({a} {' '.join(args)})" for a, args in self.actions)
+
+
+def _compile_for(engine, problem):
+    """Compile ``problem`` down to what ``engine`` supports: ground it, then remove
+    quantifiers, conditional effects, disjunctions and negative conditions as needed."""
+    from unified_planning.engines import CompilationKind
+    steps = [(CompilationKind.GROUNDING, lambda k: True),
+             (CompilationKind.QUANTIFIERS_REMOVING,
+              lambda k: k.has_existential_conditions() or k.has_universal_conditions()
+              or k.has_forall_effects()),
+             (CompilationKind.CONDITIONAL_EFFECTS_REMOVING, lambda k: k.has_conditional_effects()),
+             (CompilationKind.DISJUNCTIVE_CONDITIONS_REMOVING, lambda k: k.has_disjunctive_conditions()),
+             (CompilationKind.NEGATIVE_CONDITIONS_REMOVING, lambda k: k.has_negative_conditions())]
+    results = []
+    kind = problem.kind
+    for ck, needed in steps:
+        if engine.supports(kind):
+            break
+        if not needed(kind):
+            continue
+        # unified-planning's own grounder: up-fast-downward's may list a ground action twice
+        how = {"name": "up_grounder"} if ck == CompilationKind.GROUNDING else \
+            {"problem_kind": problem.kind, "compilation_kind": ck}
+        with up.Compiler(**how) as c:
+            res = c.compile(problem, ck)
+        results.append(res)
+        problem = res.problem
+        kind = problem.kind
+    return problem, results
+
+
+@contextlib.contextmanager
+def _private_cwd():
+    """Run a planner in a fresh temporary working directory: Fast Downward's driver writes
+    its intermediate ./output.sas into the current directory and deletes it, so two
+    planner runs started from one folder (two benchmarks side by side) read each other's
+    tasks and return plans for the wrong problem."""
+    here = os.getcwd()
+    with tempfile.TemporaryDirectory(prefix="reldeepsym-plan-") as tmp:
+        os.chdir(tmp)
+        try:
+            yield tmp
+        finally:
+            os.chdir(here)
+
+
+# Fast Downward's configuration (the engine splits these strings at spaces: none inside).
+# Search: lazy greedy best-first on FF with preferred operators, i.e. lama-first without its
+# landmark heuristic, whose reasonable orderings took seconds on the learned domains'
+# conditional effects at 12+ objects while the search itself took milliseconds. With action
+# costs: weighted A* (w = 3) on the cost-sensitive FF (lama-first treats every cost as 1).
+SEARCH = "let(hff,ff(),lazy_greedy([hff],preferred=[hff]))"
+COST_SEARCH = "let(hff,ff(),lazy_wastar([hff],preferred=[hff],w=3))"
+# Translator: existential preconditions become axioms, not extra action parameters (which
+# multiplied every put-down, with its quantified effects, by the number of objects).
+TRANSLATE_OPTIONS = ["--condition-normalization-strategy", "axiomatize_disjunctions_existentials"]
+
+_STATUS = {"SOLVED_SATISFICING": "solved", "SOLVED_OPTIMALLY": "solved",
+           "UNSOLVABLE_PROVEN": "unsolvable", "UNSOLVABLE_INCOMPLETELY": "unsolvable",
+           "TIMEOUT": "timeout"}
+
+
+def solve(problem, planner: str = "fast-downward", timeout: float | None = None) -> PlanResult:
+    """Solve with a unified-planning one-shot planner ("fast-downward" or "pyperplan", or any
+    installed engine name). Problems the engine cannot take (pyperplan: no quantifiers or
+    conditional effects) are grounded and compiled first; the plan is mapped back to the
+    lifted actions. Never raises for planner trouble: see ``PlanResult.status``."""
+    problem.environment.credits_stream = None
+    t0 = time.perf_counter()
+    try:
+        params = {}
+        if planner == "fast-downward":
+            params = {"fast_downward_search_config": COST_SEARCH if problem.quality_metrics else SEARCH,
+                      "fast_downward_translate_options": list(TRANSLATE_OPTIONS)}
+        with up.OneshotPlanner(name=planner, params=params) as engine:
+            compiled, steps = problem, []
+            if not engine.supports(problem.kind):  # unified-planning computes kinds anew
+                compiled, steps = _compile_for(engine, problem)
+                if not engine.supports(compiled.kind):
+                    return PlanResult("error", planner=planner, time_s=time.perf_counter() - t0,
+                                      message=f"{planner} does not support this problem kind")
+            with warnings.catch_warnings(), _private_cwd():
+                warnings.simplefilter("ignore")
+                res = engine.solve(compiled, timeout=timeout)
+    except Exception as e:  # engine missing or crashed
+        return PlanResult("error", planner=planner, time_s=time.perf_counter() - t0,
+                          message=f"{type(e).__name__}: {e}".splitlines()[0])
+    status = _STATUS.get(res.status.name, "error")
+    out = PlanResult(status, planner=planner, time_s=time.perf_counter() - t0,
+                     message=res.status.name)
+    if status == "solved":
+        plan = res.plan
+        for step in reversed(steps):
+            plan = plan.replace_action_instances(step.map_back_action_instance)
+        out.actions = [(ai.action.name, tuple(str(p) for p in ai.actual_parameters))
+                       for ai in plan.actions]
+    return out
+
+
+def plan_to_actions(ops: OperatorSet, plan: PlanResult, objects: Sequence[str]) -> list[tuple[int, int, int, int]]:
+    """Planned steps as robot actions [x index, g, y index, r] (offsets: the operator's first)."""
+    index = {o: i for i, o in enumerate(objects)}
+    out = []
+    for name, args in plan.actions:
+        op = ops.by_name(name)
+        g, r = op.offset
+        if op.to_table:  # put-down(?x): perception.world.Action.put_down
+            out.append((index[args[0]], g, index[args[0]], 0))
+        else:
+            out.append((index[args[0]], g, index[args[1]], r))
+    return out
 
 
 def plan(problem: up.Problem, planner: str = "fast-downward", timeout: float = 30.0) -> PlanResult:

@@ -9,6 +9,6 @@
 - ``symbolic.successor`` the successor function: ``predict`` / ``apply_operators`` / ``exact_match``
 - ``symbolic.evaluation`` scoring operators on held-out transitions (exact match, domain size)
 - ``symbolic.grounding``  learned symbols vs the simulator's predicates
-- ``symbolic.pddl``      unified-planning domain, PDDL / PPDDL writers, problems, planners
+- ``symbolic.pddl``      unified-planning domain and problems, PDDL / PPDDL readers and writers
 - ``symbolic.extract``   ``python -m symbolic.extract``: model + data -> domain folder
 """

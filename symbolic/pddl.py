@@ -1,4 +1,5 @@
-"""Learned operators as PDDL, through unified-planning; problems and planners.
+"""Learned operators as PDDL, through unified-planning: domains and problems, built, read and
+written (the planners that solve them are in ``planning.planner``).
 
 - ``domain_problem(ops)``: the domain as a unified-planning ``Problem`` (no objects): one user
   type ``block``, a boolean fluent per predicate (``b<i>(?a)``, ``r<h>(?a, ?b)``), one
@@ -11,19 +12,13 @@
   (``PDDLReader``); ``write_domain`` of the same operators always gives the same text.
 - ``write_prob_domain(ops, path)``: PPDDL variant with ``(probabilistic p (and ...) ...)``
   effects over every outcome seen in the operator's leaf (text; unified-planning has no PPDDL).
-- ``make_problem(domain, objects, init_bits, init_rel, goal_literals)`` and
-  ``solve(problem, planner, timeout)``.
+- ``make_problem(domain, objects, init_bits, init_rel, goal_literals)``: a problem over the
+  learned predicates; ``write_problem`` / ``read_problem`` write and read its PDDL.
 """
 from __future__ import annotations
 
-import contextlib
 import math
-import os
 import re
-import tempfile
-import time
-import warnings
-from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Iterable, Sequence
 
@@ -275,135 +270,3 @@ def make_problem(domain, objects: Sequence[str], init_bits, init_rel, goal_liter
         atom = problem.fluent(lit.predicate.name)(*(objs[a] for a in lit.args))
         problem.add_goal(atom if lit.positive else ups.Not(atom))
     return problem
-
-
-# ------------------------------------------------------------------------------------------
-# Planning
-# ------------------------------------------------------------------------------------------
-@dataclass
-class PlanResult:
-    status: str  # "solved" | "unsolvable" | "timeout" | "error"
-    actions: list[tuple[str, tuple[str, ...]]] = field(default_factory=list)
-    planner: str = ""
-    time_s: float = 0.0
-    message: str = ""
-
-    @property
-    def solved(self) -> bool:
-        return self.status == "solved"
-
-    def __str__(self):
-        return "\n".join(f"({a} {' '.join(args)})" for a, args in self.actions)
-
-
-def _compile_for(engine, problem):
-    """Compile ``problem`` down to what ``engine`` supports: ground it, then remove
-    quantifiers, conditional effects, disjunctions and negative conditions as needed."""
-    from unified_planning.engines import CompilationKind
-    ups = _up()
-    steps = [(CompilationKind.GROUNDING, lambda k: True),
-             (CompilationKind.QUANTIFIERS_REMOVING,
-              lambda k: k.has_existential_conditions() or k.has_universal_conditions()
-              or k.has_forall_effects()),
-             (CompilationKind.CONDITIONAL_EFFECTS_REMOVING, lambda k: k.has_conditional_effects()),
-             (CompilationKind.DISJUNCTIVE_CONDITIONS_REMOVING, lambda k: k.has_disjunctive_conditions()),
-             (CompilationKind.NEGATIVE_CONDITIONS_REMOVING, lambda k: k.has_negative_conditions())]
-    results = []
-    kind = problem.kind
-    for ck, needed in steps:
-        if engine.supports(kind):
-            break
-        if not needed(kind):
-            continue
-        # unified-planning's own grounder: up-fast-downward's may list a ground action twice
-        how = {"name": "up_grounder"} if ck == CompilationKind.GROUNDING else \
-            {"problem_kind": problem.kind, "compilation_kind": ck}
-        with ups.Compiler(**how) as c:
-            res = c.compile(problem, ck)
-        results.append(res)
-        problem = res.problem
-        kind = problem.kind
-    return problem, results
-
-
-@contextlib.contextmanager
-def _private_cwd():
-    """Run a planner in a fresh temporary working directory: Fast Downward's driver writes
-    its intermediate ./output.sas into the current directory and deletes it, so two
-    planner runs started from one folder (two benchmarks side by side) read each other's
-    tasks and return plans for the wrong problem."""
-    here = os.getcwd()
-    with tempfile.TemporaryDirectory(prefix="reldeepsym-plan-") as tmp:
-        os.chdir(tmp)
-        try:
-            yield tmp
-        finally:
-            os.chdir(here)
-
-
-# Fast Downward's configuration (the engine splits these strings at spaces: none inside).
-# Search: lazy greedy best-first on FF with preferred operators, i.e. lama-first without its
-# landmark heuristic, whose reasonable orderings took seconds on the learned domains'
-# conditional effects at 12+ objects while the search itself took milliseconds. With action
-# costs: weighted A* (w = 3) on the cost-sensitive FF (lama-first treats every cost as 1).
-SEARCH = "let(hff,ff(),lazy_greedy([hff],preferred=[hff]))"
-COST_SEARCH = "let(hff,ff(),lazy_wastar([hff],preferred=[hff],w=3))"
-# Translator: existential preconditions become axioms, not extra action parameters (which
-# multiplied every put-down, with its quantified effects, by the number of objects).
-TRANSLATE_OPTIONS = ["--condition-normalization-strategy", "axiomatize_disjunctions_existentials"]
-
-_STATUS = {"SOLVED_SATISFICING": "solved", "SOLVED_OPTIMALLY": "solved",
-           "UNSOLVABLE_PROVEN": "unsolvable", "UNSOLVABLE_INCOMPLETELY": "unsolvable",
-           "TIMEOUT": "timeout"}
-
-
-def solve(problem, planner: str = "fast-downward", timeout: float | None = None) -> PlanResult:
-    """Solve with a unified-planning one-shot planner ("fast-downward" or "pyperplan", or any
-    installed engine name). Problems the engine cannot take (pyperplan: no quantifiers or
-    conditional effects) are grounded and compiled first; the plan is mapped back to the
-    lifted actions. Never raises for planner trouble: see ``PlanResult.status``."""
-    ups = _up()
-    problem.environment.credits_stream = None
-    t0 = time.perf_counter()
-    try:
-        params = {}
-        if planner == "fast-downward":
-            params = {"fast_downward_search_config": COST_SEARCH if problem.quality_metrics else SEARCH,
-                      "fast_downward_translate_options": list(TRANSLATE_OPTIONS)}
-        with ups.OneshotPlanner(name=planner, params=params) as engine:
-            compiled, steps = problem, []
-            if not engine.supports(problem.kind):  # unified-planning computes kinds anew
-                compiled, steps = _compile_for(engine, problem)
-                if not engine.supports(compiled.kind):
-                    return PlanResult("error", planner=planner, time_s=time.perf_counter() - t0,
-                                      message=f"{planner} does not support this problem kind")
-            with warnings.catch_warnings(), _private_cwd():
-                warnings.simplefilter("ignore")
-                res = engine.solve(compiled, timeout=timeout)
-    except Exception as e:  # engine missing or crashed
-        return PlanResult("error", planner=planner, time_s=time.perf_counter() - t0,
-                          message=f"{type(e).__name__}: {e}".splitlines()[0])
-    status = _STATUS.get(res.status.name, "error")
-    out = PlanResult(status, planner=planner, time_s=time.perf_counter() - t0,
-                     message=res.status.name)
-    if status == "solved":
-        plan = res.plan
-        for step in reversed(steps):
-            plan = plan.replace_action_instances(step.map_back_action_instance)
-        out.actions = [(ai.action.name, tuple(str(p) for p in ai.actual_parameters))
-                       for ai in plan.actions]
-    return out
-
-
-def plan_to_actions(ops: OperatorSet, plan: PlanResult, objects: Sequence[str]) -> list[tuple[int, int, int, int]]:
-    """Planned steps as robot actions [x index, g, y index, r] (offsets: the operator's first)."""
-    index = {o: i for i, o in enumerate(objects)}
-    out = []
-    for name, args in plan.actions:
-        op = ops.by_name(name)
-        g, r = op.offset
-        if op.to_table:  # put-down(?x): perception.world.Action.put_down
-            out.append((index[args[0]], g, index[args[0]], 0))
-        else:
-            out.append((index[args[0]], g, index[args[1]], r))
-    return out

@@ -288,7 +288,7 @@ def _goal_literals(goal_state, names):
 def _check_plan(ops, start, goal, res, names, n_heads=1):
     """Run the plan in the true simulator, predicting every step with the learned operators;
     the goal towers must stand at the end."""
-    from symbolic.pddl import plan_to_actions
+    from planning.planner import plan_to_actions
     assert res.status == "solved", res.message
     actions = plan_to_actions(ops, res, names)
     state = start
@@ -305,7 +305,8 @@ def _check_plan(ops, start, goal, res, names, n_heads=1):
 
 def test_fast_downward_solves_six_blocks_with_operators_from_three_block_data(classic_world):
     pytest.importorskip("up_fast_downward")
-    from symbolic.pddl import make_problem, solve
+    from planning.planner import solve
+    from symbolic.pddl import make_problem
     _, ops = classic_world
     long_ = [True, False, True, True, False, True]
     start = Blocks([[0, 1, 2], [3], [4, 5]], long_, lift_subtower=False)
@@ -320,7 +321,8 @@ def test_fast_downward_solves_six_blocks_with_operators_from_three_block_data(cl
 
 def test_pyperplan_solves_a_small_problem(classic_world, tmp_path):
     pytest.importorskip("up_pyperplan")
-    from symbolic.pddl import make_problem, read_domain, solve, write_domain
+    from planning.planner import solve
+    from symbolic.pddl import make_problem, read_domain, write_domain
     _, ops = classic_world
     long_ = [True, False, True, True]
     start = Blocks([[0, 1], [2, 3]], long_, lift_subtower=False)
@@ -340,7 +342,8 @@ def test_fast_downward_plans_with_lifted_sub_tower_effects(above_world):
     """The learned domain with forall ?z and forall ?z ?w effects passes Fast Downward's
     translator, and its plan (moving sub-towers) works in the simulator."""
     pytest.importorskip("up_fast_downward")
-    from symbolic.pddl import make_problem, solve
+    from planning.planner import solve
+    from symbolic.pddl import make_problem
     _, _, ops = above_world
     long_ = [True, True, False, True, True]
     start = Blocks([[0, 1, 2], [3], [4]], long_)
@@ -355,7 +358,8 @@ def test_fast_downward_plans_with_lifted_sub_tower_effects(above_world):
 
 def test_unreachable_goal_is_reported_unsolvable(classic_world):
     pytest.importorskip("up_fast_downward")
-    from symbolic.pddl import make_problem, solve
+    from planning.planner import solve
+    from symbolic.pddl import make_problem
     _, ops = classic_world
     start = Blocks([[0, 1], [2]], [True] * 3, lift_subtower=False)
     bits, rel = start.symbols(1)

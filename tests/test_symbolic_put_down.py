@@ -85,7 +85,8 @@ def test_domain_with_put_down_reads_back_and_round_trips(world, tmp_path):
 
 
 def test_fast_downward_solves_the_sussman_anomaly_with_put_down(world):
-    from symbolic.pddl import make_problem, plan_to_actions, solve
+    from planning.planner import plan_to_actions, solve
+    from symbolic.pddl import make_problem
 
     _, ops = world
     long_ = [False, False, False]

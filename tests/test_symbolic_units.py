@@ -174,7 +174,8 @@ FIXTURE = __import__("pathlib").Path(__file__).parent / "fixtures" / "symbolic_b
 
 def test_hand_written_operators_load_predict_and_plan(tmp_path):
     from symbolic.operators import OperatorSet, apply_operators
-    from symbolic.pddl import make_problem, plan_to_actions, prob_domain_text, read_domain, solve, write_domain
+    from planning.planner import plan_to_actions, solve
+    from symbolic.pddl import make_problem, prob_domain_text, read_domain, write_domain
     ops = OperatorSet.load(FIXTURE)
     assert OperatorSet.from_json(ops.to_json()) == ops
     # tower c on b on a; d on the table. b0 = on the table.
