@@ -58,7 +58,7 @@ class SolveConfig:
     goal_mode: str = "adjacent"  # which goal-scene literals become the goal (planning.learned)
     actions: str = "centred-first"  # learned operators to plan with (planning.learned.centred_only)
     execute: bool = False  # run the plan in the simulator, monitor and replan
-    max_replans: int = 3
+    max_replans: int = 8  # planning.execute.MAX_REPLANS (tests check they agree)
     obs_noise: float = 0.0  # mm: Gaussian noise on the observed positions (and yaw) the domain sees
     monitor: str = "plan"  # replan when the rest of the plan no longer reaches the goal ("plan") or on any mismatch ("state")
     failure_memory: str = "context"  # how a failed step is banned on replanning (planning.execute.FAILURE_MEMORIES)

@@ -206,3 +206,9 @@ def test_ctrl_c_exits_130_and_leaves_no_partial_outputs(tmp_path, capsys, monkey
     err = capsys.readouterr().err.strip()
     assert "interrupted" in err and "\n" not in err
     assert not any(out.iterdir())
+
+
+def test_solve_replans_as_often_as_execute_by_default():
+    from planning.execute import MAX_REPLANS
+
+    assert solve.SolveConfig.__dataclass_fields__["max_replans"].default == MAX_REPLANS
