@@ -86,7 +86,7 @@ def plan_preferred(adapter, features, planner: str = "fast-downward", timeout: f
     or none within `timeout`: a goal the preferred actions cannot reach may take the search
     longer to prove so than a wider set takes to reach it), with its less preferred ones (e.g.
     the learned domain's centred operators first), each with its own `timeout`; the ground
-    actions in `banned` ((name, args)) are left out (`planner.forbid`).
+    actions in `banned` ((name, args), or (name, args, context)) are left out (`planner.forbid`).
     -> (problem, PlanResult, planning seconds in all, index of the action set)."""
     problem = forbid(adapter.problem(features), banned)
     result = plan(problem, planner, timeout)
