@@ -41,162 +41,35 @@ run, a --resume that would change the run), one line on stderr; 1 unreadable dat
 checkpoint, OS errors; 130 Ctrl-C ("interrupted at epoch K; resume with --resume"; last.pt
 holds the last finished epoch) (common.exit_codes). In-process: main(argv) -> the exit code,
 run_argv(argv) -> the training summary (raises common.cli.Exit instead).
+The settings and their command line are in learning.train_config, the run folder's rules
+(--resume, --force) in learning.run_folder; this module is the training loop.
 """
 from __future__ import annotations
 
-import argparse
 import functools
-import hashlib
-import json
 import math
 import os
-import shutil
 import sys
 import time
-from dataclasses import asdict, dataclass, field, fields, replace
+from dataclasses import asdict, replace
 from typing import Optional
 
 import torch
 from tqdm import tqdm
 
-from common.cli import (Exit, Parser, UsageError, exit_code, exit_with, note, run_reporting, write_json,
-                        write_text)
+from common.cli import Exit, UsageError, exit_code, exit_with, note, run_reporting, write_json
 from common.exit_codes import BAD_INPUT, INTERRUPTED
 
 from . import checkpoint, data as dataio
-from .features import FRAMES
 from .metrics import effect_errors, masked_mse
-from .models import KINDS, RELATIONS, build_model, init_weights, make_config
-from .transition import TARGETS, transition_loss
+from .models import build_model, init_weights, make_config
+# the settings and the run folder's rules, importable from here as well
+from .run_folder import (LENGTH, MAY_CHANGE, NOT_SETTINGS, OWN, RUN_FILES, Interrupted,  # noqa: F401
+                         _append_row, _clear_run, _fingerprint, _prepare, _rewrite_metrics)
+from .train_config import PROG, Config, _flag, _given_by_value, _show, parse, parse_args  # noqa: F401
+from .transition import transition_loss
 
-PROG = "learning.train"
 DEFAULT_BUDGET_S = 600.0
-
-
-@dataclass
-class Config:
-    data: list = field(default_factory=list)  # data folders; several = their union
-    objects: Optional[list] = None  # only samples with these object counts (default: all)
-    out: str = "runs/run"          # run folder
-    model: Optional[str] = None    # relational | deepsym | attentive (default relational)
-    seed: int = 0                  # weights, batch order, Gumbel noise
-    epochs: Optional[int] = None   # passes over the training split
-    time_budget: Optional[float] = None  # seconds of training (incl. validation)
-    frame: str = "state"           # input frame: "state" (action-independent) | "paper"
-    bits: int = 4                  # object-symbol bits
-    heads: int = 4                 # relation / attention heads
-    relation: str = "dot"          # relational model's heads: "dot" (the paper) | "pairwise"
-    hidden: int = 128              # hidden width of every MLP (two hidden layers)
-    tau: float = 1.0               # Gumbel-sigmoid temperature
-    soft: bool = False             # soft Gumbel-sigmoid instead of straight-through hard bits
-    batch_size: int = 256          # 256 beat 1024 per sample seen on data/dev, ~10% slower per sample
-    lr: float = 3e-3               # peak learning rate
-    warmup: float = 0.05           # fraction of training spent warming up
-    min_lr_frac: float = 0.01      # final lr = lr * min_lr_frac (cosine decay)
-    clip: float = 10.0             # gradient-norm clip
-    symbolic_weight: float = 0.0   # weight of the symbolic transition loss (ours,
-                                   # learning.transition); 0 = the paper's effect loss alone
-    symbolic_targets: str = "frozen"  # "frozen": post-state symbols as constants; "trained":
-                                      # gradients reach them too (learning.transition)
-    threads: int = 2               # torch CPU threads
-    resume: bool = False           # continue from out/last.pt
-    force: bool = False            # clear a run already in out and start over
-    stop_after: Optional[int] = None  # stop this invocation at that epoch (schedule unchanged)
-    progress: bool = True          # tqdm bar
-
-
-_UNSET = object()
-
-
-def _parser() -> Parser:
-    p = Parser(prog=PROG, description="Train an effect predictor (see module docstring).")
-    p.add_argument("--data", nargs="+", help="data folder(s) (with --resume: default the run's)")
-    p.add_argument("--objects", type=int, nargs="+", help="only samples with these object counts")
-    p.add_argument("--out", required=True, help="run folder")
-    p.add_argument("--model", choices=KINDS)
-    p.add_argument("--seed", type=int, default=0)
-    p.add_argument("--epochs", type=int)
-    p.add_argument("--time-budget", type=float)
-    p.add_argument("--frame", choices=FRAMES, default="state")
-    p.add_argument("--bits", type=int, default=4)
-    p.add_argument("--heads", type=int, default=4)
-    p.add_argument("--relation", choices=RELATIONS, default="dot",
-                   help="relation heads: the paper's q.k ('dot') or a pair MLP ('pairwise')")
-    p.add_argument("--hidden", type=int, default=128)
-    p.add_argument("--tau", type=float, default=1.0)
-    p.add_argument("--soft", action="store_true", help="soft Gumbel-sigmoid (no straight-through)")
-    p.add_argument("--batch-size", type=int, default=256)
-    p.add_argument("--lr", type=float, default=3e-3)
-    p.add_argument("--warmup", type=float, default=0.05)
-    p.add_argument("--min-lr-frac", type=float, default=0.01)
-    p.add_argument("--clip", type=float, default=10.0)
-    p.add_argument("--symbolic-weight", type=float, default=0.0,
-                   help="add this x the symbolic transition loss (relational only; learning.transition)")
-    p.add_argument("--symbolic-targets", choices=TARGETS, default="frozen",
-                   help="post-state symbols as constants (frozen) or trained through the loss too")
-    p.add_argument("--threads", type=int, default=2)
-    mode = p.add_mutually_exclusive_group()
-    mode.add_argument("--resume", action="store_true", help="continue the run in --out from its last.pt")
-    mode.add_argument("--force", action="store_true",
-                      help="clear the run in --out (model.pt, last.pt, config.json, metrics.jsonl, eval/) "
-                           "and start over")
-    p.add_argument("--stop-after", type=int, help="stop at this epoch; --resume continues")
-    p.add_argument("--no-progress", dest="progress", action="store_false")
-    return p
-
-
-def _flag(name: str) -> str:
-    return "--" + ("no-progress" if name == "progress" else name.replace("_", "-"))
-
-
-def _check_numbers(cfg: Config) -> None:
-    """Raise UsageError naming the first flag with an out-of-range value."""
-    def bad(name, why):
-        raise UsageError(f"{_flag(name)} must be {why}, got {getattr(cfg, name)}")
-
-    for name in ("epochs", "stop_after", "bits", "heads", "hidden", "batch_size", "threads"):
-        v = getattr(cfg, name)
-        if v is not None and v < 1:
-            bad(name, "at least 1")
-    if not -2 ** 63 <= cfg.seed < 2 ** 64:
-        bad("seed", "a 64-bit integer")
-    if cfg.objects is not None and min(cfg.objects) < 1:
-        raise UsageError(f"--objects must be at least 1, got {' '.join(map(str, cfg.objects))}")
-    if cfg.time_budget is not None and not (math.isfinite(cfg.time_budget) and cfg.time_budget > 0):
-        bad("time_budget", "a positive number of seconds")
-    for name in ("lr", "tau"):
-        v = getattr(cfg, name)
-        if not (math.isfinite(v) and v > 0):
-            bad(name, "a finite number above 0")
-    if not cfg.clip > 0:  # inf = no clipping
-        bad("clip", "above 0")
-    if not 0 <= cfg.warmup < 1:
-        bad("warmup", "in [0, 1)")
-    if not 0 <= cfg.min_lr_frac <= 1:
-        bad("min_lr_frac", "in [0, 1]")
-    if not (math.isfinite(cfg.symbolic_weight) and cfg.symbolic_weight >= 0):
-        bad("symbolic_weight", "a finite number at least 0")
-    if cfg.symbolic_weight > 0 and cfg.model not in (None, "relational"):
-        raise UsageError("--symbolic-weight needs --model relational")
-
-
-def parse_args(argv=None) -> tuple[Config, set]:
-    """-> (the config, the names of the settings given on the command line). Bad flags exit
-    with one line and code 2 (argparse); out-of-range numbers raise UsageError."""
-    p = _parser()
-    names = [f.name for f in fields(Config)]
-    ns = p.parse_args(argv, namespace=argparse.Namespace(**{k: _UNSET for k in names}))
-    given = {k for k in names if getattr(ns, k) is not _UNSET}
-    cfg = Config(**{k: getattr(ns, k) if k in given else p.get_default(k) for k in names})
-    _check_numbers(cfg)
-    return cfg, given
-
-
-def parse(argv=None) -> Config:
-    try:
-        return parse_args(argv)[0]
-    except UsageError as e:
-        raise exit_with(PROG, BAD_INPUT, e) from None
 
 
 def lr_at(cfg: Config, progress: float) -> float:
@@ -213,186 +86,6 @@ def model_config(cfg: Config, data: dataio.Data):
                        relation=cfg.relation, transition=cfg.symbolic_weight > 0,
                        hidden=cfg.hidden, tau=cfg.tau, hard=not cfg.soft,
                        ground_z=data.ground_z, n_max=data.n_max)
-
-
-# a run's own files: what --force clears; any of the first four in --out means "holds a run"
-RUN_FILES = ("model.pt", "last.pt", "config.json", "metrics.jsonl")
-OWN = RUN_FILES + ("eval",)
-LENGTH = ("epochs", "time_budget")     # may change on --resume (replaced together)
-MAY_CHANGE = LENGTH + ("threads", "stop_after", "progress")
-NOT_SETTINGS = ("out", "resume", "force")
-
-
-class Interrupted(Exception):
-    """Ctrl-C during training; `saved` is the epoch last.pt holds."""
-
-    def __init__(self, out: str, saved: int):
-        self.out, self.saved = out, saved
-        kept = f"{os.path.join(out, 'last.pt')} holds epoch {saved}" if saved else "no epoch had finished"
-        super().__init__(f"{PROG}: interrupted at epoch {saved + 1}; resume with --resume ({kept})")
-
-
-def _own(name: str) -> bool:
-    """One of the run's own files, or a temporary file of one (common.cli.atomic_file's
-    `<name>.<pid>.<random>.tmp`, or `<name>.tmp`)."""
-    return name in OWN or (name.endswith(".tmp") and any(name.startswith(o + ".") for o in OWN))
-
-
-def _given_by_value(cfg: Config) -> set:
-    """For run(cfg) called without the command line: the settings that differ from the defaults."""
-    d = Config()
-    return {f.name for f in fields(Config) if getattr(cfg, f.name) != getattr(d, f.name)}
-
-
-def _show(v) -> str:
-    if isinstance(v, (list, tuple)):
-        return " ".join(map(str, v))
-    return "(not set)" if v is None else str(v)
-
-
-def _fingerprint(folder: str) -> Optional[str]:
-    """sha256 of a dataset's meta.json when it pins every shard by its own sha256, else None."""
-    try:
-        with open(os.path.join(folder, "meta.json"), "rb") as f:
-            raw = f.read()
-        shards = json.loads(raw).get("shards")
-    except (OSError, ValueError, AttributeError):
-        return None
-    if not shards or not all(isinstance(x, dict) and x.get("sha256") for x in shards):
-        return None
-    return hashlib.sha256(raw).hexdigest()
-
-
-def _load_resumable(path: str) -> dict:
-    try:
-        ckpt = checkpoint.load(path)
-    except checkpoint.CheckpointError as e:
-        raise checkpoint.CheckpointError(f"{e}; pass --force (without --resume) to start over") from None
-    missing = [k for k in ("optimizer", "generator", "state", "train_config") if k not in ckpt]
-    if missing:
-        raise checkpoint.CheckpointError(f"{path}: not a resumable checkpoint (no {', '.join(missing)}); "
-                                         "pass --force (without --resume) to start over")
-    return ckpt
-
-
-def _resume_config(cfg: Config, given: set, ckpt: dict) -> tuple[Config, dict]:
-    """The run's settings from its checkpoint, with what this command line may change ->
-    (config, {setting: [old, new]} for the changed ones). A setting given on the command
-    line that differs from the run's, or other --data, raises UsageError."""
-    names = {f.name for f in fields(Config)}
-    saved = Config(**{k: v for k, v in ckpt["train_config"].items() if k in names})
-    saved.model = ckpt["model_config"].get("kind", saved.model)
-    redo = "start over with --force (without --resume)"
-    for name in sorted(given - set(NOT_SETTINGS) - set(MAY_CHANGE) - {"data"}):
-        new, old = getattr(cfg, name), getattr(saved, name)
-        if name == "objects":
-            new, old = (sorted(set(v)) if v else None for v in (new, old))
-        if new != old:
-            if isinstance(old, bool):
-                was = f"{'with' if old else 'without'} {_flag(name)}"
-            else:
-                was = f"with {_flag(name)} {_show(old)}, not {_show(new)}"
-            raise UsageError(f"{cfg.out}: the run was trained {was}; resume without {_flag(name)} or {redo}")
-    rec = [str(d) for d in (saved.data or [])]
-    rec_real = ckpt.get("data_realpaths") or [os.path.realpath(d) for d in rec]
-    if "data" in given:
-        fps = ckpt.get("data_fingerprints")
-        same = [os.path.realpath(d) for d in cfg.data] == list(rec_real) or (
-            fps is not None and len(fps) == len(cfg.data)
-            and all(fp is not None and fp == _fingerprint(d) for fp, d in zip(fps, cfg.data)))
-        if not same:
-            raise UsageError(f"{cfg.out}: the run was trained on --data {_show(rec)}, not {_show(cfg.data)}; "
-                             f"resume without --data or {redo}")
-        data = list(cfg.data)
-    else:  # where the data is now: its absolute path, else the path as it was given
-        data = [r if os.path.isdir(r) else d for d, r in zip(rec, rec_real)]
-    new = Config(**{**asdict(saved), "out": cfg.out, "resume": True, "force": False, "data": data,
-                    "stop_after": cfg.stop_after, "progress": cfg.progress})
-    if given & set(LENGTH):
-        new.epochs, new.time_budget = cfg.epochs, cfg.time_budget
-    if "threads" in given:
-        new.threads = cfg.threads
-    changed = {k: [getattr(saved, k), getattr(new, k)] for k in MAY_CHANGE
-               if (k in given or (k in LENGTH and given & set(LENGTH))) and getattr(saved, k) != getattr(new, k)}
-    done = ckpt["state"]["epoch"]
-    if new.epochs is not None and new.epochs < done:
-        raise UsageError(f"{cfg.out}: --epochs {new.epochs} is fewer than the {done} epochs the run has done")
-    return new, changed
-
-
-def _rewrite_metrics(path: str, upto_epoch: int) -> None:
-    """Keep the rows of epochs 1..upto_epoch (the checkpoint's): rows of an epoch whose
-    checkpoint was never written, and a line torn by a kill, are dropped."""
-    if not os.path.isfile(path):
-        return
-    rows = {}
-    with open(path) as f:
-        for line in f:
-            try:
-                row = json.loads(line)
-                epoch = int(row["epoch"])
-            except (ValueError, KeyError, TypeError):
-                continue
-            if 1 <= epoch <= upto_epoch:
-                rows[epoch] = line if line.endswith("\n") else line + "\n"
-    write_text(path, "".join(rows[k] for k in sorted(rows)), fsync=True)
-
-
-def _append_row(path: str, row: dict) -> None:
-    with open(path, "a") as f:
-        f.write(json.dumps(row) + "\n")
-        f.flush()
-        os.fsync(f.fileno())  # on disk before the checkpoint that records this epoch
-
-
-def _clear_run(out: str) -> None:
-    for name in os.listdir(out):
-        if _own(name):
-            target = os.path.join(out, name)
-            if os.path.isdir(target) and not os.path.islink(target):
-                shutil.rmtree(target)
-            else:
-                os.remove(target)
-
-
-def _prepare(cfg: Config, given: set):
-    """Decide what training into cfg.out means -> (config, checkpoint or None, changed
-    settings, clear: whether the run's own files are to be cleared before training)."""
-    out = cfg.out
-    if not out.strip():
-        raise UsageError("--out must name a folder")
-    if os.path.exists(out) and not os.path.isdir(out):
-        raise UsageError(f"--out {out} is a file, not a folder")
-    last_path = os.path.join(out, "last.pt")
-    present = [f for f in RUN_FILES if os.path.exists(os.path.join(out, f))]
-    ckpt, changed, clear = None, {}, False
-    if cfg.resume and os.path.isfile(last_path):
-        ckpt = _load_resumable(last_path)
-        cfg, changed = _resume_config(cfg, given, ckpt)
-    elif cfg.resume and "model.pt" in present:
-        raise UsageError(f"{out} holds model.pt but no last.pt to resume from; "
-                         "pass --force (without --resume) to start over")
-    elif cfg.resume:  # nothing finished yet: a new run
-        note(f"{PROG}: {last_path} not found; starting a new run")
-        clear = bool(present)  # config.json / metrics.jsonl of a run killed in its first epoch
-    elif present and not cfg.force:
-        raise UsageError(f"{out} already holds a run ({', '.join(present)}); "
-                         "pass --resume to continue it or --force to start over")
-    elif cfg.force and os.path.isdir(out):
-        names = os.listdir(out)
-        others = sorted(n for n in names if not _own(n))
-        if others and any(_own(n) for n in names):
-            more = f" and {len(others) - 3} more" if len(others) > 3 else ""
-            raise UsageError(f"{out}: --force clears only a run's own files ({', '.join(RUN_FILES)}, eval/) but the folder "
-                             f"also holds {', '.join(others[:3])}{more}; remove them or choose another --out")
-        clear = any(_own(n) for n in names)
-    if not cfg.data:
-        raise UsageError("--data is required (it may be left out only with --resume of a run that has last.pt)")
-    for d in cfg.data:
-        if not os.path.isdir(d):
-            hint = " (the run's data; pass --data where it is now)" if ckpt is not None and "data" not in given else ""
-            raise UsageError(f"{d}: no such data folder{hint}")
-    return cfg, ckpt, changed, clear
 
 
 def batch_loss(model, data: dataio.Data, b, gen, weight: float = 0.0, targets: str = "frozen"):
