@@ -51,7 +51,10 @@ The two fidelities (`WorldConfig.fidelity`):
 `StepResult.simulated` names the moves ("approach", "lift", "carry") that were simulated
 rather than teleported in one action.
 
-Positions are metres in the world frame; the table top is at z = TABLE_TOP_Z.
+Positions are metres in the world frame; the table top is at z = TABLE_TOP_Z. The table's
+and the blocks' geometry, the random scenes and the table placement's spot are in
+perception.layouts, the action in perception.action (both importable from here as well);
+the fast mode's free-space checks in perception.freespace, the grip in perception.grasp.
 """
 
 from __future__ import annotations
@@ -61,76 +64,23 @@ from dataclasses import dataclass
 import numpy as np
 import pybullet as pb
 
+from perception import freespace, grasp, layouts
+from perception.action import OFFSET, Action  # noqa: F401 - also imported from here
+from perception.freespace import carry_path, path_clear, top_under
+from perception.layouts import (BLOCK_HALF, LONG, SHORT, TABLE_CENTER_XY, TABLE_GRID,  # noqa: F401
+                                TABLE_HALF_XY, TABLE_MARGIN, TABLE_TOP_Z, TYPE_NAMES, WIDE_WORKSPACE,
+                                WORKSPACE, TableFullError, sample_layout, sample_piles)
 from perception.robot import FINGER_HALF, FINGER_OPEN, PALM_HALF, Arm
 
-TABLE_TOP_Z = 0.70
-TABLE_CENTER_XY = (0.70, 0.0)
-TABLE_HALF_XY = (0.55, 0.75)
 ROBOT_BASE = (0.0, 0.0, TABLE_TOP_Z)
-# Where random scenes place blocks (x range, y range), in front of the robot; scenes that do
-# not fit there (e.g. 10 long blocks) and table placements may use the wider area.
-WORKSPACE = ((0.50, 0.95), (-0.45, 0.45))
-WIDE_WORKSPACE = ((0.45, 1.00), (-0.60, 0.60))
 HOME_PALM = (0.45, 0.0, TABLE_TOP_Z + 0.45)  # where the gripper waits between actions
 
-SHORT, LONG = 0, 1
-TYPE_NAMES = ("short", "long")
-BLOCK_HALF = {SHORT: (0.025, 0.025, 0.025), LONG: (0.025, 0.125, 0.025)}
 BLOCK_MASS = 0.1
-OFFSET = 0.075  # metres per unit of grasp/release offset, along y
 
 FEATURES = ("short", "long", "x", "y", "z", "qx", "qy", "qz", "qw")
 N_FEATURES = len(FEATURES)
 MAX_OBJECTS = 10
-TABLE_MARGIN = 0.03  # m: a table placement keeps at least this clear of every other block
-TABLE_GRID = 0.01  # m: spacing of the candidate spots of a table placement
 FIDELITIES = ("fast", "full")  # WorldConfig.fidelity (see the module docstring)
-
-
-class TableFullError(ValueError):
-    """No spot on the table is free for a table placement."""
-
-
-@dataclass(frozen=True)
-class Action:
-    """One skill call; offsets are in units of OFFSET along y.
-
-    The paper's pick-and-place: grasp `grasp_obj` at `grasp_offset`, release it on
-    `target_obj` at `release_offset`. The table placement (ours, `Action.put_down`) is written
-    with `target_obj == grasp_obj` and `release_offset == 0`: release on the table at the free
-    spot nearest to the object's own place (`free_table_spot`). That encoding keeps every
-    index valid, and a model's per-object action row then marks the grasped object as its
-    own target, which no pick-and-place does.
-    """
-
-    grasp_obj: int
-    grasp_offset: int
-    target_obj: int
-    release_offset: int
-
-    @property
-    def to_table(self) -> bool:
-        return self.grasp_obj == self.target_obj
-
-    def as_array(self) -> np.ndarray:
-        return np.array(
-            (self.grasp_obj, self.grasp_offset, self.target_obj, self.release_offset), dtype=np.int64
-        )
-
-    @staticmethod
-    def put_down(grasp_obj: int, grasp_offset: int = 0) -> "Action":
-        return Action(int(grasp_obj), int(grasp_offset), int(grasp_obj), 0)
-
-    @staticmethod
-    def random(n_objects: int, rng: np.random.Generator, table_share: float = 0.0) -> "Action":
-        """A uniform pick-and-place, or with probability `table_share` a table placement of a
-        uniform object at a uniform grasp offset. `table_share == 0` draws exactly what the
-        paper's action set alone drew before (same generator calls)."""
-        if table_share > 0.0 and rng.random() < table_share:
-            return Action.put_down(int(rng.integers(n_objects)), int(rng.integers(-1, 2)))
-        grasp, target = rng.choice(n_objects, size=2, replace=False)
-        offsets = rng.integers(-1, 2, size=2)
-        return Action(int(grasp), int(offsets[0]), int(target), int(offsets[1]))
 
 
 @dataclass(frozen=True)
@@ -314,18 +264,6 @@ class TabletopWorld:
                     break
         return True
 
-    def _top_under(self, xy, half_xy, exclude=()) -> float:
-        """Highest surface z among objects whose footprint overlaps the box at xy."""
-        top = TABLE_TOP_Z
-        lo, hi = np.asarray(xy) - half_xy, np.asarray(xy) + half_xy
-        for body in self.bodies:
-            if body in exclude:
-                continue
-            amin, amax = pb.getAABB(body, **self._cid)
-            if amin[0] < hi[0] and amax[0] > lo[0] and amin[1] < hi[1] and amax[1] > lo[1]:
-                top = max(top, amax[2])
-        return top
-
     # --- the action ------------------------------------------------------------------------
     def execute(self, action: Action) -> StepResult:
         n = len(self.bodies)
@@ -351,10 +289,10 @@ class TabletopWorld:
         palm_grasp = np.array((*grasp_xy, fingertip_z + finger_reach + PALM_HALF[2]))
         footprint = (FINGER_OPEN + FINGER_HALF[0], max(FINGER_HALF[1], PALM_HALF[1]))
         palm_above = palm_grasp.copy()
-        palm_above[2] = max(palm_grasp[2], self._top_under(grasp_xy, footprint) + 0.01 + finger_reach + PALM_HALF[2])
+        palm_above[2] = max(palm_grasp[2], top_under(self.client, self.bodies, grasp_xy, footprint) + 0.01 + finger_reach + PALM_HALF[2])
         self.arm.set_fingers(FINGER_OPEN)
         simulated = []
-        if fast and self._path_clear(palm_above, palm_grasp):
+        if fast and path_clear(self.client, self.bodies, palm_above, palm_grasp):
             self.arm.teleport_palm(palm_grasp)  # nothing in the swept volume of the gripper
         else:
             self.arm.teleport_palm(palm_above)
@@ -367,8 +305,8 @@ class TabletopWorld:
         self.step(self._steps(0.06))
         grasp_ok = self._touching(held, 0) and self._touching(held, 1)
         # Read the contacts before attaching: changing collision filters clears them.
-        alone = grasp_ok and self._held_alone(held)
-        grip = self._attach(held) if grasp_ok else None
+        alone = grasp_ok and grasp.held_alone(self.client, self.arm.gripper, self.table, held)
+        grip = grasp.attach(self.client, self.arm, held) if grasp_ok else None
 
         # 3. lift, then wait for what it set in motion.
         palm_now = self.arm.palm_position()
@@ -396,12 +334,12 @@ class TabletopWorld:
             hmin, hmax = pb.getAABB(held, **cid)
             below_palm = palm_start[2] - hmin[2]  # palm centre to the held block's bottom
             half_xy = 0.5 * (np.array(hmax[:2]) - np.array(hmin[:2]))
-            surface = self._top_under(target_xy, half_xy, exclude=[held, *riders])
+            surface = top_under(self.client, self.bodies, target_xy, half_xy, exclude=[held, *riders])
             palm_hover = np.array((*target_xy, surface + cfg.hover_gap + below_palm))
         else:
             palm_hover = np.array((*target_xy, palm_lift[2]))
         carry = palm_hover - palm_start
-        path = self._carry_path(held, riders, palm_start, palm_hover)
+        path = carry_path(self.client, self.bodies, held, riders, palm_start, palm_hover)
         if fast and not riders and self._sweep_clear(holding, path, exclude=mine):
             # Nothing rides on the held block and the free-space path touches nothing.
             self._teleport_holding(holding, palm_hover)
@@ -416,7 +354,7 @@ class TabletopWorld:
         self.arm.set_fingers(FINGER_OPEN)
         self.step(self._steps(0.04))
         if grip is not None:  # the fingers are clear of the block again
-            self._finger_contacts(held, enabled=True)
+            grasp.finger_contacts(self.client, self.arm.gripper, held, enabled=True)
         palm_now = self.arm.palm_position()
         if not fast:
             self._move(palm_now, palm_now + (0.0, 0.0, 0.08), speed=1.0)
@@ -429,66 +367,16 @@ class TabletopWorld:
         return StepResult(pre, post, effect, carry, bool(grasp_ok), valid, self.sim_steps - steps_before, tuple(simulated))
 
     def free_table_spot(self, index: int, exclude=(), origin=None, margin: float = TABLE_MARGIN) -> np.ndarray:
-        """(x, y) for the centre of block `index` on the table: of the spots on a TABLE_GRID
-        grid over WIDE_WORKSPACE where its footprint (as it is oriented now) keeps `margin`
-        clear of every other block's bounding box (blocks in `exclude` aside), the one
-        nearest to `origin` (default: where the block is now); ties go to the lower x, then
-        y. Deterministic; TableFullError when no spot is free."""
-        body = self.bodies[index]
-        amin, amax = pb.getAABB(body, **self._cid)
-        half = 0.5 * (np.array(amax[:2]) - np.array(amin[:2]))
-        here = 0.5 * (np.array(amin[:2]) + np.array(amax[:2])) if origin is None else np.asarray(origin, float)[:2]
-        (x0, x1), (y0, y1) = WIDE_WORKSPACE
-        xs = np.arange(x0, x1 + 1e-9, TABLE_GRID)
-        ys = np.arange(y0 + half[1], y1 - half[1] + 1e-9, TABLE_GRID)
-        gx, gy = np.meshgrid(xs, ys, indexing="ij")
-        spots = np.stack([gx.ravel(), gy.ravel()], axis=1)  # (G, 2)
-        free = np.ones(len(spots), bool)
-        skip = set(exclude) | {body}
-        for other in self.bodies:
-            if other in skip:
-                continue
-            omin, omax = pb.getAABB(other, **self._cid)
-            lo, hi = np.array(omin[:2]) - half - margin, np.array(omax[:2]) + half + margin
-            free &= ~np.all((spots > lo) & (spots < hi), axis=1)
-        if not free.any():
-            raise TableFullError(f"no free spot on the table for o{index} (every spot is within {margin * 100:.0f} cm of a block)")
-        spots = spots[free]
-        d = np.round(np.linalg.norm(spots - here, axis=1), 6)
-        best = np.lexsort((spots[:, 1], spots[:, 0], d))[0]
-        return spots[best]
-
-    def _attach(self, held: int) -> int:
-        """Fix the held block to the palm in its current relative pose."""
-        cid = self._cid
-        rel_pos, rel_orn = self._relative_to_palm(held)
-        grip = pb.createConstraint(
-            self.arm.gripper, -1, held, -1, pb.JOINT_FIXED, (0, 0, 0), rel_pos, (0, 0, 0), rel_orn, **cid
-        )
-        pb.changeConstraint(grip, maxForce=200, **cid)
-        # The grip is rigid, so the fingers and the held block cannot move relative to each
-        # other: their contacts would only be extra work for the solver.
-        self._finger_contacts(held, enabled=False)
-        # Without those contacts the fingers would close into the block: hold them where they stopped.
-        stopped = [pb.getJointState(self.arm.gripper, f, **cid)[0] for f in (0, 1)]
-        self.arm.set_fingers(float(np.mean(stopped)))
-        return grip
-
-    def _finger_contacts(self, body: int, enabled: bool) -> None:
-        for link in (-1, 0, 1):
-            pb.setCollisionFilterPair(self.arm.gripper, body, link, -1, int(enabled), **self._cid)
-
-    def _relative_to_palm(self, body: int):
-        palm_pos, palm_orn = pb.getBasePositionAndOrientation(self.arm.gripper, **self._cid)
-        obj_pos, obj_orn = pb.getBasePositionAndOrientation(body, **self._cid)
-        inv_pos, inv_orn = pb.invertTransform(palm_pos, palm_orn)
-        return pb.multiplyTransforms(inv_pos, inv_orn, obj_pos, obj_orn)
+        """(x, y) for the centre of block `index` on the table: the free spot nearest to
+        `origin` (default: where the block is now), blocks in `exclude` aside
+        (`perception.layouts.free_table_spot`); TableFullError when no spot is free."""
+        return layouts.free_table_spot(self.client, self.bodies, index, exclude, origin, margin)
 
     def _teleport_holding(self, held: int | None, palm_position) -> None:
         """Free-space move of the gripper and (if any) the block it holds, in no time."""
         cid = self._cid
         if held is not None:
-            rel_pos, rel_orn = self._relative_to_palm(held)
+            rel_pos, rel_orn = grasp.relative_to_palm(self.client, self.arm.gripper, held)
         self.arm.teleport_palm(palm_position)
         if held is not None:
             palm_orn = pb.getBasePositionAndOrientation(self.arm.gripper, **cid)[1]
@@ -497,66 +385,11 @@ class TabletopWorld:
             pb.resetBaseVelocity(held, (0, 0, 0), (0, 0, 0), **cid)
         self.step(2)
 
-    def _held_alone(self, held: int) -> bool:
-        """True if nothing but the fingers and what it stands on touches the held block."""
-        cid = self._cid
-        bottom = pb.getAABB(held, **cid)[0][2]
-        for contact in pb.getContactPoints(bodyA=held, **cid):
-            other = contact[2]
-            if other in (self.arm.gripper, self.table):
-                continue
-            if pb.getAABB(other, **cid)[1][2] > bottom + 0.005:  # not merely underneath
-                return False
-        for contact in pb.getContactPoints(bodyA=self.arm.gripper, **cid):
-            if contact[2] != held:
-                return False
-        return True
-
-    def _path_clear(self, palm_from, palm_to) -> bool:
-        """No object's AABB meets the volume the open gripper sweeps from one pose to the other."""
-        lo_z = min(palm_from[2], palm_to[2]) - PALM_HALF[2] - 2 * FINGER_HALF[2]
-        hi_z = max(palm_from[2], palm_to[2]) + PALM_HALF[2]
-        x, y = palm_to[0], palm_to[1]
-        boxes = [  # (min xyz, max xyz): the two finger columns and the palm column
-            ((x + s * FINGER_OPEN - FINGER_HALF[0], y - FINGER_HALF[1], lo_z),
-             (x + s * FINGER_OPEN + FINGER_HALF[0], y + FINGER_HALF[1], hi_z))
-            for s in (-1.0, 1.0)
-        ]
-        boxes.append(((x - PALM_HALF[0], y - PALM_HALF[1], lo_z + 2 * FINGER_HALF[2]), (x + PALM_HALF[0], y + PALM_HALF[1], hi_z)))
-        for body in self.bodies:
-            amin, amax = pb.getAABB(body, **self._cid)
-            for bmin, bmax in boxes:
-                if all(amin[k] < bmax[k] - 1e-3 and amax[k] > bmin[k] + 1e-3 for k in range(3)):
-                    return False
-        return True
-
     def _sweep_clear(self, held: int | None, waypoints, exclude=()) -> bool:
-        """Does the gripper (palm and both fingers, at their present opening) and the block it
-        holds (if any), carried with the palm along the straight segments between the palm
-        `waypoints`, stay clear of every block's bounding box (`exclude` aside)?
-
-        Each part's bounding box now, relative to the palm, is swept along each segment: the
-        box spanning it at both ends of the segment (exact for the vertical segments, a
-        little conservative for the horizontal one), the last waypoint (the hover pose)
-        included. Boxes that meet by less than 1 mm (resting contacts) do not count.
-        """
-        cid = self._cid
-        palm = self.arm.palm_position()
-        parts = [pb.getAABB(self.arm.gripper, link, **cid) for link in (-1, 0, 1)]
-        if held is not None:
-            parts.append(pb.getAABB(held, **cid))
-        parts = [(np.asarray(lo) - palm, np.asarray(hi) - palm) for lo, hi in parts]
-        others = [pb.getAABB(b, **cid) for b in self.bodies if b not in exclude]
-        others = [(np.asarray(lo) + 1e-3, np.asarray(hi) - 1e-3) for lo, hi in others]
-        points = [np.asarray(p, float) for p in waypoints]
-        for a, b in zip(points[:-1], points[1:]):
-            seg_lo, seg_hi = np.minimum(a, b), np.maximum(a, b)
-            for rel_lo, rel_hi in parts:
-                swept_lo, swept_hi = seg_lo + rel_lo, seg_hi + rel_hi
-                for lo, hi in others:
-                    if np.all(lo < swept_hi) and np.all(hi > swept_lo):
-                        return False
-        return True
+        """Do the gripper and the block it holds (if any), carried along the palm `waypoints`,
+        stay clear of every block's bounding box (`exclude` aside)? (perception.freespace)"""
+        return freespace.sweep_clear(self.client, self.arm.gripper, self.arm.palm_position(), self.bodies,
+                                     held, waypoints, exclude)
 
     def _settle_except(self, held: int, max_steps: int) -> None:
         """Let whatever the lift set in motion come to rest (the held block excepted)."""
@@ -567,21 +400,6 @@ class TabletopWorld:
             done += 4
             if self._max_speed(others) < 0.02:
                 break
-
-    def _carry_path(self, held: int, riders, start, hover) -> list:
-        """Palm waypoints of the carry: up to a height where what moves clears every stack by
-        3 cm (if higher than the palm is), across, and down to the hover pose."""
-        cid = self._cid
-        moving = {held, *riders}
-        tallest = max([pb.getAABB(b, **cid)[1][2] for b in self.bodies if b not in moving], default=TABLE_TOP_Z)
-        lowest_moving = min(pb.getAABB(b, **cid)[0][2] for b in moving)
-        palm_z = np.asarray(start)[2]
-        safe_z = max(palm_z, palm_z + (tallest + 0.03 - lowest_moving), hover[2])
-        above_target = np.array((hover[0], hover[1], safe_z))
-        path = [start]
-        if safe_z > palm_z + 1e-6:
-            path.append(np.array((start[0], start[1], safe_z)))
-        return [*path, above_target, hover]
 
     def _carry(self, path, moving) -> None:
         """Drive the palm along the carry's waypoints (simulated), gently. The last segment, the
@@ -611,63 +429,3 @@ class TabletopWorld:
 
     def __exit__(self, *exc):
         self.close()
-
-
-def sample_piles(types, rng: np.random.Generator, p_new: float = 0.3, max_tries: int = 100) -> np.ndarray:
-    """Random piles: the first block starts a pile; each later block starts a new pile with
-    probability `p_new`, else goes on top of a uniformly chosen pile, centred on its top
-    block (1 mm of air per level, so nothing overlaps before settling). The piles' bases are
-    laid out on the table like `sample_layout`'s blocks, as wide as their widest block.
-    -> base positions (N, 3) in the order of `types`."""
-    types = [int(t) for t in types]
-    for _ in range(max_tries):
-        piles: list[list[int]] = []
-        for i in range(len(types)):
-            if not piles or rng.random() < p_new:
-                piles.append([i])
-            else:
-                piles[int(rng.integers(len(piles)))].append(i)
-        widest = [LONG if any(types[i] == LONG for i in pile) else SHORT for pile in piles]
-        try:
-            bases = sample_layout(widest, rng)
-        except ValueError:
-            continue
-        positions = np.zeros((len(types), 3))
-        for pile, base in zip(piles, bases):
-            z = TABLE_TOP_Z
-            for i in pile:
-                half = BLOCK_HALF[types[i]][2]
-                positions[i] = (base[0], base[1], z + half)
-                z += 2 * half + 0.001
-        return positions
-    raise ValueError(f"{len(types)} blocks in piles do not fit on the table workspace")
-
-
-def sample_layout(types, rng: np.random.Generator, max_tries: int = 2000) -> np.ndarray:
-    """Random non-overlapping base positions (on the table top) for blocks of `types`, in
-    WORKSPACE, or where they do not fit there, in WIDE_WORKSPACE (the same generator goes
-    on, so every scene that fits in WORKSPACE is what it always was)."""
-    try:
-        return _layout(types, rng, WORKSPACE, max_tries)
-    except ValueError:
-        return _layout(types, rng, WIDE_WORKSPACE, max_tries)
-
-
-def _layout(types, rng: np.random.Generator, area, max_tries: int) -> np.ndarray:
-    positions: list[np.ndarray] = []
-    margin = 0.04
-    for kind in types:
-        half = np.array(BLOCK_HALF[int(kind)])
-        for _ in range(max_tries):
-            x = rng.uniform(area[0][0], area[0][1])
-            y = rng.uniform(area[1][0] + half[1], area[1][1] - half[1])
-            ok = all(
-                abs(x - p[0]) > half[0] + h[0] + margin or abs(y - p[1]) > half[1] + h[1] + margin
-                for p, h in positions
-            )
-            if ok:
-                positions.append((np.array((x, y, TABLE_TOP_Z + half[2])), half))
-                break
-        else:
-            raise ValueError(f"{len(types)} blocks do not fit on the table workspace")
-    return np.array([p for p, _ in positions])
