@@ -23,14 +23,13 @@ Writes benchmarks/results/collect_throughput.json and collect_throughput.md.
 from __future__ import annotations
 
 import dataclasses
-import json
 import os
 import statistics
 import sys
 import tempfile
 import time
 
-from benchmarks.common import git_head, machine
+from benchmarks.common import add_allow_dirty, check_out, git_head, machine, write_results
 from common.cli import Parser, exit_code
 from perception.collect import CollectConfig, collect
 from perception.world import WorldConfig
@@ -83,13 +82,8 @@ def median_of(runs: list[dict]) -> dict:
 
 
 def write(result: dict, out: str) -> str:
-    os.makedirs(out, exist_ok=True)
-    with open(os.path.join(out, "collect_throughput.json"), "w") as f:
-        json.dump(result, f, indent=1, sort_keys=True)
-        f.write("\n")
     md = markdown(result)
-    with open(os.path.join(out, "collect_throughput.md"), "w") as f:
-        f.write(md)
+    write_results(PROG, out, "collect_throughput", result, md, sort_keys=True)
     return md
 
 
@@ -104,7 +98,9 @@ def _main(argv) -> int:
     p.add_argument("--repeats", type=int, default=None, help="repeats per configuration (default 3, quick 1)")
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--out", default=RESULTS, help="results folder")
+    add_allow_dirty(p)
     args = p.parse_args(argv)
+    check_out(PROG, args.out, args.allow_dirty)
     repeats = args.repeats or (1 if args.quick else 3)
     shard = 40 if args.quick else 60  # samples per shard in these runs (production: PRODUCTION_SHARD)
     per_worker_shards = 2

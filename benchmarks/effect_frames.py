@@ -18,13 +18,12 @@ from __future__ import annotations
 
 import json
 import os
-import sys
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
-from benchmarks.common import git_head, machine, machine_text
+from benchmarks.common import add_allow_dirty, check_out, machine_text, result_meta, write_results
 from learning import evaluate as lev, train as ltrain
-from common.cli import Parser, exit_code, exit_with, write_json, write_text
+from common.cli import Parser, exit_code, exit_with
 from common.exit_codes import BAD_INPUT
 
 PROG = "benchmarks.effect_frames"
@@ -56,9 +55,13 @@ def parse(argv=None) -> Config:
     p.add_argument("--time-budget", type=float, default=d.time_budget)
     p.add_argument("--seed", type=int, default=d.seed)
     p.add_argument("--results", default=d.results)
-    cfg = Config(**vars(p.parse_args(argv)))
+    add_allow_dirty(p)
+    a = vars(p.parse_args(argv))
+    allow_dirty = a.pop("allow_dirty")
+    cfg = Config(**a)
     if not os.path.isdir(cfg.data):
         raise exit_with(PROG, BAD_INPUT, f"--data {cfg.data}: no such data folder")
+    check_out(PROG, cfg.results, allow_dirty)
     return cfg
 
 
@@ -108,14 +111,11 @@ def run_argv(argv=None) -> dict:
     cfg = parse(argv)
     rows = [one(cfg, v) for v in cfg.variants]
     name = Path(cfg.data.rstrip("/")).name
-    meta = {"command": "python -m benchmarks.effect_frames " + " ".join(argv if argv is not None else sys.argv[1:]),
-            "machine": machine(), "git_head": git_head(), "config": asdict(cfg)}
-    os.makedirs(cfg.results, exist_ok=True)
-    prefix = os.path.join(cfg.results, f"effect_frames_{name}")
-    write_json(prefix + ".json", {"meta": meta, "rows": rows})
-    write_text(prefix + ".md", markdown(cfg, rows, meta))
+    meta = result_meta(PROG, argv, config=asdict(cfg))
+    result = {"meta": meta, "rows": rows}
+    write_results(PROG, cfg.results, f"effect_frames_{name}", result, markdown(cfg, rows, meta))
     print(markdown(cfg, rows, meta))
-    return {"meta": meta, "rows": rows}
+    return result
 
 
 def main(argv=None) -> int:

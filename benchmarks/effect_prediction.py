@@ -35,9 +35,9 @@ from typing import Optional
 
 import numpy as np
 
-from benchmarks.common import git_head, machine, machine_text
+from benchmarks.common import add_allow_dirty, check_out, machine_text, result_meta, write_results
 from learning import evaluate as lev, train as ltrain
-from common.cli import Parser, exit_code, exit_with, fail, note, write_json, write_text
+from common.cli import Parser, exit_code, exit_with, fail, note, write_json
 from common.exit_codes import BAD_INPUT
 
 PROG = "benchmarks.effect_prediction"
@@ -98,7 +98,10 @@ def parse(argv=None) -> Config:
     p.add_argument("--no-train", action="store_true", help="tabulate finished runs only")
     p.add_argument("--name", help="output name: RESULTS/NAME.json/.md and RESULTS/raw/NAME/ "
                    "(default effect_prediction[_quick][_FRAME]); one name per data folder")
-    cfg = Config(**vars(p.parse_args(argv)))
+    add_allow_dirty(p)
+    a = vars(p.parse_args(argv))
+    allow_dirty = a.pop("allow_dirty")
+    cfg = Config(**a)
     if cfg.quick:
         cfg.time_budget, cfg.epochs = min(cfg.time_budget, 15.0), None
     if not cfg.data and not (cfg.data_2 or cfg.data_3 or cfg.data_4 or cfg.data_2_4):
@@ -108,6 +111,7 @@ def parse(argv=None) -> Config:
         for d in folders:
             if not os.path.isdir(d):
                 raise exit_with(PROG, BAD_INPUT, f"{flag} {d}: no such data folder")
+    check_out(PROG, cfg.results, allow_dirty)
     return cfg
 
 
@@ -199,7 +203,7 @@ def summarise(runs: dict) -> dict:
     return table
 
 
-def markdown(cfg: Config, table: dict, elapsed: float) -> str:
+def markdown(cfg: Config, table: dict, elapsed: float, meta: dict) -> str:
     fmt = lambda c: f"{c['mean']:.2f} ± {c['std']:.2f}" if c else "-"
     pfmt = lambda p: "-" if p is None else (f"{p:.1e}" if p < 1e-3 else f"{p:.3f}")
     budget = f"{cfg.epochs} epochs" if cfg.epochs else f"{cfg.time_budget:g} s"
@@ -209,7 +213,7 @@ def markdown(cfg: Config, table: dict, elapsed: float) -> str:
              "p: Welch's t-test of that relational model against that baseline. Relational, pair heads: "
              "our variant whose relation heads are a pair MLP over (o_i, o_j, o_j - o_i) instead of the paper's "
              "q.k (learning.models). Paper: Table I (5 seeds, 4000 epochs, GPU).", "",
-             f"Data: {data_text(cfg)}. Machine: {machine_text(machine())}; code {git_head()}.", "",
+             f"Data: {data_text(cfg)}. Machine: {machine_text(meta['machine'])}; code {meta['git_head']}.", "",
              "| dataset | DeepSym | Attentive | Relational | Relational, pair heads (ours) "
              "| p Rel. vs DeepSym | p Rel. vs Attentive | p pair vs DeepSym | p pair vs Attentive "
              "| paper DeepSym | paper Attentive | paper Relational |",
@@ -336,10 +340,10 @@ def run_argv(argv=None) -> dict:
     prefix = os.path.join(cfg.results, name)
     figures = plots(runs, prefix)
     elapsed = time.perf_counter() - t0
-    result = {"config": asdict(cfg), "table": table, "paper": PAPER, "figures": figures,
+    meta = result_meta(PROG, argv)
+    result = {**meta, "config": asdict(cfg), "table": table, "paper": PAPER, "figures": figures,
               "runs": runs, "wall_s": elapsed}
-    write_json(prefix + ".json", result)
-    write_text(prefix + ".md", markdown(cfg, table, elapsed))
+    write_results(PROG, cfg.results, name, result, markdown(cfg, table, elapsed, meta))
     note(f"{PROG}: wrote {prefix}.json and .md")
     return result
 

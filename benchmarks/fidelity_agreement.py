@@ -19,14 +19,13 @@ depend on the worker count. Writes benchmarks/results/fidelity_agreement.json an
 from __future__ import annotations
 
 import dataclasses
-import json
 import multiprocessing as mp
 import os
 import time
 
 import numpy as np
 
-from benchmarks.common import git_head
+from benchmarks.common import add_allow_dirty, check_out, git_head, write_results
 from common.cli import Parser, exit_code
 from perception.predicates import on
 from perception.world import Action, TabletopWorld, WorldConfig
@@ -112,7 +111,9 @@ def _main(argv) -> int:
     p.add_argument("--workers", type=int, default=2)
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--out", default=RESULTS)
+    add_allow_dirty(p)
     args = p.parse_args(argv)
+    check_out(PROG, args.out, args.allow_dirty)
     pairs = args.pairs or (50 if args.quick else 300)
     chunks = [(s, min(s + CHUNK, pairs), args.seed) for s in range(0, pairs, CHUNK)]
     t0 = time.perf_counter()
@@ -135,13 +136,8 @@ def _main(argv) -> int:
         "not_stacked_before": rates([r for r in rows if not r["stacked_before"]]),
         "disagreements": [r for r in rows if not r["all"]][:40],
     }
-    os.makedirs(args.out, exist_ok=True)
-    with open(os.path.join(args.out, "fidelity_agreement.json"), "w") as f:
-        json.dump(result, f, indent=1, sort_keys=True)
-        f.write("\n")
     md = markdown(result)
-    with open(os.path.join(args.out, "fidelity_agreement.md"), "w") as f:
-        f.write(md)
+    write_results(PROG, args.out, "fidelity_agreement", result, md, sort_keys=True)
     print(md)
     return 0
 

@@ -29,7 +29,8 @@ import pathlib
 import sys
 import numpy as np
 
-from benchmarks.common import git_head, load_learned, machine, machine_text, median_p95
+from benchmarks.common import (add_allow_dirty, check_out, load_learned, machine_text, median_p95, result_meta,
+                               write_results)
 from common.cli import Parser, exit_code
 
 PROG = "benchmarks.planning"
@@ -135,6 +136,7 @@ def _main(argv) -> int:
     p.add_argument("--fidelity", default="fast", choices=FIDELITIES,
                    help="execution world: fast (kinematic arm) or full (motor-controlled UR10)")
     p.add_argument("--out", default=str(RESULTS), help="results folder")
+    add_allow_dirty(p)
     args = p.parse_args(argv)
     from perception.world import MAX_OBJECTS
 
@@ -154,6 +156,7 @@ def _main(argv) -> int:
         if learned is None:
             return 2
         domains = ["learned", "reference"]
+    check_out(PROG, args.out, args.allow_dirty)
 
     out = pathlib.Path(args.out)
     raw = out / "raw" / "planning.jsonl"
@@ -188,14 +191,11 @@ def _main(argv) -> int:
             done[k] = row
     rows = [done[(d, n, i, model_id if d == "learned" else ref_id)] for d, n, i in todo]
     summary = summarise(rows)
-    meta = {
-        "command": "python -m benchmarks.planning " + " ".join(argv if argv is not None else sys.argv[1:]),
-        "machine": machine(), "git_head": git_head(),
-        "planner": args.planner, "run": args.run, "domain": args.domain, "goal_mode": args.goal_mode,
-        "actions": args.actions, "monitor": args.monitor, "fidelity": args.fidelity, "problem_indices": [args.first, args.first + args.problems - 1],
-    }
-    (out / "planning.json").write_text(json.dumps({"meta": meta, "summary": summary}, indent=1))
-    (out / "planning.md").write_text(markdown(summary, meta))
+    meta = result_meta(
+        PROG, argv, planner=args.planner, run=args.run, domain=args.domain, goal_mode=args.goal_mode,
+        actions=args.actions, monitor=args.monitor, fidelity=args.fidelity,
+        problem_indices=[args.first, args.first + args.problems - 1])
+    write_results(PROG, out, "planning", {"meta": meta, "summary": summary}, markdown(summary, meta))
     print(markdown(summary, meta))
     return 0
 

@@ -24,7 +24,7 @@ import sys
 from pathlib import Path
 
 from benchmarks import planning as bench
-from benchmarks.common import git_head, machine, machine_text
+from benchmarks.common import add_allow_dirty, check_out, machine_text, result_meta, write_results
 from common.cli import Parser, exit_code, require_dir
 
 PROG = "benchmarks.planning_ablation"
@@ -71,9 +71,11 @@ def _main(argv) -> int:
     p.add_argument("--variants", nargs="+", choices=list(VARIANTS), default=list(VARIANTS))
     p.add_argument("--timeout", type=float, default=10.0)
     p.add_argument("--results", default=str(RESULTS))
+    add_allow_dirty(p)
     a = p.parse_args(argv)
     require_dir(a.run, "--run", "run folder")
     require_dir(a.domain, "--domain", "domain folder")
+    check_out(PROG, a.results, a.allow_dirty)
     results = Path(a.results)
     table = {}
     for name in a.variants:
@@ -82,14 +84,12 @@ def _main(argv) -> int:
             _seed_rows(out, a.problems, learned_too=name == "default")
         code = bench.main(["--run", a.run, "--domain", a.domain, "--problems", str(a.problems),
                            "--objects", *map(str, a.objects), "--timeout", str(a.timeout),
-                           "--out", str(out), *VARIANTS[name]])
+                           "--out", str(out), *VARIANTS[name], "--allow-dirty"])  # checked for --results at start
         if code != 0:
             print(f"error: variant {name}: benchmarks.planning exited {code}", file=sys.stderr)
             return code
         table[name] = json.loads((out / "planning.json").read_text())["summary"]
-    meta = {"command": "python -m benchmarks.planning_ablation " + " ".join(argv if argv is not None else sys.argv[1:]),
-            "machine": machine(), "git_head": git_head()}
-    (results / "planning_ablation.json").write_text(json.dumps({"meta": meta, "table": table}, indent=1))
+    meta = result_meta(PROG, argv)
     lines = ["# Planning ablation: the learned domain with one choice switched back", "",
              f"Command: `{meta['command']}`  ", f"Machine: {machine_text(meta['machine'])}; code {meta['git_head']}.  ",
              f"{a.problems} problems per object count (the first {a.problems} of benchmarks.planning); "
@@ -109,7 +109,7 @@ def _main(argv) -> int:
         cells = [f"{summary[f'learned/{n}']['mean_replans']:.2f}, {summary[f'learned/{n}']['planning_s_median']:.2f} s"
                  for n in a.objects]
         lines.append(f"| {LABELS[name]} | " + " | ".join(cells) + " |")
-    (results / "planning_ablation.md").write_text("\n".join(lines) + "\n")
+    write_results(PROG, results, "planning_ablation", {"meta": meta, "table": table}, "\n".join(lines) + "\n")
     print("\n".join(lines))
     return 0
 

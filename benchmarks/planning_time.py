@@ -24,7 +24,8 @@ import time
 
 import numpy as np
 
-from benchmarks.common import git_head, load_learned, machine, machine_text, median_p95
+from benchmarks.common import (add_allow_dirty, check_out, load_learned, machine_text, median_p95, result_meta,
+                               write_results)
 from common.cli import Parser, exit_code
 
 PROG = "benchmarks.planning_time"
@@ -110,6 +111,7 @@ def _main(argv) -> int:
     p.add_argument("--planner", default="fast-downward", choices=("fast-downward", "pyperplan"))
     p.add_argument("--timeout", type=float, default=120.0)
     p.add_argument("--out", default=str(RESULTS))
+    add_allow_dirty(p)
     args = p.parse_args(argv)
     if args.scenes < 1 or any(not 2 <= n <= 20 for n in args.objects) or not args.timeout > 0:
         print("error: --scenes must be positive, --objects in 2..20, --timeout > 0", file=sys.stderr)
@@ -122,6 +124,7 @@ def _main(argv) -> int:
     learned = load_learned(args.run, args.domain)
     if learned is None:
         return 2
+    check_out(PROG, args.out, args.allow_dirty)
     rows = []
     with TabletopWorld() as goal_world, TabletopWorld() as world:
         for n in args.objects:
@@ -129,13 +132,9 @@ def _main(argv) -> int:
                 rows.append(measure(n, i, learned, args.planner, args.timeout, (goal_world, world)))
                 print(json.dumps(rows[-1]), flush=True)
     summary = summarise(rows)
-    meta = {"command": "python -m benchmarks.planning_time " + " ".join(argv if argv is not None else sys.argv[1:]),
-            "machine": machine(), "git_head": git_head(), "planner": args.planner, "run": args.run,
-            "domain": args.domain}
-    out = pathlib.Path(args.out)
-    out.mkdir(parents=True, exist_ok=True)
-    (out / "planning_time.json").write_text(json.dumps({"meta": meta, "summary": summary, "rows": rows}, indent=1))
-    (out / "planning_time.md").write_text(markdown(summary, meta))
+    meta = result_meta(PROG, argv, planner=args.planner, run=args.run, domain=args.domain)
+    write_results(PROG, args.out, "planning_time", {"meta": meta, "summary": summary, "rows": rows},
+                  markdown(summary, meta))
     print(markdown(summary, meta))
     return 0
 

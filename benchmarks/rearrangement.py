@@ -38,7 +38,8 @@ import sys
 
 import numpy as np
 
-from benchmarks.common import git_head, load_learned, machine, machine_text, median_p95
+from benchmarks.common import (add_allow_dirty, check_out, load_learned, machine_text, median_p95, result_meta,
+                               write_results)
 from common.cli import Parser, exit_code
 
 RESULTS = pathlib.Path(__file__).resolve().parent / "results"
@@ -190,6 +191,7 @@ def parse_args(argv=None):
     p.add_argument("--quick", action="store_true", help="a few 3-object problems (the default test run)")
     p.add_argument("--name", default=None, help="results name (default rearrangement, or rearrangement_quick)")
     p.add_argument("--out", default=str(RESULTS), help="results folder")
+    add_allow_dirty(p)
     args = p.parse_args(argv)
     if args.quick:
         for k, v in QUICK.items():
@@ -231,6 +233,7 @@ def _main(argv) -> int:
         learned = load_learned(*learned_paths)  # checked before any problem runs
         if learned is None:
             return 2
+    check_out(PROG, args.out, args.allow_dirty)
     out = pathlib.Path(args.out)
     raw = out / "raw" / f"{args.name}.jsonl"
     raw.parent.mkdir(parents=True, exist_ok=True)
@@ -280,13 +283,11 @@ def _main(argv) -> int:
                     keep(row)
     rows = [done[(*t, tag(t[3]))] for t in todo]
     summary = summarise(rows)
-    meta = {"command": "python -m benchmarks.rearrangement " + " ".join(argv if argv is not None else sys.argv[1:]),
-            "machine": machine(), "git_head": git_head(), "planner": args.planner, "run": args.run,
-            "domain": args.domain, "actions": args.actions, "obs_noise_mm": args.obs_noise,
-            "max_replans": args.max_replans, "failure_memory": args.failure_memory, "families": args.families, "objects": args.objects,
-            "problem_indices": [args.first, args.first + args.problems - 1]}
-    (out / f"{args.name}.json").write_text(json.dumps({"meta": meta, "summary": summary, "rows": rows}, indent=1))
-    (out / f"{args.name}.md").write_text(markdown(summary, meta))
+    meta = result_meta(PROG, argv, planner=args.planner, run=args.run, domain=args.domain, actions=args.actions,
+                       obs_noise_mm=args.obs_noise, max_replans=args.max_replans, failure_memory=args.failure_memory,
+                       families=args.families, objects=args.objects,
+                       problem_indices=[args.first, args.first + args.problems - 1])
+    write_results(PROG, out, args.name, {"meta": meta, "summary": summary, "rows": rows}, markdown(summary, meta))
     print(markdown(summary, meta))
     return 0
 

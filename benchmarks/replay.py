@@ -40,7 +40,7 @@ from pathlib import Path
 
 import numpy as np
 
-from benchmarks.common import git_head, machine, machine_text
+from benchmarks.common import add_allow_dirty, check_out, machine_text, result_meta, write_results
 from common.cli import Parser, exit_code
 from symbolic.evaluation import match_rows
 from symbolic.grounding import truth_state
@@ -80,11 +80,15 @@ def parse(argv=None) -> Config:
     p.add_argument("--workers", type=int, default=2)
     p.add_argument("--name", default="replay")
     p.add_argument("--out", default="benchmarks/results")
-    cfg = Config(**vars(p.parse_args(argv)))
+    add_allow_dirty(p)
+    a = vars(p.parse_args(argv))
+    allow_dirty = a.pop("allow_dirty")
+    cfg = Config(**a)
     if cfg.transitions < 1 or cfg.replays < 1 or cfg.workers < 1:
         p.error("--transitions, --replays and --workers must be at least 1")
     if any(s < 0 for s in cfg.noise_mm):
         p.error("--noise-mm must not be negative")
+    check_out(PROG, cfg.out, allow_dirty)
     return cfg
 
 
@@ -250,12 +254,12 @@ def run(cfg: Config, argv=None) -> dict:
                              "learned": learned, "truth": truth, "operators_exact": op_exact})
                 print(f"{kind}, {n} objects, {noise:g} mm: learned agree {learned['agree']}, mode share "
                       f"{learned['mode_share']}; predicates agree {truth['agree']}", file=sys.stderr)
-    result = {"benchmark": "replay", "command": "python -m benchmarks.replay " + " ".join(
-        argv if argv is not None else sys.argv[1:]), "config": asdict(cfg), "run": str(run_dir),
-              "machine": machine(), "git_head": git_head(), "rows": rows, "seconds": time.perf_counter() - t0}
+    meta = result_meta(PROG, argv)
+    result = {"benchmark": "replay", "command": meta["command"], "config": asdict(cfg), "run": str(run_dir),
+              "machine": meta["machine"], "git_head": meta["git_head"], "rows": rows,
+              "seconds": time.perf_counter() - t0}
     out = Path(cfg.out)
-    (out / f"{cfg.name}.json").write_text(json.dumps(result, indent=1) + "\n")
-    (out / f"{cfg.name}.md").write_text(markdown(result))
+    write_results(PROG, out, cfg.name, result, markdown(result))
     print(f"wrote {out / (cfg.name + '.json')} and .md", file=sys.stderr)
     return result
 

@@ -33,7 +33,7 @@ from pathlib import Path
 
 import numpy as np
 
-from benchmarks.common import git_head, machine, machine_text
+from benchmarks.common import add_allow_dirty, check_out, git_head, machine, machine_text, write_results
 from common.cli import Parser, exit_code
 
 PROG = "benchmarks.symbol_training"
@@ -76,11 +76,14 @@ def parse(argv=None) -> Config:
     p.add_argument("--fresh-dir", default=DEFAULT_FRESH)
     p.add_argument("--name", default="symbol_training")
     p.add_argument("--out", default="benchmarks/results")
-    a = p.parse_args(argv)
-    cfg = Config(**{**vars(a), "variants": a.variants or list(DEFAULT_VARIANTS)})
+    add_allow_dirty(p)
+    a = vars(p.parse_args(argv))
+    allow_dirty = a.pop("allow_dirty")
+    cfg = Config(**{**a, "variants": a["variants"] or list(DEFAULT_VARIANTS)})
     if cfg.epochs < 1 or cfg.threads < 1:
         p.error("--epochs and --threads must be at least 1")
     variant_seeds(cfg, variant_flags(cfg.variants, p.error), p.error)
+    check_out(PROG, cfg.out, allow_dirty)
     return cfg
 
 
@@ -143,8 +146,9 @@ def one_run(cfg: Config, flags: list, seed: int, folder: Path) -> dict:
             raise BenchError(f"{domain}: extraction failed")
     sym = _read(bench / "symbolic.json")
     if sym is None:
+        # --allow-dirty: the provenance rule was checked for all of cfg.out at start (parse)
         if bsym.main(["--run", str(run), "--domain", str(domain), "--data", cfg.data, "--out", str(bench),
-                      "--fresh-dir", cfg.fresh_dir, "--fresh-objects", *map(str, cfg.fresh_objects)]) != 0:
+                      "--allow-dirty", "--fresh-dir", cfg.fresh_dir, "--fresh-objects", *map(str, cfg.fresh_objects)]) != 0:
             raise BenchError(f"{bench}: benchmarks.symbolic failed")
         sym = _read(bench / "symbolic.json")
     metrics = [json.loads(l) for l in open(run / "metrics.jsonl") if l.strip()]
@@ -242,10 +246,7 @@ def run(cfg: Config, argv=None) -> dict:
     result = {"benchmark": "symbol_training", "config": asdict(cfg), "machine": env,
               "git_head": git_head("learning", "symbolic", "benchmarks"), "table": table, "runs": runs,
               "seconds": time.perf_counter() - t0}
-    out = Path(cfg.out)
-    out.mkdir(parents=True, exist_ok=True)
-    (out / f"{cfg.name}.json").write_text(json.dumps(result, indent=1) + "\n")
-    (out / f"{cfg.name}.md").write_text(markdown(cfg, table, env, argv))
+    write_results(PROG, cfg.out, cfg.name, result, markdown(cfg, table, env, argv))
     return result
 
 

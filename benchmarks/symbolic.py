@@ -52,8 +52,8 @@ from pathlib import Path
 
 import numpy as np
 
-from benchmarks.common import git_head, machine
-from common.cli import Parser, exit_code, write_json, write_text
+from benchmarks.common import add_allow_dirty, check_out, command_line, git_head, machine, write_results
+from common.cli import Parser, exit_code
 from symbolic.evaluation import (InputError, check_domain_symbols, domain_size, encode_transitions,
                                  exact_match_by_objects, extraction_holdout, match_rows, reproduced_holdout,
                                  summarise_rows)
@@ -102,6 +102,7 @@ def parse_args(argv=None) -> BenchConfig:
     p.add_argument("--workers", type=int, default=d.workers, help="collection workers")
     p.add_argument("--out", default=d.out, help="results folder")
     p.add_argument("--batch-size", type=int, default=d.batch_size)
+    add_allow_dirty(p)
     a = p.parse_args(argv)
     if a.fresh_samples < 1:
         p.error("--fresh-samples must be >= 1")
@@ -111,6 +112,7 @@ def parse_args(argv=None) -> BenchConfig:
 
     if (a.run is None) != (a.domain is None):
         p.error("give both --run and --domain (a model and the domain extracted from it), or neither")
+    check_out(PROG, a.out, a.allow_dirty)
     return BenchConfig(run_or_default(a.run), domain_or_default(a.domain), a.data, tuple(a.fresh_objects), a.fresh_samples, a.fresh_seed,
                        a.fresh_dir, max(1, a.workers), a.out, a.batch_size)
 
@@ -287,12 +289,6 @@ def markdown(r: dict) -> str:
 # ------------------------------------------------------------------------------------------
 # The run
 # ------------------------------------------------------------------------------------------
-def _command(cfg: BenchConfig, argv) -> str:
-    if argv is None:
-        argv = sys.argv[1:]
-    return "python -m benchmarks.symbolic " + " ".join(argv)
-
-
 def run(cfg: BenchConfig, argv=None) -> dict:
     t_start = time.perf_counter()
     env = machine()
@@ -395,7 +391,7 @@ def run(cfg: BenchConfig, argv=None) -> dict:
     files = {"json": str(out / "symbolic.json"), "markdown": str(out / "symbolic.md"),
              "heatmap": str(heatmap(scores, out / "symbolic_grounding.png"))}
     result = {
-        "benchmark": "symbolic", "command": _command(cfg, argv), "machine": env, "git_head": git_head("symbolic", "learning", "perception", "benchmarks/symbolic.py"),
+        "benchmark": "symbolic", "command": command_line(PROG, argv), "machine": env, "git_head": git_head("symbolic", "learning", "perception", "benchmarks/symbolic.py"),
         "inputs": {"run": cfg.run, "domain": cfg.domain, "data": cfg.data, "run_trained_on": trained_on,
                    "model": run_cfg.get("model"), "domain_config": _read_json(domain_dir / "config.json")},
         "config": dataclasses.asdict(cfg),
@@ -414,8 +410,7 @@ def run(cfg: BenchConfig, argv=None) -> dict:
         "fresh": fresh_info, "notes": notes, "files": files,
         "seconds": time.perf_counter() - t_start,
     }
-    write_json(files["json"], result, indent=1)
-    write_text(files["markdown"], markdown(result))
+    write_results(PROG, out, "symbolic", result, markdown(result))
     return result
 
 

@@ -33,7 +33,6 @@ Writes OUT/symbolic_ceiling.json and .md. Bad input: one line, exit 2.
 """
 from __future__ import annotations
 
-import json
 import sys
 import time
 from collections import Counter, defaultdict
@@ -42,7 +41,7 @@ from pathlib import Path
 
 import numpy as np
 
-from benchmarks.common import git_head, machine, machine_text
+from benchmarks.common import add_allow_dirty, check_out, machine_text, result_meta, write_results
 from common.cli import Parser, exit_code
 from symbolic.evaluation import match_rows
 from symbolic.grounding import truth_state
@@ -66,7 +65,11 @@ def parse(argv=None) -> Config:
     p.add_argument("--run", help="training run folder (default: the embedded default_model/)")
     p.add_argument("--domain", help="symbolic.extract output whose operators are scored on the same transitions")
     p.add_argument("--out", default=Config.out, help="results folder")
-    return Config(**vars(p.parse_args(argv)))
+    add_allow_dirty(p)
+    a = vars(p.parse_args(argv))
+    allow_dirty = a.pop("allow_dirty")
+    check_out(PROG, a["out"], allow_dirty)
+    return Config(**a)
 
 
 # ------------------------------------------------------------------------------------------
@@ -266,15 +269,13 @@ def run(cfg: Config, argv=None) -> dict:
     print("data-size curve", file=sys.stderr)
     curve = data_size_curve(ds, keys_learned, values_learned, fit_idx, test_idx, objects)
     stability = bystander_stability(obj_pre, obj_post, ds.pre_bits, ds.post_bits, action, mask)
-    result = {"benchmark": "symbolic_ceiling", "command": "python -m benchmarks.symbolic_ceiling "
-              + " ".join(argv if argv is not None else sys.argv[1:]), "config": asdict(cfg), "run": run_dir,
-              "machine": machine(), "git_head": git_head(), "fit_transitions": int(len(fit_idx)),
+    meta = result_meta(PROG, argv)
+    result = {"benchmark": "symbolic_ceiling", "command": meta["command"], "config": asdict(cfg), "run": run_dir,
+              "machine": meta["machine"], "git_head": meta["git_head"], "fit_transitions": int(len(fit_idx)),
               "test_transitions": int(len(test_idx)), "rows": rows, "data_size_curve": curve,
               "bystanders": stability, "errors": errors if ops is not None else None, "seconds": time.perf_counter() - t0}
     out = Path(cfg.out)
-    out.mkdir(parents=True, exist_ok=True)
-    (out / "symbolic_ceiling.json").write_text(json.dumps(result, indent=1) + "\n")
-    (out / "symbolic_ceiling.md").write_text(markdown(result))
+    write_results(PROG, out, "symbolic_ceiling", result, markdown(result))
     print(f"wrote {out / 'symbolic_ceiling.json'} and .md", file=sys.stderr)
     return result
 

@@ -9,8 +9,9 @@ in the manner of Fast Downward's driver/returncodes.py.
                          benchmark stage that failed; one line on stderr names it
     BAD_INPUT       2    the user's input is wrong: an unknown or malformed flag, a number out
                          of range, a missing input file or folder, an output folder that holds
-                         something else; one line on stderr names the flag or the path, and
-                         nothing was written
+                         something else, benchmarks/results from a tree with uncommitted
+                         changes (benchmarks.common.check_out; --allow-dirty); one line on
+                         stderr names the flag or the path, and nothing was written
     NO_PLAN         3    the domain has no plan for the problem (planning.solve); an extraction
                          that yields no operator at all, i.e. a domain that can plan nothing
                          (symbolic.extract)

@@ -45,5 +45,5 @@ def test_variant_seeds_must_name_a_variant(tmp_path, capsys):
 
 
 def test_missing_data_is_a_one_line_error(tmp_path, capsys):
-    assert st.main(["--data", str(tmp_path / "nope")]) == 2
+    assert st.main(["--data", str(tmp_path / "nope"), "--out", str(tmp_path / "out")]) == 2
     assert "no meta.json" in capsys.readouterr().err

@@ -104,9 +104,10 @@ def test_data_size_curve_learns_a_deterministic_rule_from_any_share():
 
 
 def test_bad_input_is_one_line_and_exit_2(tmp_path, capsys):
-    assert ceil.main(["--data", str(tmp_path / "nowhere")]) == 2
-    assert ceil.main(["--data", str(tmp_path), "--run", str(tmp_path / "norun")]) == 2
-    assert ceil.main(["--data", str(tmp_path), "--domain", str(tmp_path)]) == 2
+    out = ["--out", str(tmp_path / "out")]
+    assert ceil.main(["--data", str(tmp_path / "nowhere"), *out]) == 2
+    assert ceil.main(["--data", str(tmp_path), "--run", str(tmp_path / "norun"), *out]) == 2
+    assert ceil.main(["--data", str(tmp_path), "--domain", str(tmp_path), *out]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 3 and all(line.startswith("error: ") for line in err)
     assert "no checkpoint" in err[1] and "operators.json" in err[2]

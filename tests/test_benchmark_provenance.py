@@ -1,0 +1,163 @@
+"""The result envelope (benchmarks.common.write_results, result_meta) and the provenance rule:
+no benchmark writes into benchmarks/results or docs/results from a tree with uncommitted
+changes to tracked files unless given --allow-dirty (then recorded as "dirty": true), and it
+refuses at start, before any work. Other output folders are always allowed. The repository
+is simulated (ROOT and git_head monkeypatched, or a temporary git repository)."""
+from __future__ import annotations
+
+import importlib
+import json
+import pathlib
+import re
+import subprocess
+
+import pytest
+
+from benchmarks import common
+from common.cli import Exit
+from common.exit_codes import BAD_INPUT
+
+ROOT = pathlib.Path(__file__).resolve().parent.parent
+
+
+@pytest.fixture
+def repo(tmp_path, monkeypatch):
+    """A fake checkout at tmp_path/repo whose tree is dirty: -> its benchmarks/results path."""
+    monkeypatch.setattr(common, "ROOT", str(tmp_path / "repo"))
+    monkeypatch.setattr(common, "git_head", lambda *paths: "abc1234+dirty")
+    return tmp_path / "repo" / "benchmarks" / "results"
+
+
+def test_write_results_writes_the_envelope(tmp_path):
+    meta = common.result_meta("benchmarks.x", ["--a", "1"], planner="p")
+    assert meta["command"] == "python -m benchmarks.x --a 1" and meta["planner"] == "p"
+    assert {"nproc", "cpu_model", "loadavg_1_5_15"} <= set(meta["machine"]) and "git_head" in meta
+    result = {"meta": meta, "summary": {"b": 2, "a": 1}}
+    path = common.write_results("benchmarks.x", tmp_path / "out", "x", result, "# x\n")
+    assert path == tmp_path / "out" / "x.json"
+    assert json.loads(path.read_text()) == result and path.read_text().endswith("}\n")
+    assert (tmp_path / "out" / "x.md").read_text() == "# x\n"
+    assert "dirty" not in result["meta"]  # /tmp: allowed, nothing to record
+    common.write_results("benchmarks.x", tmp_path / "out", "sorted", {"b": 1, "a": 2}, "", sort_keys=True)
+    assert list(json.loads((tmp_path / "out" / "sorted.json").read_text())) == ["a", "b"]
+
+
+def test_results_folders(repo):
+    assert common.in_results(repo) and common.in_results(repo / "raw" / "x")
+    assert common.in_results(repo.parent.parent / "docs" / "results" / "a")
+    assert not common.in_results(repo.parent) and not common.in_results(repo.parent / "results_old")
+
+
+def test_dirty_tree_into_results_is_refused_in_one_line(repo, capsys):
+    with pytest.raises(Exit) as e:
+        common.check_out("benchmarks.x", repo)
+    assert e.value.code == BAD_INPUT
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and err[0].startswith("benchmarks.x: error: ") and "--allow-dirty" in err[0]
+    with pytest.raises(Exit):  # a writer that skipped the check at start is refused too
+        common.write_results("benchmarks.x", repo / "sub", "x", {"rows": []}, "")
+    assert not repo.exists()
+
+
+def test_allow_dirty_is_recorded(repo):
+    common.check_out("benchmarks.x", repo, allow_dirty=True)
+    nested = {"meta": {"command": "c"}, "rows": []}
+    common.write_results("benchmarks.x", repo, "nested", nested, "md\n")
+    assert json.loads((repo / "nested.json").read_text())["meta"] == {"command": "c", "dirty": True}
+    common.check_out("benchmarks.x", repo / "flat", allow_dirty=True)
+    common.write_results("benchmarks.x", repo / "flat", "flat", {"command": "c"}, "")
+    assert json.loads((repo / "flat" / "flat.json").read_text()) == {"command": "c", "dirty": True}
+
+
+def test_other_folders_and_clean_trees_are_allowed(repo, tmp_path, monkeypatch):
+    common.check_out("benchmarks.x", tmp_path / "elsewhere")  # dirty, but not a results folder
+    common.write_results("benchmarks.x", tmp_path / "elsewhere", "x", {"rows": []}, "")
+    assert json.loads((tmp_path / "elsewhere" / "x.json").read_text()) == {"rows": []}
+    monkeypatch.setattr(common, "git_head", lambda *paths: "abc1234")
+    common.check_out("benchmarks.x", repo, allow_dirty=True)  # clean: the flag changes nothing
+    common.write_results("benchmarks.x", repo, "x", {"rows": []}, "")
+    assert json.loads((repo / "x.json").read_text()) == {"rows": []}
+
+
+def test_git_head_dirty_means_tracked_changes_outside_the_results(tmp_path, monkeypatch):
+    def git(*args):
+        subprocess.run(["git", "-c", "user.name=t", "-c", "user.email=t@t", *args], cwd=tmp_path, check=True,
+                       capture_output=True)
+
+    git("init", "-q")
+    for path in ("code.py", "benchmarks/results/r.json", "docs/results/r.md"):
+        (tmp_path / path).parent.mkdir(parents=True, exist_ok=True)
+        (tmp_path / path).write_text("0\n")
+    git("add", ".")
+    git("commit", "-q", "-m", "init")
+    monkeypatch.setattr(common, "ROOT", str(tmp_path))
+    head = common.git_head()
+    assert re.fullmatch(r"[0-9a-f]{4,}", head)
+    for path in ("benchmarks/results/r.json", "docs/results/r.md", "benchmarks/results/new.json", "scratch.py"):
+        (tmp_path / path).write_text("1\n")  # results, and untracked files: not the commit's code
+    assert common.git_head() == head
+    common.check_out("benchmarks.x", tmp_path / "benchmarks" / "results")
+    (tmp_path / "code.py").write_text("1\n")
+    assert common.git_head() == head + "+dirty"
+    with pytest.raises(Exit):
+        common.check_out("benchmarks.x", tmp_path / "docs" / "results")
+
+
+# benchmark -> arguments that pass its input checks, with {out} its output folder: each must
+# refuse there, at start (nothing written, no work done)
+BENCHMARKS = {
+    "collect_throughput": ["--out", "{out}"],
+    "effect_frames": ["--data", "{tmp}", "--runs", "{tmp}/runs", "--results", "{out}"],
+    "effect_prediction": ["--data", "{tmp}", "--results", "{out}"],
+    "fidelity_agreement": ["--out", "{out}"],
+    "planning": ["--reference-only", "--out", "{out}"],
+    "planning_ablation": ["--run", "{tmp}", "--domain", "{tmp}", "--results", "{out}"],
+    "planning_time": ["--out", "{out}"],
+    "rearrangement": ["--reference-only", "--out", "{out}"],
+    "replay": ["--data", "{tmp}", "--out", "{out}"],
+    "symbol_training": ["--data", "{tmp}", "--out", "{out}"],
+    "symbolic": ["--data", "{tmp}", "--out", "{out}"],
+    "symbolic_ceiling": ["--data", "{tmp}", "--out", "{out}"],
+}
+
+
+def test_every_benchmark_is_covered():
+    found = {p.stem for p in (ROOT / "benchmarks").glob("*.py")
+             if re.search(r'^if __name__ == "__main__":', p.read_text(), re.M)}
+    assert found - {"reproduce"} == set(BENCHMARKS)  # reproduce: not on the helper yet
+
+
+@pytest.mark.parametrize("name", sorted(BENCHMARKS))
+def test_every_benchmark_refuses_a_dirty_tree_at_start(name, repo, tmp_path, capsys):
+    mod = importlib.import_module(f"benchmarks.{name}")
+    argv = [a.format(out=repo / "x", tmp=tmp_path) for a in BENCHMARKS[name]]
+    assert mod.main(argv) == BAD_INPUT
+    err = [line for line in capsys.readouterr().err.splitlines() if line.strip()]
+    assert err and "--allow-dirty" in err[-1] and "uncommitted" in err[-1], err
+    assert not (tmp_path / "repo").exists() and not (tmp_path / "runs").exists()  # nothing written
+
+
+def test_allow_dirty_reaches_the_inner_benchmark_and_the_envelope(repo, tmp_path, monkeypatch):
+    from benchmarks import planning, planning_ablation
+
+    calls = []
+
+    def fake_planning(argv):  # what benchmarks.planning would write, without planning
+        calls.append(argv)
+        out = pathlib.Path(argv[argv.index("--out") + 1])
+        common.check_out("benchmarks.planning", out, "--allow-dirty" in argv)
+        summary = {f"{d}/2": {"success_rate": 1.0, "mean_replans": 0.0, "planning_s_median": 0.1}
+                   for d in ("learned", "reference")}
+        common.write_results("benchmarks.planning", out, "planning", {"meta": {}, "summary": summary}, "")
+        return 0
+
+    monkeypatch.setattr(planning, "main", fake_planning)
+    monkeypatch.setattr(planning_ablation, "RESULTS", tmp_path / "main_results")  # no rows to seed from
+    argv = ["--run", str(tmp_path), "--domain", str(tmp_path), "--results", str(repo), "--objects", "2",
+            "--variants", "default", "--allow-dirty"]
+    assert planning_ablation.main(argv) == 0
+    assert "--allow-dirty" in calls[0]
+    meta = json.loads((repo / "planning_ablation.json").read_text())["meta"]
+    assert meta["dirty"] is True and meta["git_head"] == "abc1234+dirty"
+    assert meta["command"] == "python -m benchmarks.planning_ablation " + " ".join(argv)
+    assert (repo / "planning_ablation.md").read_text().startswith("# Planning ablation")
