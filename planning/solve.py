@@ -12,7 +12,10 @@ table; stacked: random piles). The goal is towers (--goal, bottom first, repeata
 one-block tower puts that block on the table) or --goal-scene FILE (the JSON of --scene,
 the same blocks: reached when every block rests on what it rests on there).
 --fidelity is the execution world's (perception.world: fast, or full with the motor-controlled
-UR10); the goal scene is settled in a fast world either way.
+UR10); the goal scene is settled in a fast world either way. With --gui (and --execute) the
+execution world opens in pybullet's GUI, paced to real time, to watch the plan run (the fast
+mode's arm is kinematic and not in that world: only its gripper shows; --fidelity full shows
+the UR10); without a display it exits 2 before anything is planned.
 
 Writes to --out: config.json, problem.pddl, plan.txt, report.json and, with --render,
 initial.png, goal.png, final.png and execution.gif.
@@ -64,6 +67,7 @@ class SolveConfig:
     failure_memory: str = "context"  # how a failed step is banned on replanning (planning.execute.FAILURE_MEMORIES)
     fidelity: str = "fast"  # the execution world's fidelity (perception.world.FIDELITIES)
     render: bool = False  # write PNGs of the initial, goal and final scenes and a GIF
+    gui: bool = False  # watch the execution in pybullet's GUI, paced to real time (needs a display)
     out: str = "plans/latest"
     force: bool = False  # replace the outputs of another run (other arguments) in --out
 
@@ -106,7 +110,10 @@ def parse_args(argv=None) -> SolveConfig:
     p.add_argument("--fidelity", choices=FIDELITIES, default=d.fidelity,
                    help="execution world: fast (kinematic arm, clear free-space moves teleported) or full "
                         "(motor-controlled UR10 through every contact phase)")
-    p.add_argument("--render", action="store_true")
+    p.add_argument("--render", action="store_true",
+                   help="write initial.png, goal.png, final.png and execution.gif (perception.render's camera)")
+    p.add_argument("--gui", action="store_true",
+                   help="watch the execution in pybullet's GUI, paced to real time (needs --execute and a display)")
     p.add_argument("--out", default=d.out)
     p.add_argument("--force", action="store_true",
                    help="replace the outputs of another run (other arguments) in --out")
@@ -124,6 +131,8 @@ def _check_numbers(cfg: SolveConfig) -> None:
         raise ValueError(f"--timeout must be a finite number of seconds > 0, got {cfg.timeout}")
     if isinstance(cfg.max_replans, bool) or not isinstance(cfg.max_replans, int) or cfg.max_replans < 0:
         raise ValueError(f"--max-replans must be an integer >= 0, got {cfg.max_replans}")
+    if isinstance(cfg.seed, bool) or not isinstance(cfg.seed, int) or cfg.seed < 0:
+        raise ValueError(f"--seed must be an integer >= 0, got {cfg.seed}")
     if not (math.isfinite(cfg.obs_noise) and cfg.obs_noise >= 0):
         raise ValueError(f"--obs-noise must be a finite number of millimetres >= 0, got {cfg.obs_noise}")
     from perception.world import FIDELITIES
@@ -166,7 +175,7 @@ def load_learned(cfg: SolveConfig):
 
 
 def solve(cfg: SolveConfig) -> int:
-    from perception.render import render, save_png
+    from perception.render import frame, gui_problem, render, save_png, scene_features, watch
     from perception.world import TabletopWorld, WorldConfig
     from planning import execute, goals
     from planning.planner import PLANNERS, check_installed, pretty
@@ -187,6 +196,12 @@ def solve(cfg: SolveConfig) -> int:
         else:
             goal = goals.Goal(towers=tuple(goals.parse_goal(cfg.goal, len(scene.types))))
         towers = list(goal.towers)
+        if cfg.gui:
+            if not cfg.execute:
+                raise ValueError("--gui watches the execution: give --execute too")
+            problem = gui_problem()
+            if problem is not None:
+                raise ValueError(f"--gui needs a display (pybullet could not open a window): {problem}")
         learned = None if cfg.reference else load_learned(cfg)
         _prepare_out(out, cfg)
     except (ValueError, OSError) as err:
@@ -208,9 +223,13 @@ def solve(cfg: SolveConfig) -> int:
         except goals.GoalError as err:
             print(f"error: {err}", file=sys.stderr)
             return _discard(out, EXIT_BAD_INPUT)  # a refused problem leaves no outputs
-        goal_image = render(goal_world) if cfg.render else None
+        # one camera for every picture of the run, framed on the start and the goal scene
+        camera = frame(goal_features, scene_features(scene.types, scene.positions, scene.orientations))
+        goal_image = render(goal_world, camera=camera) if cfg.render else None
 
-    with TabletopWorld(WorldConfig(fidelity=cfg.fidelity)) as world:
+    with TabletopWorld(WorldConfig(fidelity=cfg.fidelity, gui=cfg.gui)) as world:
+        if cfg.gui:
+            watch(world, camera)
         if cfg.scene:  # a user's scene must rest as given; a generated one is placed and settled
             try:
                 goals.place_resting(world, scene, f"scene {cfg.scene}")
@@ -232,7 +251,14 @@ def solve(cfg: SolveConfig) -> int:
         except ValueError as err:
             print(f"error: {err}", file=sys.stderr)
             return _discard(out, EXIT_BAD_INPUT)  # a refused problem leaves no outputs
-        frames = [render(world)] if cfg.render else []
+        frames = [render(world, camera=camera)] if cfg.render else []
+
+        def on_step(w) -> None:
+            if cfg.render:
+                frames.append(render(w, camera=camera))
+            if cfg.gui:
+                time.sleep(0.5)  # a moment to see each step's outcome
+
         from symbolic.pddl import write_problem
 
         if not cfg.execute:
@@ -247,7 +273,7 @@ def solve(cfg: SolveConfig) -> int:
             rep = execute.run(world, adapter, goal, goal_features, cfg.planner, cfg.timeout, cfg.max_replans,
                               monitor=cfg.monitor, obs_noise=cfg.obs_noise / 1000.0, noise_seed=cfg.seed,
                               failure_memory=cfg.failure_memory,
-                              on_step=(lambda w: frames.append(render(w))) if cfg.render else None)
+                              on_step=on_step if cfg.render or cfg.gui else None)
             report = rep.to_json()
             report["wall_seconds"] = time.perf_counter() - start
             report["min_moves"] = goal.min_moves(initial, goal_features)
@@ -271,8 +297,10 @@ def solve(cfg: SolveConfig) -> int:
 
             save_png(frames[0], out / "initial.png")
             save_png(goal_image, out / "goal.png")
-            save_png(render(world), out / "final.png")
+            save_png(render(world, camera=camera), out / "final.png")
             iio.imwrite(out / "execution.gif", np.stack(frames + [frames[-1]]), duration=800, loop=0)
+        if cfg.gui:
+            time.sleep(2.0)  # the final scene, before the window closes
 
     plans = [report["plan"]] if "plan" in report else [p for p in report.get("plans", []) if p]
     plan_lines = plans[0] if plans else []
@@ -297,7 +325,7 @@ OUTPUTS = ("config.json", "problem.pddl", "plan.txt", "report.json", "initial.pn
 def _comparable(config: dict) -> dict:
     # a config.json written before an option existed ran with its default
     config = {**json.loads(dumps(asdict(SolveConfig()))), **config}
-    return {k: v for k, v in config.items() if k not in ("out", "force")}
+    return {k: v for k, v in config.items() if k not in ("out", "force", "gui")}  # --gui: the same outputs
 
 
 def _prepare_out(out: pathlib.Path, cfg: SolveConfig) -> None:
@@ -306,6 +334,7 @@ def _prepare_out(out: pathlib.Path, cfg: SolveConfig) -> None:
     first, so none is left behind (e.g. pictures of a run with --render). Other files stay."""
     if out.exists() and not out.is_dir():
         raise ValueError(f"--out {out} is a file, not a folder")
+    created = not out.exists()
     try:
         out.mkdir(parents=True, exist_ok=True)
     except OSError as err:
@@ -325,14 +354,22 @@ def _prepare_out(out: pathlib.Path, cfg: SolveConfig) -> None:
     for name in OUTPUTS:
         (out / name).unlink(missing_ok=True)
     _PREPARED.add(out.resolve())
+    if created:
+        _CREATED.add(out.resolve())
 
 
 _PREPARED: set = set()  # output folders this process has taken over (only those are ever cleared)
+_CREATED: set = set()  # of those, the ones this process created (removed again when left empty)
 
 
 def _discard(out: pathlib.Path, code: int) -> int:
     for name in OUTPUTS:
         (out / name).unlink(missing_ok=True)
+    if out.resolve() in _CREATED:  # a refused or interrupted run leaves no empty folder either
+        try:
+            out.rmdir()
+        except OSError:
+            pass  # not empty: something else was put there meanwhile
     return code
 
 

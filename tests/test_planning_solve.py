@@ -1,7 +1,10 @@
 """planning.solve's exit codes and outputs, and replanning after a perturbed step."""
 
 import json
+import pathlib
+import time
 
+import numpy as np
 import pybullet as pb
 import pytest
 
@@ -212,3 +215,69 @@ def test_solve_replans_as_often_as_execute_by_default():
     from planning.execute import MAX_REPLANS
 
     assert solve.SolveConfig.__dataclass_fields__["max_replans"].default == MAX_REPLANS
+
+
+@pytest.mark.parametrize("display", [None, ":99"])  # no DISPLAY; one with no X server behind it
+def test_gui_without_a_display_is_one_line_and_exit_2_before_planning(tmp_path, display):
+    import os
+    import subprocess
+    import sys
+
+    env = {k: v for k, v in os.environ.items() if k != "DISPLAY"}
+    if display is not None:
+        env["DISPLAY"] = display
+    out = tmp_path / "o"
+    proc = subprocess.run([sys.executable, "-m", "planning.solve", "--reference", "--objects", "3", "--goal", "o0 o1",
+                           "--execute", "--gui", "--out", str(out)], env=env, capture_output=True, text=True,
+                          timeout=120, cwd=pathlib.Path(solve.__file__).resolve().parents[1])
+    lines = [l for l in proc.stderr.splitlines() if l.strip() and not l.startswith("pybullet build time")]
+    assert proc.returncode == solve.EXIT_BAD_INPUT, proc.stderr
+    assert len(lines) == 1 and "--gui needs a display (pybullet could not open a window): " in lines[0], lines
+    assert "plan:" not in proc.stdout and not out.exists()  # nothing planned, nothing written
+
+
+def test_gui_needs_execute(tmp_path, capsys):
+    assert solve.main(["--reference", "--objects", "3", "--goal", "o0 o1", "--gui", "--out", str(tmp_path / "o")]) == 2
+    err = capsys.readouterr().err.strip()
+    assert "--gui watches the execution" in err and "\n" not in err
+
+
+def test_watch_paces_the_steps_and_keeps_the_physics(monkeypatch):
+    """--gui's pacing (perception.render.watch), here on a DIRECT world with the viewer calls
+    stubbed: each simulated step waits for real time, and the poses are those of a plain run."""
+    from perception import render
+
+    def settle(watched: bool):
+        with TabletopWorld() as world:
+            world.place([SHORT, SHORT], [(0.7, 0.0, Z + 0.025), (0.7, 0.0, Z + 0.09)])
+            if watched:
+                monkeypatch.setattr(render.pb, "configureDebugVisualizer", lambda *a, **k: None)
+                monkeypatch.setattr(render.pb, "resetDebugVisualizerCamera", lambda *a, **k: None)
+                render.watch(world, render.frame(world.observe()), speed=4.0)
+            start = time.perf_counter()
+            world.step(48)
+            return world.observe(), time.perf_counter() - start
+
+    (plain, _), (watched, seconds) = settle(False), settle(True)
+    assert np.array_equal(plain, watched)
+    assert seconds >= 0.9 * 48 / 120 / 4.0  # 48 steps of 1/120 s at 4x real time
+
+
+@pytest.mark.slow
+def test_gui_on_a_virtual_display_executes_as_without(tmp_path):
+    """--gui for real, on Xvfb (skipped where xvfb-run is missing): the window opens, the plan
+    runs paced, and it ends where the run without a window ends."""
+    import shutil
+    import subprocess
+    import sys
+
+    if shutil.which("xvfb-run") is None:
+        pytest.skip("xvfb-run is not installed")
+    argv = ["--reference", "--objects", "3", "--seed", "1", "--goal", "o0 o1 o2", "--execute"]
+    proc = subprocess.run(["xvfb-run", "-a", "-s", "-screen 0 1024x768x24", sys.executable, "-m", "planning.solve",
+                           *argv, "--gui", "--out", str(tmp_path / "gui")], capture_output=True, text=True,
+                          timeout=600, cwd=pathlib.Path(solve.__file__).resolve().parents[1])
+    assert proc.returncode == solve.EXIT_REACHED, proc.stderr[-2000:]
+    assert solve.main([*argv, "--out", str(tmp_path / "plain")]) == solve.EXIT_REACHED
+    final = [json.loads((tmp_path / name / "report.json").read_text())["final_positions"] for name in ("gui", "plain")]
+    assert final[0] == final[1]
