@@ -3,7 +3,7 @@ PY ?= python3
 VENV := .venv
 BIN := $(VENV)/bin
 
-.PHONY: venv test test-slow demo reproduce reproduce-quick clean
+.PHONY: venv test test-slow test-ray demo reproduce reproduce-quick clean
 
 $(BIN)/activate: pyproject.toml
 	$(PY) -m venv $(VENV)
@@ -20,6 +20,11 @@ test: venv
 ## the slow tests (longer simulations, training runs)
 test-slow: venv
 	$(BIN)/python -m pytest -q -m slow
+
+## the Ray backend's tests, slow ones included (installs ray, the `ray` extra, if it is missing)
+test-ray: venv
+	$(BIN)/python -c "import ray" 2>/dev/null || $(BIN)/pip install 'ray>=2.9'
+	$(BIN)/python -m pytest -q -m '' tests/test_collect_ray.py
 
 ## the main job: plan and execute a 4-block tower with the embedded default model and domain
 demo: venv

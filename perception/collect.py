@@ -2,6 +2,7 @@
 
     python -m perception.collect --objects 2 3 4 --samples N --workers W --seed S --out DIR
         [--resume | --force] [--fidelity fast|full] [--episode-length K] [--shard-size M]
+        [--backend process|ray] [--ray-address ADDR]
 
 N samples are collected per object count (or one N per object count: `--objects 2 3 4
 --samples 120000 180000 240000` gives the paper's sizes). The work is cut into shards of M samples (the
@@ -18,14 +19,25 @@ every finished shard, so Ctrl-C or a killed worker loses no finished shard; `--r
 validates the shards on disk, skips the finished ones and completes the run. The on-disk
 format and the loader are in `perception.dataset`.
 
-Exit codes (common.exit_codes): 0 done; 2 bad options or --out; 1 a collection that failed
-(a worker died, an OS error; finished shards are kept); 130 Ctrl-C or SIGTERM (finished shards
-are kept, continue with --resume). One line on stderr.
+Backends (`--backend`; neither changes a byte of the data): `process` (the default) runs the
+shards in a pool of W processes on this machine; `ray` runs each pending shard as one Ray task
+(the same `collect_shard`) on a local Ray started with W CPUs, or, with `--ray-address ADDR`
+(e.g. `auto` or `ray://head:10001`), on an existing cluster, where every CPU it has is used.
+A Ray task writes its shard in a temporary folder of its node and sends the bytes back; the
+driver checks their sha256 and writes them into --out, so the cluster needs no shared file
+system, only this package installed on every node. meta.json, --resume (across backends),
+Ctrl-C and the exit codes are the same. Ray is an optional extra: `pip install -e '.[ray]'`.
+
+Exit codes (common.exit_codes): 0 done; 2 bad options or --out, `--backend ray` without ray
+installed; 1 a collection that failed (a worker or Ray task died, an OS error, no Ray cluster
+at --ray-address; finished shards are kept); 130 Ctrl-C or SIGTERM (finished shards are kept,
+continue with --resume). One line on stderr.
 """
 
 from __future__ import annotations
 
 import argparse
+import contextlib
 import dataclasses
 import hashlib
 import math
@@ -41,7 +53,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from common.cli import Parser, exit_code, exit_with
+from common.cli import Parser, exit_code, exit_with, first_line
 from common.exit_codes import BAD_INPUT, FAILED, INTERRUPTED, OK
 from perception import dataset as ds
 from perception.world import FEATURES, MAX_OBJECTS, TABLE_TOP_Z, Action, LONG, TabletopWorld, WorldConfig, sample_layout
@@ -73,6 +85,8 @@ class CollectConfig:
     table_share: float = 0.0
     stacked_share: float = 0.0
     progress: bool = True  # show a tqdm progress bar over samples (stderr)
+    backend: str = "process"  # "process" (a pool on this host) or "ray" (Ray tasks); never changes the data
+    ray_address: str | None = None  # None: start a local Ray with `workers` CPUs; else connect to this cluster
 
     def counts(self) -> dict[int, int]:
         """Object count -> samples to collect."""
@@ -466,6 +480,169 @@ def _drain_finished(results, on_done) -> None:
             on_done(payload)
 
 
+# --- the Ray backend ------------------------------------------------------------------------------
+RAY_MISSING = "ray is not installed: pip install '.[ray]'"
+
+
+def _import_ray():
+    """-> the ray module; CollectError(BAD_INPUT) in one line when it is not installed."""
+    try:
+        import ray
+    except ImportError:
+        raise CollectError(RAY_MISSING, BAD_INPUT) from None
+    return ray
+
+
+class _ProgressCounter:
+    """A Ray actor (no CPU) that adds up the samples the tasks report; the driver takes them."""
+
+    def __init__(self):
+        self.count = 0
+
+    def add(self, k: int) -> None:
+        self.count += k
+
+    def take(self) -> int:
+        k, self.count = self.count, 0
+        return k
+
+
+def _ray_shard(task: ShardTask, counter=None) -> tuple[dict, bytes]:
+    """One Ray task: collect_shard into a temporary folder of this node; -> (entry, file bytes)."""
+    import tempfile
+
+    progress = (lambda k: counter.add.remote(k)) if counter is not None else None
+    with tempfile.TemporaryDirectory(prefix="reldeepsym_shard_") as tmp:
+        entry = collect_shard(dataclasses.replace(task, out=tmp), progress=progress)
+        with open(os.path.join(tmp, *task.file.split("/")), "rb") as f:
+            data = f.read()
+    return entry, data
+
+
+def _ray_task_error(ray, error, file: str) -> str:
+    """A failed Ray task -> one line naming the shard (as the pool's "worker failed on ...")."""
+    if isinstance(error, ray.exceptions.RayTaskError):
+        cause = getattr(error, "cause", None)
+        if isinstance(cause, Exception) and not isinstance(cause, ray.exceptions.RayError):
+            return f"worker failed on {file}: {type(cause).__name__}: {first_line(cause)}"
+        return f"worker failed on {file}: {first_line(error)}"
+    if isinstance(error, ray.exceptions.TaskCancelledError):
+        return f"the Ray task collecting {file} was cancelled"
+    # WorkerCrashedError, NodeDiedError, ObjectLostError, ...: the process or node is gone
+    return f"Ray worker died while collecting {file} ({type(error).__name__}: {first_line(error)})"
+
+
+def _check_reachable(address: str, timeout: float = 5.0) -> None:
+    """Fail fast on a cluster address where nothing listens: ray.init would retry for minutes,
+    deaf to Ctrl-C. Ray client addresses (ray://) and what ray cannot resolve are left to it."""
+    import socket
+
+    resolved = address
+    if "://" in address:
+        return
+    if address == "auto":  # RAY_ADDRESS, or the cluster `ray start` last started on this machine
+        try:
+            from ray._private.services import canonicalize_bootstrap_address
+        except ImportError:
+            return
+        try:
+            resolved = canonicalize_bootstrap_address(address)
+        except Exception:  # noqa: BLE001 - ray.init reports it
+            return
+        if not resolved:
+            return
+    host, sep, port = resolved.rpartition(":")
+    if not sep or not port.isdigit():
+        return
+    try:
+        socket.create_connection((host.strip("[]"), int(port)), timeout=timeout).close()
+    except OSError as e:
+        raise CollectError(f"cannot reach Ray at --ray-address {address}: nothing answers at {resolved} "
+                           f"({e.strerror or type(e).__name__})", FAILED) from None
+
+
+def _run_ray(pending: list[ShardTask], config: CollectConfig, on_progress, on_done, show_progress: bool,
+             run: dict) -> None:
+    """Run each task as one Ray task (local Ray with `workers` CPUs, or the cluster at
+    --ray-address); write the shards into --out as they finish and call on_done; the seconds
+    taken to start or reach Ray go to run["ray_start_seconds"]. Raises CollectError if a task
+    fails or the cluster cannot be reached."""
+    ray = _import_ray()
+    started_here = not ray.is_initialized()
+    start = time.perf_counter()
+    if started_here:
+        import logging
+
+        options = dict(include_dashboard=False, log_to_driver=False, logging_level=logging.ERROR)
+        if config.ray_address is not None:
+            _check_reachable(config.ray_address)
+        try:
+            if config.ray_address is None:  # a new local Ray, whatever RAY_ADDRESS says
+                ray.init(address="local", num_cpus=config.workers, **options)
+            elif "://" in config.ray_address:  # Ray client (ray://HEAD:10001): no driver options
+                ray.init(address=config.ray_address)
+            else:  # auto, HOST:PORT: this machine joins the cluster as its driver
+                ray.init(address=config.ray_address, log_to_driver=False, logging_level=logging.ERROR)
+        except Exception as e:  # noqa: BLE001 - ConnectionError, ValueError, RuntimeError, ...
+            where = f"at --ray-address {config.ray_address}" if config.ray_address else "locally"
+            raise CollectError(f"cannot start or reach Ray {where}: {type(e).__name__}: {first_line(e)}", FAILED) from None
+        if _in_main_thread():  # ray.init takes SIGTERM over: give it back to the collection
+            signal.signal(signal.SIGTERM, _raise_interrupt)
+    run["ray_start_seconds"] = round(time.perf_counter() - start, 3)
+    refs: dict = {}
+    try:
+        remote = ray.remote(num_cpus=1)(_ray_shard)
+        counter = ray.remote(num_cpus=0)(_ProgressCounter).remote() if show_progress else None
+
+        def take_progress(timeout: float = 5.0) -> None:
+            if counter is not None:
+                try:
+                    k = ray.get(counter.take.remote(), timeout=timeout)
+                except Exception:  # noqa: BLE001 - a lost progress count only slows the bar
+                    return
+                if k:
+                    on_progress(k)
+
+        def finish(ref) -> None:
+            task = refs.pop(ref)
+            try:
+                entry, data = ray.get(ref)
+            except ray.exceptions.RayError as e:
+                raise CollectError(_ray_task_error(ray, e, task.file), FAILED) from None
+            if hashlib.sha256(data).hexdigest() != entry["sha256"]:
+                raise CollectError(f"{task.file}: the bytes sent back by Ray do not match their sha256", FAILED)
+            path = os.path.join(config.out, *task.file.split("/"))
+            os.makedirs(os.path.dirname(path), exist_ok=True)
+            ds.atomic_write_bytes(path, data)
+            on_done(entry)
+
+        try:
+            for t in pending:
+                refs[remote.remote(t, counter)] = t
+            while refs:
+                ready, _ = ray.wait(list(refs), num_returns=1, timeout=0.25)
+                take_progress()
+                for ref in ready:
+                    finish(ref)
+            take_progress()
+        except ray.exceptions.RayError as e:  # the cluster itself failed (lost node, GCS gone, ...)
+            raise CollectError(f"Ray failed with {len(refs)} shards left: {type(e).__name__}: {first_line(e)}", FAILED) from None
+        except KeyboardInterrupt:  # keep what has finished already, then stop
+            with contextlib.suppress(Exception):
+                done, _ = ray.wait(list(refs), num_returns=len(refs), timeout=0)
+                for ref in done:
+                    with contextlib.suppress(CollectError):
+                        finish(ref)
+            raise
+    finally:
+        for ref in refs:
+            with contextlib.suppress(Exception):
+                ray.cancel(ref, force=True)
+        if started_here:
+            with contextlib.suppress(Exception):
+                ray.shutdown()
+
+
 def collect(config: CollectConfig) -> dict:
     """Run (or resume) a collection; -> the final meta. Raises CollectError on failure."""
     _validate(config)
@@ -489,7 +666,7 @@ def collect(config: CollectConfig) -> dict:
 
     runs_before = list(meta["runs"])
     pending = [t for t in tasks if not entries[t.file].get("done")]
-    run = {"workers": config.workers, "resumed": stored is not None, "shards_at_start": len(tasks) - len(pending),
+    run = {"workers": config.workers, "backend": config.backend, "resumed": stored is not None, "shards_at_start": len(tasks) - len(pending),
            "shards_collected": 0, "samples_collected": 0, "interactions": 0, "wall_seconds": 0.0, "status": "running"}
     started = time.perf_counter()
     try:
@@ -518,7 +695,10 @@ def collect(config: CollectConfig) -> dict:
 
     old_term = signal.signal(signal.SIGTERM, _raise_interrupt) if _in_main_thread() else None
     try:
-        if config.workers == 1 or len(pending) <= 1:
+        if config.backend == "ray":
+            if pending:
+                _run_ray(pending, config, on_progress, on_done, show_progress=bar is not None, run=run)
+        elif config.workers == 1 or len(pending) <= 1:
             for t in pending:
                 try:
                     entry = collect_shard(t, progress=on_progress)
@@ -589,6 +769,11 @@ def _parser() -> argparse.ArgumentParser:
                    help=f"share of actions that are table placements (default {d.table_share}: the paper's action set)")
     p.add_argument("--stacked-share", type=float, default=None,
                    help=f"share of episodes that start from random piles (default {d.stacked_share}: flat starts)")
+    p.add_argument("--backend", choices=("process", "ray"), default=d.backend,
+                   help="process: a pool of --workers processes here; ray: one Ray task per shard (pip install '.[ray]')")
+    p.add_argument("--ray-address", default=None, metavar="ADDR",
+                   help="with --backend ray: the cluster to connect to (auto, HOST:PORT, ray://HOST:10001); "
+                        "default: start a local Ray with --workers CPUs")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     return p
 
@@ -623,7 +808,8 @@ def config_from_args(argv=None) -> CollectConfig:
                          seed=values["seed"], out=args.out, resume=args.resume, force=args.force,
                          fidelity=values["fidelity"], episode_length=values["episode_length"],
                          shard_size=values["shard_size"], table_share=float(values["table_share"]),
-                         stacked_share=float(values["stacked_share"]), progress=not args.no_progress)
+                         stacked_share=float(values["stacked_share"]), progress=not args.no_progress,
+                         backend=args.backend, ray_address=args.ray_address)
 
 
 def _validate(config: CollectConfig) -> None:
@@ -644,6 +830,12 @@ def _validate(config: CollectConfig) -> None:
             raise CollectError(f"--samples must be positive, got {c}")
     if config.workers < 1:
         raise CollectError(f"--workers must be at least 1, got {config.workers}")
+    if config.backend not in ("process", "ray"):
+        raise CollectError(f"--backend must be process or ray, got {config.backend!r}")
+    if config.ray_address is not None and config.backend != "ray":
+        raise CollectError("--ray-address needs --backend ray")
+    if config.backend == "ray":
+        _import_ray()  # one line and BAD_INPUT before anything is written
     if config.seed < 0:
         raise CollectError(f"--seed must be non-negative, got {config.seed}")
     if config.fidelity not in ("fast", "full"):
