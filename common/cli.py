@@ -95,6 +95,19 @@ def require_file(path, flag: str, what: str = "file") -> None:
         raise UsageError(f"{flag} {path}: no such {what}")
 
 
+def require_out_dir(path, flag: str = "--out") -> None:
+    """UsageError unless `path` (given with `flag`) is a folder that can be written, or can be
+    created as one: the nearest of it and its parents that exists must be a writable folder."""
+    path = Path(path)
+    for folder in (path, *path.parents):
+        if folder.exists():
+            if not folder.is_dir():
+                raise UsageError(f"{flag} {path}: {folder} is a file, not a folder")
+            if not os.access(folder, os.W_OK):
+                raise UsageError(f"{flag} {path}: {folder} is not writable")
+            return
+
+
 def exit_code(prog: str, call, *args) -> int:
     """What `main` returns: call(*args) -> its int result, or OK for any other result.
     An Exit (or argparse's SystemExit for --help) -> its code; a SystemExit with a text

@@ -29,7 +29,8 @@ from typing import Optional
 import numpy as np
 import torch
 
-from common.cli import Parser, UsageError, exit_code, exit_with, note, require_dir, run_reporting, write_json, write_text
+from common.cli import (Parser, UsageError, exit_code, exit_with, note, require_dir, require_file, run_reporting,
+                        write_json, write_text)
 from common.exit_codes import BAD_INPUT
 
 from . import checkpoint, data as dataio, plots
@@ -68,9 +69,13 @@ def parse(argv=None) -> Config:
     cfg = Config(**vars(p.parse_args(argv)))
     if cfg.max_actions < 1:
         p.error("--max-actions must be at least 1")
+    if cfg.threads < 1:
+        p.error("--threads must be at least 1")
     try:  # missing input folders are bad input (exit 2), found before anything is loaded
         if not os.path.isdir(cfg.run):
             raise UsageError(f"{cfg.run}: no such run folder")
+        require_file(os.path.join(cfg.run, cfg.checkpoint), "--checkpoint" if cfg.checkpoint != "model.pt"
+                     else "--run", "checkpoint")
         for d in cfg.data:
             require_dir(d, "--data", "data folder")
     except UsageError as e:

@@ -20,7 +20,8 @@ from pathlib import Path
 
 import torch
 
-from common.cli import Parser, UsageError, atomic_file, exit_code, exit_with, require_dir, run_reporting, write_json
+from common.cli import (Parser, UsageError, atomic_file, exit_code, exit_with, require_dir, require_out_dir,
+                        run_reporting, write_json)
 from common.exit_codes import BAD_INPUT
 
 from . import checkpoint
@@ -28,6 +29,7 @@ from . import checkpoint
 PROG = "learning.export"
 DOMAIN_FILES = ("operators.json", "domain.pddl", "domain_prob.pddl", "report.md", "config.json")
 KEEP = ("model_config", "model", "normaliser", "train_config", "state")
+OWN = ("model.pt", "run.json", "domain", "README.md")  # what an export folder holds (README.md: default_model's)
 
 
 def export(run: str | os.PathLike, domain: str | os.PathLike, out: str | os.PathLike) -> Path:
@@ -36,6 +38,16 @@ def export(run: str | os.PathLike, domain: str | os.PathLike, out: str | os.Path
     missing = [f for f in DOMAIN_FILES if not (domain / f).is_file()]
     if missing:
         raise checkpoint.CheckpointError(f"{domain}: not a domain folder (missing {', '.join(missing)})")
+    from symbolic.operators import OperatorSet
+
+    try:
+        ops = OperatorSet.load(domain / "operators.json")
+    except ValueError as e:
+        raise checkpoint.CheckpointError(str(e)) from None
+    recorded, mine = ops.stats.get("model_fingerprint"), checkpoint.fingerprint(model)
+    if recorded is not None and recorded != mine:  # domains extracted before fingerprints pass
+        raise UsageError(f"--domain {domain} was extracted from another model (weights {recorded}; "
+                         f"{run / 'model.pt'} has {mine}): give the run the domain was extracted from")
     (out / "domain").mkdir(parents=True, exist_ok=True)
     slim = {**{k: meta[k] for k in KEEP if k in meta}, "model": model.state_dict()}
     with atomic_file(out / "model.pt", "wb") as f:
@@ -65,6 +77,13 @@ def run_argv(argv=None) -> Path:
     try:
         require_dir(a.run, "--run", "run folder")
         require_dir(a.domain, "--domain", "domain folder")
+        require_out_dir(a.out)
+        require_out_dir(Path(a.out) / "domain")
+        others = sorted(set(os.listdir(a.out)) - set(OWN)) if os.path.isdir(a.out) else []
+        if others:  # a training run, a dataset, ...: exporting there would mix or replace its files
+            more = f" and {len(others) - 3} more" if len(others) > 3 else ""
+            raise UsageError(f"--out {a.out} holds other files ({', '.join(others[:3])}{more}); "
+                             "export into an empty folder or an earlier export")
     except UsageError as e:
         raise exit_with(PROG, BAD_INPUT, e) from None
     out = run_reporting(PROG, lambda _: export(a.run, a.domain, a.out), None, a.out,

@@ -11,7 +11,7 @@ import shutil
 from dataclasses import asdict, fields
 from typing import Optional
 
-from common.cli import UsageError, note, write_text
+from common.cli import UsageError, note, require_out_dir, write_text
 
 from . import checkpoint
 from .train_config import PROG, Config, _flag, _show
@@ -19,6 +19,7 @@ from .train_config import PROG, Config, _flag, _show
 # a run's own files: what --force clears; any of the first four in --out means "holds a run"
 RUN_FILES = ("model.pt", "last.pt", "config.json", "metrics.jsonl")
 OWN = RUN_FILES + ("eval",)
+FOREIGN = ("meta.json", "operators.json")  # a dataset's, a domain's: never a run folder
 LENGTH = ("epochs", "time_budget")     # may change on --resume (replaced together)
 MAY_CHANGE = LENGTH + ("threads", "stop_after", "progress")
 NOT_SETTINGS = ("out", "resume", "force")
@@ -152,6 +153,11 @@ def _prepare(cfg: Config, given: set):
         raise UsageError("--out must name a folder")
     if os.path.exists(out) and not os.path.isdir(out):
         raise UsageError(f"--out {out} is a file, not a folder")
+    require_out_dir(out)  # under a file, or read-only
+    foreign = [n for n in FOREIGN if os.path.exists(os.path.join(out, n))]
+    if foreign:
+        raise UsageError(f"--out {out} holds another stage's files ({', '.join(foreign)}), not a run; "
+                         "choose another folder")
     last_path = os.path.join(out, "last.pt")
     present = [f for f in RUN_FILES if os.path.exists(os.path.join(out, f))]
     ckpt, changed, clear = None, {}, False

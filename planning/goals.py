@@ -67,13 +67,25 @@ class Scene:
 
     @staticmethod
     def from_json(data: dict) -> "Scene":
-        try:
-            types = tuple(TYPE_NAMES.index(t) for t in data["types"])
-            positions = tuple(tuple(float(v) for v in p) for p in data["positions"])
-            orns = data.get("orientations")
-            orientations = None if orns is None else tuple(tuple(float(v) for v in q) for q in orns)
-        except (KeyError, TypeError, ValueError) as err:
-            raise GoalError(f"scene JSON needs 'types' (short/long) and 'positions' [x, y, z]: {err}") from None
+        if not isinstance(data, dict) or "types" not in data or "positions" not in data:
+            raise GoalError("scene JSON needs an object with 'types' (short/long) and 'positions' [x, y, z]")
+        if not isinstance(data["types"], list) or not all(isinstance(t, str) for t in data["types"]):
+            raise GoalError("scene JSON: 'types' must be a list of block types (short/long)")
+        unknown = [t for t in data["types"] if t not in TYPE_NAMES]
+        if unknown:
+            raise GoalError(f"scene JSON: unknown block type {unknown[0]!r} (known: {', '.join(TYPE_NAMES)})")
+        types = tuple(TYPE_NAMES.index(t) for t in data["types"])
+
+        def numbers(rows, what):
+            if not isinstance(rows, list) or not all(
+                    isinstance(r, list) and all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in r)
+                    for r in rows):
+                raise GoalError(f"scene JSON: '{what}' must be a list of lists of numbers")
+            return tuple(tuple(float(v) for v in r) for r in rows)
+
+        positions = numbers(data["positions"], "positions")
+        orns = data.get("orientations")
+        orientations = None if orns is None else numbers(orns, "orientations")
         if len(positions) != len(types) or any(len(p) != 3 for p in positions):
             raise GoalError("scene JSON: one [x, y, z] position per type is needed")
         if not np.all(np.isfinite(positions)):

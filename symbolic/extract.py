@@ -16,6 +16,7 @@ positive; the action is needed by models whose inputs are relative to the graspe
 """
 from __future__ import annotations
 
+import contextlib
 import json
 import math
 import os
@@ -28,7 +29,7 @@ from typing import Callable
 import numpy as np
 
 from common.cli import Parser, exit_code
-from common.exit_codes import BAD_INPUT, INTERRUPTED, NO_PLAN, OK
+from common.exit_codes import BAD_INPUT, FAILED, INTERRUPTED, NO_PLAN, OK
 
 from .dataset import SymbolicDataset
 from .operators import LearnConfig, OperatorSet, exact_match, learn_operators, write_text_atomic
@@ -201,9 +202,6 @@ def run(cfg: ExtractConfig) -> dict:
     except Exception as e:  # shape mismatch inside the model, etc.
         msg = str(e).splitlines()[0] if str(e) else type(e).__name__
         raise ExtractError(f"{cfg.data}: does not match the model in {cfg.run} ({type(e).__name__}: {msg})") from None
-    out = Path(cfg.out)
-    out.mkdir(parents=True, exist_ok=True)
-    paths = {"symbols": ds.save(out / "symbols.npz")}
     timing = {"binarisation": time.perf_counter() - t0}
     t0 = time.perf_counter()
     rng = np.random.default_rng(cfg.seed)
@@ -231,6 +229,10 @@ def run(cfg: ExtractConfig) -> dict:
                                   "heldout_samples": test.n_samples})
     timing["operator learning"] = time.perf_counter() - t0
     t0 = time.perf_counter()
+    out = Path(cfg.out)  # written only now: a run that fails or is interrupted before leaves --out as it was
+    out.mkdir(parents=True, exist_ok=True)
+    _clear(out)  # an earlier extraction's outputs go first: no mix of two runs is ever left
+    paths = {"symbols": ds.save(out / "symbols.npz")}
     paths["operators"] = ops.save(out / "operators.json")
     paths["domain"] = write_domain(ops, out / "domain.pddl")
     paths["domain_prob"] = write_prob_domain(ops, out / "domain_prob.pddl")
@@ -284,6 +286,14 @@ def parse_args(argv=None) -> ExtractConfig:
             if not os.access(folder, os.W_OK):
                 p.error(f"--out {a.out}: {folder} is not writable")
             break
+    if out.is_dir():  # a dataset, a training run or an export: extracting there would replace its files
+        foreign = [n for n in FOREIGN if (out / n).exists()]
+        config = out / "config.json"
+        if config.is_file() and not _extraction_config(config):
+            foreign.append("config.json")
+        if foreign:
+            p.error(f"--out {a.out} holds another stage's files ({', '.join(foreign)}), not a domain; "
+                    "choose another folder")
     from learning.default import run_or_default
 
     return ExtractConfig(run=run_or_default(a.run), data=a.data, out=a.out,
@@ -297,6 +307,22 @@ def parse_args(argv=None) -> ExtractConfig:
 
 
 OUTPUTS = ("symbols.npz", "operators.json", "domain.pddl", "domain_prob.pddl", "report.md", "config.json")
+FOREIGN = ("meta.json", "model.pt", "last.pt", "metrics.jsonl", "run.json")  # a dataset's, a run's, an export's
+_CLEARED: set = set()  # output folders this process has cleared (a failure or Ctrl-C empties only those)
+
+
+def _extraction_config(path: Path) -> bool:
+    try:
+        config = json.loads(path.read_text())
+    except (OSError, ValueError):
+        return False
+    return isinstance(config, dict) and {"run", "data", "min_support", "holdout"} <= set(config)
+
+
+def _clear(out: Path) -> None:
+    for name in OUTPUTS:
+        (out / name).unlink(missing_ok=True)
+    _CLEARED.add(out.resolve())
 
 
 def main(argv=None) -> int:
@@ -312,12 +338,21 @@ def _main(argv) -> int:
     try:
         paths = run(cfg)
     except ExtractError as e:
+        if Path(cfg.out).resolve() in _CLEARED:  # no symbols.npz without its domain
+            _clear(Path(cfg.out))
         print(f"error: {e}", file=sys.stderr)
         return e.code
+    except OSError as e:  # a write that failed (disk full, the folder removed meanwhile, ...)
+        if Path(cfg.out).resolve() in _CLEARED:
+            with contextlib.suppress(OSError):
+                _clear(Path(cfg.out))
+        print(f"{PROG}: error: {e.filename or cfg.out}: {e.strerror or e}", file=sys.stderr)
+        return FAILED
     except KeyboardInterrupt:  # no half domain (operators.json without domain.pddl) is left behind
-        for name in OUTPUTS:
-            (Path(cfg.out) / name).unlink(missing_ok=True)
-        print(f"{PROG}: interrupted; nothing was kept in {cfg.out}", file=sys.stderr)
+        out = Path(cfg.out)
+        if out.resolve() in _CLEARED:  # interrupted while writing; before that an earlier domain stays
+            _clear(out)
+        print(f"{PROG}: interrupted; nothing of this run was kept in {cfg.out}", file=sys.stderr)
         return INTERRUPTED
     print(f"wrote {', '.join(str(p) for p in paths.values())}")
     return OK

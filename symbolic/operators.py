@@ -178,6 +178,8 @@ class OperatorSet:
 
     @staticmethod
     def from_json(d: Mapping, source: str = "operators") -> "OperatorSet":
+        if not isinstance(d, Mapping):
+            raise ValueError(f"{source}: not an operator file (a JSON object is expected, got {type(d).__name__})")
         if d.get("format") != FORMAT:
             raise ValueError(f"{source}: not an operator file (format {d.get('format')!r}, expected {FORMAT!r})")
         try:

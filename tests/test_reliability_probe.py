@@ -1,0 +1,159 @@
+"""Regression tests for what a probe of every entry point with a user's mistakes found (issue 16):
+each case is one line on stderr, the right exit code, and no lost or mixed work."""
+from __future__ import annotations
+
+import json
+import os
+import pathlib
+import shutil
+
+import pytest
+
+from learning import evaluate, export, train
+from learning_fixtures import make_transitions, write_dataset
+from planning import goals, solve
+from symbolic import extract
+from symbolic.operators import OperatorSet
+
+FAST = ["--batch-size", "64", "--hidden", "16", "--bits", "2", "--heads", "2", "--epochs", "1",
+        "--no-progress", "--threads", "1"]
+
+
+def _one_line(capsys, needle: str) -> str:
+    err = [l for l in capsys.readouterr().err.splitlines() if l.strip() and not l.startswith("pybullet build")]
+    assert len(err) == 1 and "Traceback" not in err[0] and needle in err[0], err
+    return err[0]
+
+
+@pytest.fixture(scope="module")
+def stages(tmp_path_factory):
+    """A synthetic dataset, a one-epoch run trained on it and the domain extracted from both."""
+    root = tmp_path_factory.mktemp("stages")
+    data = pathlib.Path(write_dataset(make_transitions(30, 4, (2, 3), seed=3), root / "data"))
+    train.run_argv(["--data", str(data), "--out", str(root / "run"), *FAST])
+    code = extract.main(["--run", str(root / "run"), "--data", str(data), "--out", str(root / "dom"),
+                         "--min-support", "2", "--no-progress"])
+    assert code == 0
+    return data, root / "run", root / "dom"
+
+
+def _snapshot(folder) -> dict:
+    return {str(p.relative_to(folder)): p.read_bytes() for p in folder.rglob("*") if p.is_file()}
+
+
+# ---- scene files (planning.solve --scene / --goal-scene) ------------------------------------
+@pytest.mark.parametrize("data, message", [
+    ({"types": ["long", "cube"], "positions": [[0.6, 0, 0.725], [0.7, 0, 0.725]]}, "unknown block type 'cube'"),
+    ([1, 2], "needs an object with 'types'"),
+    ({"types": "long", "positions": [[0.6, 0, 0.725]]}, "'types' must be a list"),
+    ({"types": ["long", "short"], "positions": [[None, 0, 0.725], [0.7, 0, 0.725]]}, "'positions' must be"),
+    ({"types": ["long", "short"], "positions": [[True, 0, 0.725], [0.7, 0, 0.725]]}, "'positions' must be"),
+    ({"types": ["long", "short"], "positions": [[0.6, 0, 0.725], [0.7, 0, 0.725]], "orientations": 3},
+     "'orientations' must be"),
+])
+def test_scene_json_errors_name_the_field(data, message):
+    with pytest.raises(goals.GoalError, match=message) as e:
+        goals.Scene.from_json(data)
+    assert "\n" not in str(e.value) and "tuple.index" not in str(e.value)
+
+
+def test_operator_file_that_is_not_an_object_is_one_line(tmp_path):
+    path = tmp_path / "operators.json"
+    path.write_text("[1, 2]")
+    with pytest.raises(ValueError, match="not an operator file"):
+        OperatorSet.load(path)
+
+
+@pytest.mark.sim
+def test_solve_refused_scene_leaves_no_folder(tmp_path, capsys):
+    scene = tmp_path / "overlap.json"
+    scene.write_text(json.dumps({"types": ["short", "short"], "positions": [[0.6, 0, 0.725], [0.61, 0, 0.725]]}))
+    out = tmp_path / "plan"
+    assert solve.main(["--reference", "--scene", str(scene), "--goal", "o1 o0", "--out", str(out)]) == 2
+    _one_line(capsys, "does not rest as given")
+    assert not out.exists()
+
+
+def test_solve_negative_seed_names_the_flag(tmp_path, capsys):
+    out = tmp_path / "plan"
+    assert solve.main(["--reference", "--objects", "2", "--goal", "o0 o1", "--seed", "-1", "--out", str(out)]) == 2
+    _one_line(capsys, "--seed")
+    assert not out.exists()
+
+
+# ---- learning.evaluate --------------------------------------------------------------------
+def test_evaluate_bad_threads_and_missing_checkpoint_exit_2(tmp_path, capsys):
+    run = tmp_path / "run"
+    run.mkdir()
+    assert evaluate.main(["--run", str(run), "--threads", "0"]) == 2
+    _one_line(capsys, "--threads")
+    assert evaluate.main(["--run", str(run)]) == 2
+    _one_line(capsys, "model.pt")
+    assert evaluate.main(["--run", str(run), "--checkpoint", "nope.pt"]) == 2
+    _one_line(capsys, "--checkpoint")
+    assert os.listdir(run) == []
+
+
+# ---- learning.export ----------------------------------------------------------------------
+def test_export_refuses_bad_outputs_and_mismatched_domains(stages, tmp_path, capsys):
+    data, run, dom = stages
+    a = ["--run", str(run), "--domain", str(dom)]
+    (tmp_path / "file").write_text("x")
+    assert export.main([*a, "--out", str(tmp_path / "file")]) == 2
+    _one_line(capsys, "is a file")
+    assert export.main([*a, "--out", str(tmp_path / "file" / "sub")]) == 2
+    _one_line(capsys, "is a file")
+    before = _snapshot(run)  # a training run: its model.pt and config.json must survive
+    assert export.main([*a, "--out", str(run)]) == 2
+    _one_line(capsys, "holds other files")
+    assert _snapshot(run) == before
+    other = tmp_path / "other_dom"
+    shutil.copytree(dom, other)
+    ops = json.loads((other / "operators.json").read_text())
+    ops["stats"]["model_fingerprint"] = "0123456789abcdef"
+    (other / "operators.json").write_text(json.dumps(ops))
+    assert export.main(["--run", str(run), "--domain", str(other), "--out", str(tmp_path / "x1")]) == 2
+    _one_line(capsys, "another model")
+    (other / "operators.json").write_text("{")
+    assert export.main(["--run", str(run), "--domain", str(other), "--out", str(tmp_path / "x2")]) == 1
+    _one_line(capsys, "not valid JSON")
+    assert not (tmp_path / "x1").exists() and not (tmp_path / "x2").exists()
+    out = tmp_path / "export"
+    assert export.main([*a, "--out", str(out)]) == 0
+    assert export.main([*a, "--out", str(out)]) == 0  # an earlier export is replaced
+
+
+# ---- symbolic.extract ---------------------------------------------------------------------
+def test_extract_refuses_another_stages_folder(stages, capsys):
+    data, run, dom = stages
+    for folder in (data, run):
+        before = _snapshot(folder)
+        assert extract.main(["--run", str(run), "--data", str(data), "--out", str(folder), "--no-progress"]) == 2
+        _one_line(capsys, "holds another stage's files")
+        assert _snapshot(folder) == before
+
+
+def test_extract_that_learns_nothing_keeps_the_earlier_domain(stages, tmp_path, capsys):
+    data, run, dom = stages
+    out = tmp_path / "dom"
+    shutil.copytree(dom, out)
+    before = _snapshot(out)
+    code = extract.main(["--run", str(run), "--data", str(data), "--out", str(out), "--min-support", "100000",
+                         "--no-progress"])
+    assert code == 3
+    _one_line(capsys, "no operator")
+    assert _snapshot(out) == before
+
+
+# ---- learning.train -----------------------------------------------------------------------
+def test_train_refuses_unusable_or_foreign_out(stages, tmp_path, capsys):
+    data, run, dom = stages
+    (tmp_path / "file").write_text("x")
+    for out, needle in ((tmp_path / "file" / "sub", "is a file"), (data, "holds another stage's files"),
+                        (dom, "holds another stage's files")):
+        before = _snapshot(out) if out.is_dir() else None
+        with pytest.raises(SystemExit) as e:
+            train.run_argv(["--data", str(data), "--out", str(out), *FAST])
+        assert e.value.code == 2
+        _one_line(capsys, needle)
+        assert before is None or _snapshot(out) == before
