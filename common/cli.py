@@ -22,7 +22,9 @@ import contextlib
 import json
 import os
 import secrets
+import signal
 import sys
+import threading
 from pathlib import Path
 
 from .exit_codes import BAD_INPUT, FAILED, INTERRUPTED, OK
@@ -108,11 +110,44 @@ def require_out_dir(path, flag: str = "--out") -> None:
             return
 
 
+def _sigterm_as_ctrl_c():
+    """While an entry point runs, SIGTERM (kill, a scheduler ending a job) is Ctrl-C: it raises
+    KeyboardInterrupt, so the same clean-up runs and the exit is INTERRUPTED in one line. Only
+    in the main thread and when nobody else has taken SIGTERM over; a process forked from
+    this one (a pool worker) keeps the default (dies). -> a function that restores it."""
+    if threading.current_thread() is not threading.main_thread() or \
+            signal.getsignal(signal.SIGTERM) is not signal.SIG_DFL:
+        return lambda: None
+    owner = os.getpid()
+
+    def handler(signum, frame):
+        if os.getpid() != owner:  # inherited through fork: die as SIGTERM's default would
+            signal.signal(signal.SIGTERM, signal.SIG_DFL)
+            os.kill(os.getpid(), signal.SIGTERM)
+            return
+        raise KeyboardInterrupt
+
+    signal.signal(signal.SIGTERM, handler)
+
+    def restore():
+        if signal.getsignal(signal.SIGTERM) is handler:
+            signal.signal(signal.SIGTERM, signal.SIG_DFL)
+    return restore
+
+
 def exit_code(prog: str, call, *args) -> int:
     """What `main` returns: call(*args) -> its int result, or OK for any other result.
     An Exit (or argparse's SystemExit for --help) -> its code; a SystemExit with a text
-    code -> that line on stderr, FAILED; a UsageError -> one line, BAD_INPUT; Ctrl-C not
-    handled by the call -> one line, INTERRUPTED."""
+    code -> that line on stderr, FAILED; a UsageError -> one line, BAD_INPUT; Ctrl-C (or
+    SIGTERM, see _sigterm_as_ctrl_c) not handled by the call -> one line, INTERRUPTED."""
+    restore = _sigterm_as_ctrl_c()
+    try:
+        return _exit_code(prog, call, *args)
+    finally:
+        restore()
+
+
+def _exit_code(prog: str, call, *args) -> int:
     try:
         result = call(*args)
     except SystemExit as e:

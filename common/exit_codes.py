@@ -17,7 +17,7 @@ in the manner of Fast Downward's driver/returncodes.py.
                          (symbolic.extract)
     PLANNER_FAILED  4    the planner failed, timed out or is not installed (planning.solve)
     NOT_REACHED     5    the plan was executed but the goal was not reached (planning.solve)
-    INTERRUPTED   130    Ctrl-C (SIGINT; collection also on SIGTERM): one line on stderr; what
+    INTERRUPTED   130    Ctrl-C (SIGINT) or SIGTERM (kill): one line on stderr; what
                          was finished is kept and a rerun (or --resume) continues it, half
                          written outputs are removed (128 + SIGINT, as a shell reports it)
 """

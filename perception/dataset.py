@@ -320,6 +320,12 @@ def check_shard_list(folder, meta: dict, partial: bool = False) -> None:
             k = next(k for k in wrong if counts.get(k) != by_objects.get(k))
             raise DatasetError(f"{meta_path}: counts says {counts.get(k)!r} samples of {k} objects, "
                                f"the shard list holds {by_objects.get(k, 0)}")
+    objects = meta.get("objects")
+    if objects is not None:
+        if (not isinstance(objects, list) or not all(isinstance(n, int) and not isinstance(n, bool) for n in objects)
+                or sorted(set(objects)) != sorted(int(k) for k in by_objects)):
+            raise DatasetError(f"{meta_path}: objects is {objects!r}, the shard list holds scenes of "
+                               f"{sorted(int(k) for k in by_objects)} objects")
     stats = meta.get("stats")
     if stats is not None or from_collector:
         total = stats.get("total") if isinstance(stats, dict) else None

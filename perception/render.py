@@ -213,6 +213,7 @@ def watch(world: TabletopWorld, camera: Camera, speed: float = 1.0) -> None:
 
 
 PROG = "perception.render"
+MAX_SIDE = 8192  # pixels: the largest --width / --height (a huge one would only exhaust memory)
 
 
 def main(argv=None) -> int:
@@ -233,9 +234,12 @@ def _main(argv) -> int:
     if not 1 <= args.objects <= MAX_OBJECTS:
         print(f"error: --objects must be in 1..{MAX_OBJECTS}, got {args.objects}", file=sys.stderr)
         return BAD_INPUT
-    if args.actions < 0 or args.width <= 0 or args.height <= 0:
-        print("error: --actions must be >= 0 and the image size positive", file=sys.stderr)
-        return BAD_INPUT
+    for flag, value, low, high in (("--actions", args.actions, 0, None), ("--seed", args.seed, 0, None),
+                                   ("--width", args.width, 1, MAX_SIDE), ("--height", args.height, 1, MAX_SIDE)):
+        if value < low or (high is not None and value > high):
+            bounds = f"in {low}..{high}" if high is not None else f">= {low}"
+            print(f"error: {flag} must be {bounds}, got {value}", file=sys.stderr)
+            return BAD_INPUT
 
     rng = np.random.default_rng(args.seed)
     with TabletopWorld(WorldConfig(fidelity=args.fidelity)) as world:

@@ -157,3 +157,68 @@ def test_train_refuses_unusable_or_foreign_out(stages, tmp_path, capsys):
         assert e.value.code == 2
         _one_line(capsys, needle)
         assert before is None or _snapshot(out) == before
+
+
+# ---- perception.render --------------------------------------------------------------------
+@pytest.mark.parametrize("flag, value", [("--width", "0"), ("--width", "100000"), ("--height", "-1"),
+                                         ("--seed", "-1"), ("--actions", "-2")])
+def test_render_names_the_bad_number(tmp_path, capsys, flag, value):
+    from perception import render
+
+    out = tmp_path / "x.png"
+    assert render.main(["--objects", "2", flag, value, "--out", str(out)]) == 2
+    _one_line(capsys, flag)
+    assert not out.exists()
+
+
+# ---- datasets -----------------------------------------------------------------------------
+@pytest.mark.parametrize("objects", ["two", [2], [2, 3, 4], [True, 3]])
+def test_meta_objects_must_agree_with_the_shards(stages, tmp_path, objects):
+    from perception import dataset
+
+    data = tmp_path / "data"
+    shutil.copytree(stages[0], data)
+    meta = json.loads((data / "meta.json").read_text())
+    meta["objects"] = objects
+    (data / "meta.json").write_text(json.dumps(meta))
+    with pytest.raises(dataset.DatasetError, match="objects is"):
+        dataset.load(data)
+
+
+# ---- SIGTERM is Ctrl-C for every entry point (common.cli.exit_code) -----------------------
+def test_sigterm_is_ctrl_c_and_the_default_comes_back(capsys):
+    import signal
+    import time
+
+    from common import cli
+
+    def call():
+        os.kill(os.getpid(), signal.SIGTERM)
+        time.sleep(5)  # interrupted at once
+        return 0
+
+    t0 = time.perf_counter()
+    assert cli.exit_code("probe", call) == 130
+    assert time.perf_counter() - t0 < 4
+    _one_line(capsys, "probe: interrupted")
+    assert signal.getsignal(signal.SIGTERM) is signal.SIG_DFL
+
+
+def test_sigterm_kills_a_forked_worker_as_before():
+    import signal
+    import time
+
+    from common import cli
+
+    def call():
+        pid = os.fork()
+        if pid == 0:  # a pool worker: SIGTERM must end it, not raise KeyboardInterrupt in it
+            try:
+                os.kill(os.getpid(), signal.SIGTERM)
+                time.sleep(5)
+            finally:
+                os._exit(0)
+        _, status = os.waitpid(pid, 0)
+        return 0 if os.WIFSIGNALED(status) and os.WTERMSIG(status) == signal.SIGTERM else 1
+
+    assert cli.exit_code("probe", call) == 0
