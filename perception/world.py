@@ -191,10 +191,14 @@ class TabletopWorld:
     def positions(self) -> np.ndarray:
         return np.array([pb.getBasePositionAndOrientation(b, **self._cid)[0] for b in self.bodies])
 
-    def all_on_table(self) -> bool:
+    def over_table(self) -> np.ndarray:
+        """(N,) each block's centre above the table top and inside its outline."""
         pos = self.positions()
-        inside = np.all(np.abs(pos[:, :2] - np.array(TABLE_CENTER_XY) + (0.25, 0)) < np.array(TABLE_HALF_XY))
-        return bool(inside and np.all(pos[:, 2] > TABLE_TOP_Z))
+        inside = np.all(np.abs(pos[:, :2] - np.array(TABLE_CENTER_XY) + (0.25, 0)) < np.array(TABLE_HALF_XY), axis=1)
+        return inside & (pos[:, 2] > TABLE_TOP_Z)
+
+    def all_on_table(self) -> bool:
+        return bool(np.all(self.over_table()))
 
     # --- simulation helpers ----------------------------------------------------------------
     def step(self, n: int = 1) -> None:
@@ -279,6 +283,11 @@ class TabletopWorld:
             self.free_table_spot(action.grasp_obj)
         steps_before = self.sim_steps
         pre = self.observe()
+        reachable = self.over_table()
+        if not reachable[action.grasp_obj] or not (action.to_table or reachable[action.target_obj]):
+            # a block that left the table (fallen to the floor) is out of the arm's reach, and a
+            # move to it would simulate a descent of metres: the step is refused, nothing moves
+            return StepResult(pre, pre.copy(), np.zeros((n, 6)), np.zeros(3), False, False, 0)
         held = self.bodies[action.grasp_obj]
         finger_reach = 2 * FINGER_HALF[2]  # palm bottom to fingertip
 

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import contextlib
 import itertools
+import math
 import os
 import tempfile
 import time
@@ -128,6 +129,11 @@ def solve(problem, planner: str = "fast-downward", timeout: float | None = None)
         if planner == "fast-downward":
             params = {"fast_downward_search_config": COST_SEARCH if problem.quality_metrics else SEARCH,
                       "fast_downward_translate_options": list(TRANSLATE_OPTIONS)}
+            if timeout is not None:
+                # unified-planning's timeout ends Fast Downward's driver, not the search process
+                # it started (which then ran on, orphaned, for an hour with 6 GB): the driver's
+                # own limit (CPU seconds) ends the search as well
+                params["fast_downward_search_time_limit"] = f"{max(1, math.ceil(timeout))}s"
         with up.OneshotPlanner(name=planner, params=params) as engine:
             compiled, steps = problem, []
             if not engine.supports(problem.kind):  # unified-planning computes kinds anew

@@ -320,3 +320,23 @@ def test_predicted_trajectory_equals_the_prediction_of_every_prefix():
     assert predicted_trajectory(problem, steps) == [predicted_atoms(problem, steps[:k + 1]) for k in range(len(steps))]
     with pytest.raises(ValueError, match="not applicable"):
         predicted_trajectory(problem, [("stack", ("o0", "o1"))])  # o3 stands on o0
+
+
+def test_fast_downward_gets_its_own_search_time_limit(monkeypatch):
+    # unified-planning's timeout ends Fast Downward's driver only; the search must stop too
+    import unified_planning.shortcuts as up
+
+    from planning import planner, reference
+
+    seen = {}
+    real = up.OneshotPlanner
+
+    def recording(*args, **kwargs):
+        seen.update(kwargs.get("params") or {})
+        return real(*args, **kwargs)
+
+    monkeypatch.setattr(planner.up, "OneshotPlanner", recording)
+    f = features((SHORT,) * 3, ((0.6, -0.2, ON_TABLE), (0.8, 0.2, ON_TABLE), (0.6, 0.3, ON_TABLE)))
+    result = planner.plan(reference.reference_problem(f, [(0, 1, 2)]), "fast-downward", timeout=7.5)
+    assert result.status == "solved"
+    assert seen["fast_downward_search_time_limit"] == "8s"

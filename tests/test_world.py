@@ -110,6 +110,17 @@ def episode(seed, n=3, k=4):
     return np.concatenate(out)
 
 
+@pytest.mark.parametrize("action", [Action(1, 0, 0, 0), Action(0, 0, 1, 0), Action.put_down(1)])
+def test_a_block_off_the_table_is_out_of_reach(world, action):
+    # o1 lies on the floor beside the table (it fell): grasping it or releasing onto it is refused
+    world.place([SHORT, SHORT], [(0.6, -0.2, Z + 0.025), (0.6, 2.5, 0.03)])
+    world.step(10)
+    before = world.observe()
+    r = world.execute(action)
+    assert not r.valid and not r.grasp_ok and r.sim_steps == 0
+    assert np.array_equal(r.post, before) and np.array_equal(world.observe(), before)
+
+
 def test_same_seed_same_numbers():
     a, b, c = episode(7), episode(7), episode(8)
     assert np.array_equal(a, b)
