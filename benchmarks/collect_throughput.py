@@ -100,6 +100,10 @@ def _main(argv) -> int:
     p.add_argument("--out", default=RESULTS, help="results folder")
     add_allow_dirty(p)
     args = p.parse_args(argv)
+    if args.repeats is not None and args.repeats < 1:
+        p.error(f"--repeats must be at least 1, got {args.repeats}")
+    if args.seed < 0:
+        p.error(f"--seed must be >= 0, got {args.seed}")
     check_out(PROG, args.out, args.allow_dirty)
     repeats = args.repeats or (1 if args.quick else 3)
     shard = 40 if args.quick else 60  # samples per shard in these runs (production: PRODUCTION_SHARD)

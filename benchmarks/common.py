@@ -86,11 +86,16 @@ def check_out(prog: str, out, allow_dirty: bool = False) -> None:
     """The provenance rule, checked at start (after the arguments, before any work): writing
     into RESULT_FOLDERS from a tree whose tracked files outside them have uncommitted changes
     (git_head's '+dirty') is refused with one line on stderr and common.cli.Exit(BAD_INPUT),
-    unless `allow_dirty`; other folders always pass. With `allow_dirty` on a dirty tree the
+    unless `allow_dirty`; other folders always pass. So is an `out` that is a file, lies under
+    one or is read-only. With `allow_dirty` on a dirty tree the
     envelope written into `out` by write_results records "dirty": true."""
-    from common.cli import exit_with
+    from common.cli import UsageError, exit_with, require_out_dir
     from common.exit_codes import BAD_INPUT
 
+    try:  # a file, a path under a file or a read-only folder: one line now, not a traceback at the end
+        require_out_dir(out, "output folder")
+    except UsageError as e:
+        raise exit_with(prog, BAD_INPUT, e) from None
     head = git_head()
     dirty = bool(head and head.endswith("+dirty"))
     if dirty and not allow_dirty and in_results(out):

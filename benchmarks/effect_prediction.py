@@ -106,6 +106,13 @@ def parse(argv=None) -> Config:
         cfg.time_budget, cfg.epochs = min(cfg.time_budget, 15.0), None
     if not cfg.data and not (cfg.data_2 or cfg.data_3 or cfg.data_4 or cfg.data_2_4):
         p.error("give --data DIR or --data-2/--data-3/--data-4 [--data-2-4]")
+    if not (np.isfinite(cfg.time_budget) and cfg.time_budget > 0):  # checked here, not by each training run
+        p.error(f"--time-budget must be a positive number of seconds, got {cfg.time_budget}")
+    for flag, value in (("--epochs", cfg.epochs), ("--threads", cfg.threads)):
+        if value is not None and value < 1:
+            p.error(f"{flag} must be at least 1, got {value}")
+    if any(s < 0 for s in cfg.seeds):
+        p.error(f"--seeds must be >= 0, got {' '.join(map(str, cfg.seeds))}")
     for flag, folders in (("--data", [cfg.data] if cfg.data else []), ("--data-2", cfg.data_2),
                           ("--data-3", cfg.data_3), ("--data-4", cfg.data_4), ("--data-2-4", cfg.data_2_4)):
         for d in folders:

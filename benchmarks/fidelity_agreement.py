@@ -113,6 +113,11 @@ def _main(argv) -> int:
     p.add_argument("--out", default=RESULTS)
     add_allow_dirty(p)
     args = p.parse_args(argv)
+    for flag, value in (("--pairs", args.pairs), ("--workers", args.workers)):
+        if value is not None and value < 1:
+            p.error(f"{flag} must be at least 1, got {value}")
+    if args.seed < 0:
+        p.error(f"--seed must be >= 0, got {args.seed}")
     check_out(PROG, args.out, args.allow_dirty)
     pairs = args.pairs or (50 if args.quick else 300)
     chunks = [(s, min(s + CHUNK, pairs), args.seed) for s in range(0, pairs, CHUNK)]

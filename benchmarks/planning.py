@@ -25,6 +25,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import pathlib
 import sys
 import numpy as np
@@ -142,6 +143,9 @@ def _main(argv) -> int:
 
     if args.problems <= 0 or any(n < 2 or n > MAX_OBJECTS for n in args.objects):
         print(f"error: --problems must be positive and --objects in 2..{MAX_OBJECTS}", file=sys.stderr)
+        return 2
+    if not (math.isfinite(args.timeout) and args.timeout > 0):
+        print(f"error: --timeout must be a finite number of seconds > 0, got {args.timeout}", file=sys.stderr)
         return 2
     if not 0 <= args.first <= 1000 - args.problems:  # seeds 10000 + 1000 n + index stay apart per count
         print(f"error: --first must be in 0..{1000 - args.problems} (problems FIRST..FIRST+N-1 < 1000)", file=sys.stderr)

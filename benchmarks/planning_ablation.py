@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import sys
 from pathlib import Path
 
@@ -73,6 +74,14 @@ def _main(argv) -> int:
     p.add_argument("--results", default=str(RESULTS))
     add_allow_dirty(p)
     a = p.parse_args(argv)
+    from perception.world import MAX_OBJECTS
+
+    if not 1 <= a.problems <= 1000:  # checked here, before any variant writes its rows
+        p.error(f"--problems must be in 1..1000, got {a.problems}")
+    if any(not 2 <= n <= MAX_OBJECTS for n in a.objects):
+        p.error(f"--objects must be in 2..{MAX_OBJECTS}, got {' '.join(map(str, a.objects))}")
+    if not (math.isfinite(a.timeout) and a.timeout > 0):
+        p.error(f"--timeout must be a finite number of seconds > 0, got {a.timeout}")
     require_dir(a.run, "--run", "run folder")
     require_dir(a.domain, "--domain", "domain folder")
     check_out(PROG, a.results, a.allow_dirty)

@@ -236,7 +236,6 @@ def _main(argv) -> int:
     check_out(PROG, args.out, args.allow_dirty)
     out = pathlib.Path(args.out)
     raw = out / "raw" / f"{args.name}.jsonl"
-    raw.parent.mkdir(parents=True, exist_ok=True)
     from planning.learned import ACTION_SETS
 
     if args.actions not in ACTION_SETS:
@@ -248,6 +247,7 @@ def _main(argv) -> int:
     if args.max_replans < 0:
         print("error: --max-replans must be >= 0", file=sys.stderr)
         return 2
+    raw.parent.mkdir(parents=True, exist_ok=True)  # only once every argument is checked: bad input writes nothing
     noise = f"|noise={args.obs_noise:g}mm" if args.obs_noise else ""
     noise += f"|replans={args.max_replans}"
     noise += f"|memory={args.failure_memory}"

@@ -32,6 +32,7 @@ from __future__ import annotations
 
 import hashlib
 import json
+import math
 import sys
 import time
 from concurrent.futures import ProcessPoolExecutor
@@ -86,8 +87,8 @@ def parse(argv=None) -> Config:
     cfg = Config(**a)
     if cfg.transitions < 1 or cfg.replays < 1 or cfg.workers < 1:
         p.error("--transitions, --replays and --workers must be at least 1")
-    if any(s < 0 for s in cfg.noise_mm):
-        p.error("--noise-mm must not be negative")
+    if any(not (math.isfinite(s) and s >= 0) for s in cfg.noise_mm):
+        p.error("--noise-mm must be finite numbers of millimetres >= 0")
     check_out(PROG, cfg.out, allow_dirty)
     return cfg
 

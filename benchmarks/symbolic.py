@@ -108,6 +108,9 @@ def parse_args(argv=None) -> BenchConfig:
         p.error("--fresh-samples must be >= 1")
     if any(n < 2 for n in a.fresh_objects):
         p.error("--fresh-objects must be >= 2")
+    for flag, value in (("--batch-size", a.batch_size), ("--workers", a.workers)):
+        if value < 1:
+            p.error(f"{flag} must be at least 1, got {value}")
     from learning.default import domain_or_default, run_or_default
 
     if (a.run is None) != (a.domain is None):

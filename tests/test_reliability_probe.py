@@ -222,3 +222,55 @@ def test_sigterm_kills_a_forked_worker_as_before():
         return 0 if os.WIFSIGNALED(status) and os.WTERMSIG(status) == signal.SIGTERM else 1
 
     assert cli.exit_code("probe", call) == 0
+
+
+# ---- benchmarks: numbers and output folders checked before any work --------------------------
+@pytest.mark.parametrize("module, argv, needle", [
+    ("benchmarks.planning", ["--reference-only", "--objects", "2", "--problems", "1", "--timeout", "0"], "--timeout"),
+    ("benchmarks.planning", ["--reference-only", "--objects", "2", "--problems", "1", "--timeout", "nan"], "--timeout"),
+    ("benchmarks.collect_throughput", ["--repeats", "0"], "--repeats"),
+    ("benchmarks.collect_throughput", ["--repeats", "-1"], "--repeats"),
+    ("benchmarks.fidelity_agreement", ["--pairs", "0"], "--pairs"),
+    ("benchmarks.fidelity_agreement", ["--workers", "0"], "--workers"),
+    ("benchmarks.effect_prediction", ["--data", "{data}", "--epochs", "0"], "--epochs"),
+    ("benchmarks.effect_prediction", ["--data", "{data}", "--time-budget", "-1"], "--time-budget"),
+    ("benchmarks.replay", ["--data", "{data}", "--noise-mm", "nan"], "--noise-mm"),
+    ("benchmarks.symbolic", ["--data", "{data}", "--batch-size", "0"], "--batch-size"),
+    ("benchmarks.symbolic", ["--data", "{data}", "--workers", "0"], "--workers"),
+    ("benchmarks.rearrangement", ["--reference-only", "--objects", "2", "--problems", "1", "--obs-noise", "-1"],
+     "--obs-noise"),
+])
+def test_benchmark_bad_numbers_exit_2_and_write_nothing(tmp_path, capsys, module, argv, needle):
+    import importlib
+
+    data = tmp_path / "data"
+    data.mkdir()
+    out = tmp_path / "out"
+    flag = "--results" if module == "benchmarks.effect_prediction" else "--out"
+    argv = [a.replace("{data}", str(data)) for a in argv] + [flag, str(out)]
+    assert importlib.import_module(module).main(argv) == 2
+    _one_line(capsys, needle)
+    assert not out.exists()
+
+
+@pytest.mark.parametrize("module", ["benchmarks.planning", "benchmarks.rearrangement"])
+def test_benchmark_output_under_a_file_is_one_line(tmp_path, capsys, module):
+    import importlib
+
+    (tmp_path / "file").write_text("x")
+    argv = ["--reference-only", "--objects", "2", "--problems", "1", "--out", str(tmp_path / "file" / "x")]
+    assert importlib.import_module(module).main(argv) == 2
+    _one_line(capsys, "is a file")
+
+
+@pytest.mark.parametrize("argv, needle", [(["--problems", "0"], "--problems"), (["--timeout", "-1"], "--timeout"),
+                                          (["--objects", "1"], "--objects")])
+def test_planning_ablation_checks_its_numbers_before_any_variant(tmp_path, capsys, argv, needle):
+    from benchmarks import planning_ablation
+
+    out = tmp_path / "res"
+    model = pathlib.Path(__file__).resolve().parent.parent / "default_model"
+    assert planning_ablation.main(["--run", str(model), "--domain", str(model / "domain"), *argv,
+                                   "--results", str(out)]) == 2
+    _one_line(capsys, needle)
+    assert not out.exists()
