@@ -3,7 +3,7 @@ PY ?= python3
 VENV := .venv
 BIN := $(VENV)/bin
 
-.PHONY: venv test test-slow test-ray demo reproduce reproduce-quick clean
+.PHONY: venv lint test test-slow test-ray demo reproduce reproduce-quick clean
 
 $(BIN)/activate: pyproject.toml
 	$(PY) -m venv $(VENV)
@@ -13,8 +13,12 @@ $(BIN)/activate: pyproject.toml
 
 venv: $(BIN)/activate
 
-## the default (fast) test run: unit + simulator tests, no slow ones
-test: venv
+## ruff (pyproject.toml [tool.ruff]: syntax errors, undefined / unused names); part of `make test`
+lint: venv
+	$(BIN)/python -m ruff check .
+
+## the default (fast) test run: lint, then unit + simulator tests, no slow ones
+test: venv lint
 	$(BIN)/python -m pytest -q
 
 ## the slow tests (longer simulations, training runs)

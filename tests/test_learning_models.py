@@ -148,7 +148,6 @@ def test_features_frames():
     obj, mask, action = _batch(B=4, seed=2)
     obj[..., 8] = -obj[..., 8]  # negative qw: canonicalised
     st = object_inputs(obj, mask, action, "state")
-    m = mask[..., None].float()
     origin = torch.tensor(STATE_ORIGIN_XY)
     assert torch.allclose(st[..., 2:4][mask], obj[..., 2:4][mask] - origin, atol=1e-6)
     # an object's state-frame inputs do not depend on the other objects

@@ -1,6 +1,5 @@
 """Goals, the physical success test, and the reference domain planned and executed."""
 
-import numpy as np
 import pytest
 
 from perception.world import SHORT, TABLE_TOP_Z, TabletopWorld
