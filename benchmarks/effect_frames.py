@@ -16,6 +16,11 @@ after 1..5 actions. Variants (run-folder suffix: flags):
 """
 from __future__ import annotations
 
+if __name__ == "__main__":  # Ctrl-C while torch loads (seconds): one line and exit 130, not a traceback
+    from common.cli import interrupt_quietly_while_importing
+
+    interrupt_quietly_while_importing("benchmarks.effect_frames")
+
 import json
 import os
 from dataclasses import asdict, dataclass, field

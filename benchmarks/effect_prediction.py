@@ -27,6 +27,11 @@ time) and _sequence.png (position error vs number of actions).
 """
 from __future__ import annotations
 
+if __name__ == "__main__":  # Ctrl-C while torch loads (seconds): one line and exit 130, not a traceback
+    from common.cli import interrupt_quietly_while_importing
+
+    interrupt_quietly_while_importing("benchmarks.effect_prediction")
+
 import json
 import os
 import time

@@ -43,6 +43,11 @@ and the summary.
 """
 from __future__ import annotations
 
+if __name__ == "__main__":  # Ctrl-C while torch loads (seconds): one line and exit 130, not a traceback
+    from common.cli import interrupt_quietly_while_importing
+
+    interrupt_quietly_while_importing("benchmarks.reproduce")
+
 import json
 import sys
 import time

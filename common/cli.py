@@ -110,6 +110,27 @@ def require_out_dir(path, flag: str = "--out") -> None:
             return
 
 
+def interrupt_quietly_while_importing(prog: str) -> None:
+    """For an entry point whose imports take seconds (torch): called at the top of the module
+    when it runs as __main__, it makes Ctrl-C / SIGTERM before main() starts one line and exit
+    INTERRUPTED (nothing has been written yet) instead of a traceback from inside an import.
+    exit_code() puts the usual handling back."""
+    def handler(signum, frame):
+        os.write(2, f"{prog}: interrupted\n".encode())
+        os._exit(INTERRUPTED)
+
+    handler.importing = True
+    for sig in (signal.SIGINT, signal.SIGTERM):
+        signal.signal(sig, handler)
+
+
+def _end_import_guard() -> None:
+    if getattr(signal.getsignal(signal.SIGINT), "importing", False):
+        signal.signal(signal.SIGINT, signal.default_int_handler)
+    if getattr(signal.getsignal(signal.SIGTERM), "importing", False):
+        signal.signal(signal.SIGTERM, signal.SIG_DFL)
+
+
 def _sigterm_as_ctrl_c():
     """While an entry point runs, SIGTERM (kill, a scheduler ending a job) is Ctrl-C: it raises
     KeyboardInterrupt, so the same clean-up runs and the exit is INTERRUPTED in one line. Only
@@ -140,6 +161,7 @@ def exit_code(prog: str, call, *args) -> int:
     An Exit (or argparse's SystemExit for --help) -> its code; a SystemExit with a text
     code -> that line on stderr, FAILED; a UsageError -> one line, BAD_INPUT; Ctrl-C (or
     SIGTERM, see _sigterm_as_ctrl_c) not handled by the call -> one line, INTERRUPTED."""
+    _end_import_guard()
     restore = _sigterm_as_ctrl_c()
     try:
         return _exit_code(prog, call, *args)

@@ -21,6 +21,11 @@ the exit code, run_argv(argv) -> the metrics (raises common.cli.Exit instead).
 """
 from __future__ import annotations
 
+if __name__ == "__main__":  # Ctrl-C while torch loads (seconds): one line and exit 130, not a traceback
+    from common.cli import interrupt_quietly_while_importing
+
+    interrupt_quietly_while_importing("learning.evaluate")
+
 import os
 import time
 from dataclasses import asdict, dataclass, field

@@ -12,6 +12,11 @@ a run folder for `--run` and OUT/domain a domain folder for `--domain`.
 """
 from __future__ import annotations
 
+if __name__ == "__main__":  # Ctrl-C while torch loads (seconds): one line and exit 130, not a traceback
+    from common.cli import interrupt_quietly_while_importing
+
+    interrupt_quietly_while_importing("learning.export")
+
 import json
 import os
 import shutil

@@ -46,6 +46,11 @@ The settings and their command line are in learning.train_config, the run folder
 """
 from __future__ import annotations
 
+if __name__ == "__main__":  # Ctrl-C while torch loads (seconds): one line and exit 130, not a traceback
+    from common.cli import interrupt_quietly_while_importing
+
+    interrupt_quietly_while_importing("learning.train")
+
 import functools
 import math
 import os

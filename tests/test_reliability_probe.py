@@ -274,3 +274,34 @@ def test_planning_ablation_checks_its_numbers_before_any_variant(tmp_path, capsy
                                    "--results", str(out)]) == 2
     _one_line(capsys, needle)
     assert not out.exists()
+
+
+def test_ctrl_c_while_an_entry_point_imports_is_one_line():
+    import subprocess
+    import sys
+
+    code = ("import os, signal, time\n"
+            "from common import cli\n"
+            "cli.interrupt_quietly_while_importing('probe')\n"
+            "os.kill(os.getpid(), signal.SIGINT)\n"
+            "time.sleep(5)\n")
+    root = pathlib.Path(__file__).resolve().parent.parent
+    p = subprocess.run([sys.executable, "-c", code], cwd=root, capture_output=True, text=True, timeout=60)
+    assert p.returncode == 130 and p.stderr.strip() == "probe: interrupted", (p.returncode, p.stderr)
+
+
+def test_exit_code_ends_the_import_guard():
+    import signal
+
+    from common import cli
+
+    old = signal.getsignal(signal.SIGINT), signal.getsignal(signal.SIGTERM)
+    try:
+        cli.interrupt_quietly_while_importing("probe")
+        seen = []
+        cli.exit_code("probe", lambda: seen.append(signal.getsignal(signal.SIGINT)))
+        assert seen == [signal.default_int_handler]
+        assert signal.getsignal(signal.SIGTERM) is signal.SIG_DFL
+    finally:
+        signal.signal(signal.SIGINT, old[0])
+        signal.signal(signal.SIGTERM, old[1])
