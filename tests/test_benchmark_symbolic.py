@@ -136,7 +136,7 @@ def test_missing_folders_are_one_line_errors(tmp_path, capsys):
 
 def test_end_to_end_on_a_tiny_checkpoint(tmp_path, capsys):
     from learning import train
-    from learning_fixtures import make_transitions, write_dataset
+    from helpers.transitions import make_transitions, write_dataset
 
     data = write_dataset(make_transitions(12, 4, (2, 3), seed=5), tmp_path / "data")
     run = tmp_path / "run"

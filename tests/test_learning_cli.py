@@ -7,39 +7,24 @@ import sys
 
 import numpy as np
 import pytest
-import torch
 
 from learning import checkpoint, evaluate, train
 from learning.symbols import encode
-from learning_fixtures import make_transitions, write_dataset
-
-FAST = ["--batch-size", "64", "--hidden", "32", "--no-progress", "--threads", "1"]
-
-
-@pytest.fixture(scope="module")
-def data_dir(tmp_path_factory):
-    return write_dataset(make_transitions(30, 4, (2, 3), seed=11), tmp_path_factory.mktemp("d") / "syn")
+from helpers.training import FAST, load_state, same_weights
+from helpers.transitions import make_transitions, write_dataset
 
 
 def _train(data_dir, out, *extra):
     return train.run_argv(["--data", str(data_dir), "--out", str(out), *FAST, *extra])
 
 
-def _state(path):
-    return torch.load(path, weights_only=True)["model"]
-
-
-def _same(a, b):
-    return a.keys() == b.keys() and all(torch.equal(a[k], b[k]) for k in a)
-
-
 def test_same_seed_same_weights(data_dir, tmp_path):
     _train(data_dir, tmp_path / "a", "--epochs", "2", "--seed", "3")
     _train(data_dir, tmp_path / "b", "--epochs", "2", "--seed", "3")
     _train(data_dir, tmp_path / "c", "--epochs", "2", "--seed", "4")
-    a, b, c = (_state(tmp_path / x / "last.pt") for x in "abc")
-    assert _same(a, b)
-    assert not _same(a, c)
+    a, b, c = (load_state(tmp_path / x / "last.pt") for x in "abc")
+    assert same_weights(a, b)
+    assert not same_weights(a, c)
 
 
 def test_resume_continues_exactly(data_dir, tmp_path):
@@ -48,7 +33,7 @@ def test_resume_continues_exactly(data_dir, tmp_path):
     assert len(open(tmp_path / "part" / "metrics.jsonl").readlines()) == 1
     summary = _train(data_dir, tmp_path / "part", "--epochs", "3", "--resume")
     assert summary["finished"] and summary["epochs"] == 3
-    assert _same(_state(tmp_path / "full" / "last.pt"), _state(tmp_path / "part" / "last.pt"))
+    assert same_weights(load_state(tmp_path / "full" / "last.pt"), load_state(tmp_path / "part" / "last.pt"))
     rows = [json.loads(l) for l in open(tmp_path / "part" / "metrics.jsonl")]
     assert [r["epoch"] for r in rows] == [1, 2, 3]
     with pytest.raises(SystemExit, match="relational"):  # resuming as another model kind

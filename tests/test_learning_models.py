@@ -8,7 +8,8 @@ from learning.features import STATE_ORIGIN_XY, action_rows, object_inputs
 from learning.metrics import chains, masked_mse, sequence_errors
 from learning.models import KINDS, build_model, gumbel_sigmoid, init_weights, make_config
 from learning.symbols import bits_to_codes, encode
-from learning_fixtures import make_transitions
+from helpers.training import random_batch
+from helpers.transitions import make_transitions
 
 torch.set_num_threads(1)  # robust when the machine is busy
 
@@ -18,22 +19,6 @@ def _model(kind, seed=0, **kw):
     return init_weights(m, torch.Generator().manual_seed(seed)).eval()
 
 
-def _batch(B=6, N=4, seed=0):
-    """Random raw features, some samples with padded slots; action on real objects."""
-    g = torch.Generator().manual_seed(seed)
-    obj = torch.rand(B, N, 9, generator=g)
-    obj[..., 0] = (obj[..., 0] > 0.5).float()
-    obj[..., 1] = 1 - obj[..., 0]
-    counts = torch.randint(2, N + 1, (B,), generator=g)
-    mask = torch.arange(N)[None] < counts[:, None]  # (B, N)
-    obj = obj * mask[..., None]
-    grasp = (torch.rand(B, generator=g) * counts).long()
-    target = (grasp + 1 + (torch.rand(B, generator=g) * (counts - 1)).long()) % counts
-    offs = torch.randint(-1, 2, (B, 2), generator=g)
-    action = torch.stack([grasp, offs[:, 0], target, offs[:, 1]], dim=1)
-    return obj, mask, action
-
-
 VARIANTS = [("relational", {}), ("relational", {"relation": "pairwise"}),
             ("deepsym", {}), ("attentive", {})]
 
@@ -41,7 +26,7 @@ VARIANTS = [("relational", {}), ("relational", {"relation": "pairwise"}),
 @pytest.mark.parametrize("kind,extra", VARIANTS)
 def test_shapes_and_padded_rows(kind, extra):
     model = _model(kind, **extra)
-    obj, mask, action = _batch()
+    obj, mask, action = random_batch()
     out = model(obj, mask, action)
     assert out.shape == (6, 4, 6)
     pred = model.predict(obj, mask, action)
@@ -51,7 +36,7 @@ def test_shapes_and_padded_rows(kind, extra):
 @pytest.mark.parametrize("kind,extra", VARIANTS)
 def test_padded_objects_change_nothing(kind, extra):
     model = _model(kind, **extra)
-    obj, mask, action = _batch()
+    obj, mask, action = random_batch()
     ref = model.predict(obj, mask, action)
     garbage = obj.clone()
     garbage[~mask] = 7.0  # whatever sits in padded rows must not matter
@@ -67,7 +52,7 @@ def test_padded_objects_change_nothing(kind, extra):
                                             ("state", "pairwise")])
 def test_relational_permutation_equivariance(frame, relation):
     model = _model("relational", frame=frame, relation=relation)
-    obj, mask, action = _batch(B=5, N=4, seed=3)
+    obj, mask, action = random_batch(B=5, N=4, seed=3)
     mask[:] = True
     perm = torch.tensor([2, 0, 3, 1])
     inv = torch.argsort(perm)
@@ -84,7 +69,7 @@ def test_relational_permutation_equivariance(frame, relation):
 def test_pairwise_relation_of_untouched_pair_ignores_third_object():
     """With pair heads, moving object 2 leaves the relations between objects 0 and 1 as they were."""
     model = _model("relational", relation="pairwise")
-    obj, mask, _ = _batch(B=4, N=3, seed=5)
+    obj, mask, _ = random_batch(B=4, N=3, seed=5)
     mask[:] = True
     _, rels = encode(model, obj, mask)
     moved = obj.clone()
@@ -98,7 +83,7 @@ def test_pairwise_relation_of_untouched_pair_ignores_third_object():
 def test_encode_is_deterministic_and_masks_padding():
     model = _model("relational")
     model.train()  # encode must not depend on the mode it finds the model in
-    obj, mask, action = _batch(B=8, seed=5)
+    obj, mask, action = random_batch(B=8, seed=5)
     b1, r1 = encode(model, obj, mask)
     b2, r2 = encode(model, obj.numpy(), mask.numpy())
     assert b1.dtype == bool and r1.dtype == bool
@@ -114,7 +99,7 @@ def test_encode_is_deterministic_and_masks_padding():
 
 
 def test_encode_rules():
-    obj, mask, action = _batch()
+    obj, mask, action = random_batch()
     with pytest.raises(ValueError, match="paper"):
         encode(_model("relational", frame="paper"), obj, mask)
     with pytest.raises(ValueError, match="DeepSym"):
@@ -136,7 +121,7 @@ def test_gumbel_hard_and_soft():
     assert (cold - 0.5).abs().mean() > (soft - 0.5).abs().mean()  # tau sharpens
     assert torch.equal(gumbel_sigmoid(logits, 1.0, True, False), (logits > 0).float())
     # the config flags change the model's behaviour in training
-    obj, mask, action = _batch()
+    obj, mask, action = random_batch()
     outs = []
     for hard_flag in (True, False):
         m = _model("relational", hard=hard_flag).train()
@@ -145,7 +130,7 @@ def test_gumbel_hard_and_soft():
 
 
 def test_features_frames():
-    obj, mask, action = _batch(B=4, seed=2)
+    obj, mask, action = random_batch(B=4, seed=2)
     obj[..., 8] = -obj[..., 8]  # negative qw: canonicalised
     st = object_inputs(obj, mask, action, "state")
     origin = torch.tensor(STATE_ORIGIN_XY)
@@ -171,7 +156,7 @@ def test_features_frames():
 
 def test_deepsym_slots_order():
     model = _model("deepsym", n_max=5)
-    obj, mask, action = _batch(B=6, N=4)
+    obj, mask, action = random_batch(B=6, N=4)
     slots, perm = model._slots(obj, mask, action)
     x = model.inputs(obj, mask, action)
     b = torch.arange(6)
@@ -258,7 +243,7 @@ def test_checkpoint_rebuilds_model(tmp_path, kind):
     path = tmp_path / "m.pt"
     checkpoint.save(path, model, epoch=3)
     loaded, meta = checkpoint.load_model(path)
-    obj, mask, action = _batch()
+    obj, mask, action = random_batch()
     assert torch.equal(loaded.predict(obj, mask, action), model.predict(obj, mask, action))
     assert meta["epoch"] == 3 and meta["model_config"]["kind"] == kind
     with pytest.raises(checkpoint.CheckpointError, match="not"):

@@ -10,7 +10,7 @@ import shutil
 import pytest
 
 from learning import evaluate, export, train
-from learning_fixtures import make_transitions, write_dataset
+from helpers.transitions import make_transitions, write_dataset
 from planning import goals, solve
 from symbolic import extract
 from symbolic.operators import OperatorSet

@@ -4,7 +4,7 @@ import json
 import pytest
 
 from benchmarks import symbol_training as st
-from learning_fixtures import make_transitions, write_dataset
+from helpers.transitions import make_transitions, write_dataset
 
 FAST = "--hidden=32,--batch-size=64"
 

@@ -9,7 +9,7 @@ import pytest
 from symbolic.dataset import SymbolicDataset
 from symbolic.operators import (TABLE_R, LearnConfig, OperatorSet, action_kinds, apply_operators,
                                 exact_match, learn_operators)
-from tests.test_symbolic_blocksworld import Blocks, _goal_literals
+from helpers.blocks import Blocks, goal_literals
 
 
 def put_down(state: Blocks, x: int) -> Blocks:
@@ -93,7 +93,7 @@ def test_fast_downward_solves_the_sussman_anomaly_with_put_down(world):
     start = Blocks([[0, 2], [1]], long_, lift_subtower=False)  # o2 on o0, o1 on the table
     goal = Blocks([[2, 1, 0]], long_, lift_subtower=False)  # o1 on o2, o0 on o1
     names = ["o0", "o1", "o2"]
-    res = solve(make_problem(ops, names, *start.symbols(1), _goal_literals(goal, names)), "fast-downward", 60)
+    res = solve(make_problem(ops, names, *start.symbols(1), goal_literals(goal, names)), "fast-downward", 60)
     assert res.status == "solved", res.message
     state = start
     for x, g, y, r in plan_to_actions(ops, res, names):

@@ -15,15 +15,10 @@ import pytest
 import torch
 
 from learning import checkpoint, train
-from learning_fixtures import make_transitions, write_dataset
+from helpers.training import FAST, load_state, same_weights
+from helpers.transitions import make_transitions, write_dataset
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-FAST = ["--batch-size", "64", "--hidden", "32", "--no-progress", "--threads", "1"]
-
-
-@pytest.fixture(scope="module")
-def data_dir(tmp_path_factory):
-    return write_dataset(make_transitions(30, 4, (2, 3), seed=11), tmp_path_factory.mktemp("d") / "syn")
 
 
 @pytest.fixture(scope="module")
@@ -68,14 +63,6 @@ def _snapshot(folder):
 
 def _epochs(run):
     return [json.loads(l)["epoch"] for l in open(os.path.join(run, "metrics.jsonl")) if l.strip()]
-
-
-def _weights(path):
-    return torch.load(path, weights_only=True)["model"]
-
-
-def _same(a, b):
-    return a.keys() == b.keys() and all(torch.equal(a[k], b[k]) for k in a)
 
 
 # ---- 1. finished work is never overwritten ------------------------------------------------
@@ -140,7 +127,7 @@ def test_copied_run_resumes_in_place_with_its_own_settings(data_dir, tmp_path):
     assert cfg["train"]["threads"] == 1 and _epochs(b) == [1, 2]
     assert checkpoint.load(b / "last.pt")["train_config"]["out"] == str(b)
     _train(data_dir, full, "--epochs", "2", "--lr", "0.002", "--bits", "3")
-    assert _same(_weights(b / "last.pt"), _weights(full / "last.pt"))
+    assert same_weights(load_state(b / "last.pt"), load_state(full / "last.pt"))
 
 
 def test_resume_refuses_changed_settings(data_dir, other_dir, tmp_path, capsys):
@@ -216,7 +203,7 @@ def test_metrics_row_is_on_disk_before_its_checkpoint(data_dir, tmp_path, monkey
     summary = _train(data_dir, run, "--epochs", "3", "--resume")
     assert summary["epochs"] == 3 and _epochs(run) == [1, 2, 3]
     _train(data_dir, full, "--epochs", "3")
-    assert _same(_weights(run / "last.pt"), _weights(full / "last.pt"))
+    assert same_weights(load_state(run / "last.pt"), load_state(full / "last.pt"))
     rows = [json.loads(l) for l in open(run / "metrics.jsonl")]
     assert [r["val_error_cm"] for r in rows] == [json.loads(l)["val_error_cm"] for l in open(full / "metrics.jsonl")]
 
@@ -278,7 +265,7 @@ def test_ctrl_c_is_one_line_exit_130_and_resume_completes(data_dir, tmp_path, ca
     summary = _train(data_dir, run, "--epochs", "3", "--resume")
     assert summary["finished"] and _epochs(run) == [1, 2, 3]
     _train(data_dir, full, "--epochs", "3")
-    assert _same(_weights(run / "last.pt"), _weights(full / "last.pt"))
+    assert same_weights(load_state(run / "last.pt"), load_state(full / "last.pt"))
 
 
 def test_ctrl_c_from_the_shell(data_dir, tmp_path):

@@ -10,9 +10,8 @@ from learning.models import build_model, init_weights, make_config
 from learning.symbols import encode
 from learning.train import batch_loss
 from learning.transition import transition_loss
-from learning_fixtures import make_transitions, write_dataset
-from test_learning_cli import FAST, _same, _state
-from test_learning_models import _batch
+from helpers.training import FAST, load_state, random_batch, same_weights
+from helpers.transitions import make_transitions
 
 
 def _model(seed=0, **kw):
@@ -22,7 +21,7 @@ def _model(seed=0, **kw):
 
 def test_transition_head_ignores_padded_objects():
     model = _model()
-    obj, mask, action = _batch()
+    obj, mask, action = random_batch()
     z, A = model.sample_symbols(obj, mask, action)
     bits, rel = model.transition_logits(z, A, mask, action)  # (B, N, nb), (B, H, N, N)
     wide_obj = torch.cat([obj, torch.full((6, 2, 9), 5.0)], dim=1)
@@ -68,11 +67,6 @@ def test_joint_training_makes_post_symbols_predictable():
     assert ((bits > 0).float() == z_post)[d.mask].float().mean() > 0.9
 
 
-@pytest.fixture(scope="module")
-def data_dir(tmp_path_factory):
-    return write_dataset(make_transitions(30, 4, (2, 3), seed=11), tmp_path_factory.mktemp("d") / "syn")
-
-
 def test_cli_trains_resumes_and_checkpoint_rebuilds(data_dir, tmp_path):
     base = ["--data", str(data_dir), *FAST, "--relation", "pairwise", "--symbolic-weight", "0.5"]
     train.run_argv([*base, "--out", str(tmp_path / "full"), "--epochs", "2"])
@@ -80,7 +74,7 @@ def test_cli_trains_resumes_and_checkpoint_rebuilds(data_dir, tmp_path):
     assert all(r["transition_loss"] > 0 for r in rows)
     train.run_argv([*base, "--out", str(tmp_path / "part"), "--epochs", "2", "--stop-after", "1"])
     train.run_argv([*base, "--out", str(tmp_path / "part"), "--epochs", "2", "--resume"])
-    assert _same(_state(tmp_path / "full" / "last.pt"), _state(tmp_path / "part" / "last.pt"))
+    assert same_weights(load_state(tmp_path / "full" / "last.pt"), load_state(tmp_path / "part" / "last.pt"))
     model, _ = checkpoint.load_model(str(tmp_path / "full" / "model.pt"))
     assert model.config.transition and hasattr(model, "transition")
     d = dataio.load([str(data_dir)])

@@ -11,16 +11,17 @@ The rule is a toy blocks world with exact bookkeeping, learnable from positions 
 Sequences are consistent: obj_pre[step + 1] == obj_post[step] within an episode, and
 obj_post = obj_pre + lift + release + carry for the lifted blocks.
 
-`write_dataset` stores the data where the learning CLIs can read it: through
-`perception.dataset`'s writer when it has one, else as `transitions.npz` + `meta.json`.
+`write_dataset` stores the data where the learning CLIs can read it, through
+`perception.dataset`'s shard writer.
 """
 from __future__ import annotations
 
-import json
 import os
 from types import SimpleNamespace
 
 import numpy as np
+
+from perception import dataset as pds
 
 FEATURES = ("short", "long", "x", "y", "z", "qx", "qy", "qz", "qw")
 TABLE_TOP = 0.62
@@ -130,21 +131,11 @@ def make_transitions(n_episodes: int = 40, steps: int = 5, n_objects=(2, 3), see
 
 def write_dataset(data, path, check: bool = True) -> str:
     """Save `data` so that `learning.data.load(path)` reads it back: in perception's on-disk
-    format (one shard per object count, perception.dataset.write_shard / write_meta) when
-    perception is importable, else as plain `transitions.npz` + `meta.json`.
+    format (one shard per object count, perception.dataset.write_shard / write_meta).
     check=False writes the arrays as they are (to test how readers reject bad shards)."""
     path = os.fspath(path)
     os.makedirs(path, exist_ok=True)
-    try:
-        from perception import dataset as pds
-    except ImportError:
-        pds = None
     arrays = {k: v for k, v in vars(data).items() if isinstance(v, np.ndarray)}
-    if pds is None or not hasattr(pds, "write_shard"):
-        np.savez(os.path.join(path, "transitions.npz"), **arrays)
-        with open(os.path.join(path, "meta.json"), "w") as f:
-            json.dump(data.meta, f)
-        return path
     counts = data.mask.sum(1)
     shards = []
     for index, n in enumerate(sorted(set(counts.tolist()))):

@@ -1,0 +1,1 @@
+"""Helper code shared by several test files (see tests/conftest.py)."""
