@@ -115,7 +115,14 @@ def test_meta_json(reference):
     assert [s["file"] for s in meta["shards"]] == [f"n{n}/shard_0000{i}.npz" for n in (2, 3) for i in range(3)]
     stats = meta["stats"]["total"]
     assert stats["samples"] == 24 and stats["interactions"] == 24 + stats["dropped"]
-    assert 0 <= stats["grasp_success_rate"] <= 1 and 0 <= stats["ride_along_fraction"] <= 1
+    # the rates are the stored data's: grasps that held; samples where a non-grasped block rose
+    d = ds.load(reference)
+    assert stats["grasp_success_rate"] == pytest.approx(d.grasp_ok.mean())
+    others = d.mask.copy()
+    others[np.arange(len(d)), d.action[:, 0]] = False
+    rode = ((d.effect[:, :, 2] > 0.5 * WorldConfig().lift_height) & others).any(1)
+    assert stats["ride_along_fraction"] == pytest.approx(rode.mean())
+    assert 0 < stats["grasp_success_rate"] < 1  # 24 random actions: some grasps miss, most hold
     assert sum(stats["tallest_stack"].values()) == 24
     assert stats["interactions_per_s_per_worker"] > 0
     assert set(meta["stats"]["per_objects"]) == {"2", "3"}

@@ -4,6 +4,7 @@ import json
 import os
 import subprocess
 import sys
+from types import SimpleNamespace
 
 import numpy as np
 import pytest
@@ -79,9 +80,16 @@ def test_baselines_through_the_clis(data_dir, tmp_path, kind):
     assert np.isfinite(res["effect"]["sum_cm"]) and res["frame"] == "paper"
 
 
-def test_time_budget_stops(data_dir, tmp_path):
+def test_time_budget_stops(data_dir, tmp_path, monkeypatch):
+    # a clock that ticks 0.1 s per reading: the run's course does not depend on this machine's speed
+    clock = iter(0.1 * i for i in range(10**6))
+    monkeypatch.setattr(train, "time", SimpleNamespace(perf_counter=lambda: next(clock)))
     summary = _train(data_dir, tmp_path / "t", "--time-budget", "0.5")
-    assert summary["finished"] and summary["wall_s"] < 5
+    rows = [json.loads(l) for l in open(tmp_path / "t" / "metrics.jsonl")]
+    # it trains until the budget is spent, then stops: no epoch begins after that
+    assert summary["finished"] and summary["epochs"] == len(rows) >= 1
+    assert summary["wall_s"] == pytest.approx(rows[-1]["wall_s"], abs=1e-3) and rows[-1]["wall_s"] >= 0.5
+    assert all(r["wall_s"] < 0.5 for r in rows[:-1])
 
 
 def _one_line_error(capsys, fn, argv, match, code=None):

@@ -24,9 +24,24 @@ def test_collect_train_extract_solve(tmp_path):
     summary = train.run_argv(["--data", str(data), "--model", "relational", "--seed", "0", "--epochs", "15",
                               "--out", str(run), "--no-progress"])
     assert summary["epochs"] == 15 and (run / "model.pt").is_file()
-    evaluate.run_argv(["--run", str(run), "--data", str(data), "--no-plots"])
+    returned = evaluate.run_argv(["--run", str(run), "--data", str(data), "--no-plots"])
     metrics = json.loads((run / "eval" / "metrics.json").read_text())
-    assert json.dumps(metrics)  # written and parseable
+    assert metrics == json.loads(json.dumps(returned))  # the file is what evaluate returned
+    # of this run's best checkpoint (model.pt), on the test split of both object counts
+    assert metrics["run"] == str(run) and metrics["split"] == "test" and metrics["model_kind"] == "relational"
+    assert metrics["epoch"] == summary["best_epoch"]
+    effect, by_n = metrics["effect"], metrics["effect_by_objects"]
+    assert len(effect["names"]) == len(effect["per_dim_cm"]) == 6
+    assert effect["sum_cm"] == pytest.approx(sum(effect["per_dim_cm"]))
+    assert set(by_n) == {"2", "3"} and sum(v["n_samples"] for v in by_n.values()) == effect["n_samples"] > 0
+    assert effect["n_objects"] == 2 * by_n["2"]["n_samples"] + 3 * by_n["3"]["n_samples"]
+    symbols = metrics["symbols"]
+    assert sum(symbols["codes"].values()) == symbols["n_objects"] == effect["n_objects"]
+    assert len(symbols["bit_on_rate"]) == symbols["n_bits"]
+    # one action ahead, the trained model predicts the effects better than "nothing moves"
+    sequence = metrics["sequence"]
+    assert sequence["k"][0] == 1 and sequence["n_chains"][0] == effect["n_samples"]
+    assert sequence["model"][0] < sequence["no_motion"][0]
 
     assert extract.main(["--run", str(run), "--data", str(data), "--out", str(domain), "--no-progress",
                          "--max-depth", "4", "--min-support", "20"]) == 0
@@ -34,7 +49,14 @@ def test_collect_train_extract_solve(tmp_path):
 
     code = solve.main(["--run", str(run), "--domain", str(domain), "--objects", "3", "--seed", "1",
                        "--goal", "o2 o0", "--execute", "--timeout", "60", "--out", str(plans)])
-    assert code in (solve.EXIT_REACHED, solve.EXIT_NO_PLAN, solve.EXIT_PLANNER, solve.EXIT_NOT_REACHED)
     report = json.loads((plans / "report.json").read_text())
-    assert report["towers"] == [["o2", "o0"]] and "success" in report
+    # a small learned domain may reach the goal, find no plan, or execute plans that do not
+    # reach it; the planner itself must not fail (exit 4), and the code is the report's status
+    expected = {"reached": solve.EXIT_REACHED, "no-plan": solve.EXIT_NO_PLAN, "not-reached": solve.EXIT_NOT_REACHED}
+    assert report["status"] in expected, report["message"]
+    assert code == expected[report["status"]]
+    assert report["towers"] == [["o2", "o0"]] and report["success"] is (code == solve.EXIT_REACHED)
+    if report["status"] != "no-plan":
+        assert report["plans"] and len(report["planning_seconds"]) == report["replans"] + 1
+        assert all(step["action"] and isinstance(step["grasp_ok"], bool) for step in report["steps"])
     assert (plans / "problem.pddl").read_text().startswith("(define")

@@ -192,14 +192,16 @@ def test_sigterm_is_ctrl_c_and_the_default_comes_back(capsys):
 
     from common import cli
 
+    slept = []
+
     def call():
         os.kill(os.getpid(), signal.SIGTERM)
-        time.sleep(5)  # interrupted at once
+        time.sleep(5)  # interrupted at once: the next line never runs
+        slept.append(True)
         return 0
 
-    t0 = time.perf_counter()
     assert cli.exit_code("probe", call) == 130
-    assert time.perf_counter() - t0 < 4
+    assert not slept
     _one_line(capsys, "probe: interrupted")
     assert signal.getsignal(signal.SIGTERM) is signal.SIG_DFL
 

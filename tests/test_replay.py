@@ -68,7 +68,15 @@ def test_replay_of_collected_transitions_resumes_from_cache(tmp_path, monkeypatc
     d = load(str(data))
     for row in r["rows"]:
         assert row["transitions"] == 3 and row["learned"]["replays"] == 6
-        assert 0.0 <= row["learned"]["mode_share"] <= 1.0
+        for fig in (row["learned"], row["truth"]):
+            # 3 outcomes per transition (recorded + 2 replays): the most common is 1/3 to all of them
+            assert fig["transitions_counted"] == 3 and 1 / 3 <= fig["mode_share"] <= 1.0
+            assert (fig["all_agree"] == 1.0) == (fig["mode_share"] == 1.0)
+    # noise 0: replays start from the recorded poses of a deterministic simulator and end alike,
+    # in the true predicates and in the learned symbols
+    for fig in (r["rows"][0]["learned"], r["rows"][0]["truth"]):
+        assert fig["valid"] == fig["same_pre"] == 1.0
+        assert fig["agree"] == fig["mode_share"] == fig["all_agree"] == 1.0
     # the recorded pre-poses come back (within a millimetre after the settle), for some test transitions of d
     recorded = d.obj_pre[:, :2, 2:5]
     for s in range(3):

@@ -47,7 +47,15 @@ def test_quick_pipeline(tmp_path):
     domain = read_domain(out / "domain" / "domain.pddl")
     ops = json.loads((out / "domain" / "operators.json").read_text())["operators"]
     assert len(domain.actions) == len(ops) == summary["stages"]["extract"]["operators"] > 0
-    assert 0 < summary["stages"]["extract"]["heldout_exact_match"] <= 1
+    # its held-out exact match is the operators' on the transitions extract held out, recomputed
+    from symbolic.dataset import SymbolicDataset
+    from symbolic.evaluation import extraction_holdout, reproduced_holdout
+    from symbolic.operators import OperatorSet
+    n_symbols = SymbolicDataset.load(out / "domain" / "symbols.npz").n_samples
+    held, _ = extraction_holdout(out / "domain", n_symbols)
+    assert held is not None and len(held) == summary["stages"]["extract"]["heldout_samples"] > 0
+    recomputed = reproduced_holdout(OperatorSet.load(out / "domain" / "operators.json"), out / "domain", held)
+    assert recomputed["recomputed"] == recomputed["recorded"] == summary["stages"]["extract"]["heldout_exact_match"] > 0
 
     # 4 -> 5: the planning benchmark used that run and domain, for every object count
     planning = json.loads((out / "planning" / "planning.json").read_text())

@@ -17,8 +17,18 @@ def test_variants_are_scored_and_a_rerun_reuses_every_stage(tmp_path, capsys):
     assert st.main(argv) == 0, capsys.readouterr().err
     r = json.loads((tmp_path / "out" / "symbol_training.json").read_text())
     assert set(r["table"]) == {"paper-loss", "sym"}
+    raw = tmp_path / "out" / "raw" / "symbol_training"
     for name, row in r["table"].items():
-        assert set(row["exact"]) == {"2", "3"} and all(0 <= v <= 1 for v in row["exact"].values())
+        assert set(row["exact"]) == {"2", "3"}
+        for n in ("2", "3"):
+            # each seed's figure is its benchmarks.symbolic run's; the table gives their mean
+            scored = [json.loads((raw / name / f"seed{s}" / "bench" / "symbolic.json").read_text())["exact_match"]
+                      for s in row["seeds"]]
+            per_seed = [next(x for x in rows if str(x["objects"]) == n) for rows in scored]
+            assert row["exact_per_seed"][n] == [x["exact"] for x in per_seed]
+            assert row["exact"][n] == pytest.approx(sum(x["exact"] for x in per_seed) / len(per_seed))
+            # a sample matches exactly only when its bits and its relations both match
+            assert row["exact"][n] <= min(row["bits_exact"][n], row["rel_exact"][n]) + 1e-12
         assert row["effect_cm"] > 0 and row["operators"] >= 1
     assert r["table"]["paper-loss"]["seeds"] == [0] and r["table"]["sym"]["seeds"] == [0, 1]
     assert r["runs"]["sym"][0]["transition_loss"] > 0 and r["runs"]["paper-loss"][0]["transition_loss"] is None

@@ -160,7 +160,9 @@ def test_noisy_effects_give_probabilistic_outcomes(tmp_path):
     ops = learn_operators(noisy, LearnConfig())
     assert len(ops) > 0
     for op in ops.operators:
-        assert 0.5 < op.probability <= 1.0
+        # the operator's effects are its leaf's most common outcome, over the min_probability 0.5
+        assert op.probability == pytest.approx(op.outcomes[0].count / op.support)
+        assert op.probability == max(o.probability for o in op.outcomes) > 0.5
         if op.support >= 100:
             assert 0.8 < op.probability < 1.0  # about 0.9
         assert sum(o.probability for o in op.outcomes) == pytest.approx(1.0)
@@ -217,7 +219,6 @@ def _check_plan(ops, start, goal, res, names, n_heads=1):
 
 
 def test_fast_downward_solves_six_blocks_with_operators_from_three_block_data(classic_world):
-    pytest.importorskip("up_fast_downward")
     from planning.planner import solve
     from symbolic.pddl import make_problem
     _, ops = classic_world
@@ -233,7 +234,6 @@ def test_fast_downward_solves_six_blocks_with_operators_from_three_block_data(cl
 
 
 def test_pyperplan_solves_a_small_problem(classic_world, tmp_path):
-    pytest.importorskip("up_pyperplan")
     from planning.planner import solve
     from symbolic.pddl import make_problem, read_domain, write_domain
     _, ops = classic_world
@@ -254,7 +254,6 @@ def test_pyperplan_solves_a_small_problem(classic_world, tmp_path):
 def test_fast_downward_plans_with_lifted_sub_tower_effects(above_world):
     """The learned domain with forall ?z and forall ?z ?w effects passes Fast Downward's
     translator, and its plan (moving sub-towers) works in the simulator."""
-    pytest.importorskip("up_fast_downward")
     from planning.planner import solve
     from symbolic.pddl import make_problem
     _, _, ops = above_world
@@ -270,7 +269,6 @@ def test_fast_downward_plans_with_lifted_sub_tower_effects(above_world):
 
 
 def test_unreachable_goal_is_reported_unsolvable(classic_world):
-    pytest.importorskip("up_fast_downward")
     from planning.planner import solve
     from symbolic.pddl import make_problem
     _, ops = classic_world

@@ -145,9 +145,7 @@ def test_summary_statistics():
 # binarising with a real (untrained) model through learning/'s checkpoint and symbol function
 # ------------------------------------------------------------------------------------------
 def test_load_encoder_and_binarise_with_a_real_checkpoint(tmp_path):
-    pytest.importorskip("torch")
-    models = pytest.importorskip("learning.models")
-    checkpoint = pytest.importorskip("learning.checkpoint")
+    from learning import checkpoint, models
     from symbolic.extract import binarise, load_encoder
     model = models.build_model(models.make_config("relational", n_bits=3, n_heads=2, hidden=16))
     run = tmp_path / "run"
@@ -191,7 +189,6 @@ def test_hand_written_operators_load_predict_and_plan(tmp_path):
     domain = read_domain(write_domain(ops, tmp_path / "domain.pddl"))
     goal = ["(r0 a b)", "(r0 b c)", "(r0 c d)"]  # invert the tower onto d
     for planner in ("fast-downward", "pyperplan"):
-        pytest.importorskip({"fast-downward": "up_fast_downward", "pyperplan": "up_pyperplan"}[planner])
         res = solve(make_problem(domain, names, bits, rels, goal), planner, timeout=60)
         assert res.status == "solved", (planner, res.message)
         b, r = bits, rels

@@ -69,14 +69,13 @@ def test_lone_lift_effect_is_lift_height(world):
 def test_block_on_lifted_block_rides_along(world):
     positions = [(0.6, -0.2, Z + 0.025), (0.6, -0.2, Z + 0.075), (0.75, 0.2, Z + 0.025)]
     r = run(world, [SHORT, SHORT, SHORT], positions, Action(0, 0, 2, 0))
-    assert r.valid
-    if r.grasp_ok:
-        assert r.effect[1, 2] == pytest.approx(r.effect[0, 2], abs=0.01)
-        # the whole two-block tower now stands on block 2
-        assert predicates.on(r.post)[0, 2] and predicates.on(r.post)[1, 0]
-        assert predicates.levels(r.post).tolist() == [2, 3, 1]
-    else:  # allowed by the issue, but then nothing may have been lifted
-        assert r.effect[:, 2].max() < 0.01
+    assert r.valid and r.grasp_ok  # a centred grasp of a short block holds it
+    assert r.effect[0, 2] == pytest.approx(world.config.lift_height, abs=0.01)
+    assert r.effect[1, 2] == pytest.approx(r.effect[0, 2], abs=0.01)  # block 1 rode along
+    assert np.abs(r.effect[2]).max() < 0.005  # the target does not move
+    # the whole two-block tower now stands on block 2
+    assert predicates.on(r.post)[0, 2] and predicates.on(r.post)[1, 0]
+    assert predicates.levels(r.post).tolist() == [2, 3, 1]
 
 
 def test_long_held_at_its_end_topples_off_a_short_block(world):
