@@ -26,7 +26,7 @@ redoes everything.
 
 Defaults (full mode): 2, 3, 4 objects, 20000 samples each, 420 s of training, --min-support
 200, planning 2..6 objects with 20 problems each; OUT = runs/reproduce, and the summary is
-also copied to benchmarks/results/reproduce.{json,md}. --quick: 2 and 3 objects, 1500
+also copied to benchmarks/results/reproduce.{json,md}. --quick: 2 and 3 objects, 3000
 samples each, 300 epochs (deterministic), --min-support 20, planning 2 and 3 objects with 8
 problems each; OUT = runs/reproduce_quick, and the summary goes to
 benchmarks/results/reproduce_quick.{json,md} only with --write-results.

@@ -64,7 +64,9 @@ class ReproduceConfig:
 
 # The --quick preset: well under 10 minutes on 2 shared cores (about 2 minutes measured: collect
 # ~35-50 s, 300 epochs ~65 s at 1 thread, evaluate + extract ~3 s, 32 planning problems ~12 s).
-QUICK = dict(out="runs/reproduce_quick", objects=(2, 3), samples=1500, shard_size=750,
+# 3000 samples per count: with the fast mode's checked free-space moves (more lifts simulated,
+# more blocks ride along) 1500 gave a model whose operators reached 0 of 8 2-object goals
+QUICK = dict(out="runs/reproduce_quick", objects=(2, 3), samples=3000, shard_size=1500,
              epochs=300, time_budget=None, min_support=20, plan_objects=(2, 3), problems=8,
              timeout=20.0)
 

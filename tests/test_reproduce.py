@@ -1,6 +1,6 @@
 """benchmarks.reproduce: the quick pipeline end to end, and its bad-input handling.
 
-The quick run (2 and 3 objects, 1500 samples each, a few minutes on 2 cores) is part of the
+The quick run (2 and 3 objects, 3000 samples each, a few minutes on 2 cores) is part of the
 default suite: it checks that every stage's output feeds the next and that the learned
 domain plans and executes a non-trivial share of 2-object stacking problems.
 """
@@ -10,12 +10,12 @@ import json
 import pytest
 
 # Learned-domain physical success on the quick pipeline's 2-object problems (8 problems;
-# data seed 100). Measured on this machine (2 shared cores, torch 2.13 CPU, 1 thread):
-# 5/8 = 0.62 with model seed 0 (the default); 0.88 and 0.75 with model seeds 1 and 2 on the
-# same data (0.62 / 0.62 / 0.75 before planning.learned planned with the centred operators
-# first). The threshold leaves room for another machine's numerics (which act like another
-# model seed) but not for a broken pipeline: a domain with no operators stops at extract, and
-# one whose operators never reach a goal literal scores 0 (1/8 by luck).
+# data seed 100). Measured on this machine (2 shared cores, torch 2.13 CPU, 1 thread): 8/8
+# with model seed 0 (7/8 with 3 objects), 3000 samples per count. With 1500 (the preset
+# until the fast mode checked its free-space moves) it was 5/8, then 0/8 on the new physics.
+# The threshold leaves room for another machine's numerics (which act like another model
+# seed) but not for a broken pipeline: a domain with no operators stops at extract, and one
+# whose operators never reach a goal literal scores 0 (1/8 by luck).
 MIN_2_OBJECT_SUCCESS = 0.25  # 2 of 8 problems
 
 
