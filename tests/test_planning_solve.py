@@ -208,7 +208,7 @@ def test_ctrl_c_exits_130_and_leaves_no_partial_outputs(tmp_path, capsys, monkey
     assert solve.main(["--reference", "--objects", "3", "--goal", "o0 o1", "--execute", "--out", str(out)]) == 130
     err = capsys.readouterr().err.strip()
     assert "interrupted" in err and "\n" not in err
-    assert not any(out.iterdir())
+    assert not out.exists()  # the run made the folder: it goes with its partial outputs
 
 
 def test_solve_replans_as_often_as_execute_by_default():
