@@ -248,11 +248,11 @@ def _main(argv) -> int:
         print("error: --max-replans must be >= 0", file=sys.stderr)
         return 2
     raw.parent.mkdir(parents=True, exist_ok=True)  # only once every argument is checked: bad input writes nothing
-    noise = f"|noise={args.obs_noise:g}mm" if args.obs_noise else ""
-    noise += f"|replans={args.max_replans}"
-    noise += f"|memory={args.failure_memory}"
-    model_id = "|".join(learned_paths + (args.actions,)) + noise if learned_paths else ""
-    tag = lambda d: model_id if d == "learned" else "reference" + noise  # noqa: E731
+    # the options a finished row was made with: it counts only for the same ones
+    options_tag = f"|noise={args.obs_noise:g}mm" if args.obs_noise else ""
+    options_tag += f"|replans={args.max_replans}|memory={args.failure_memory}"
+    model_id = "|".join(learned_paths + (args.actions,)) + options_tag if learned_paths else ""
+    tag = lambda d: model_id if d == "learned" else "reference" + options_tag  # noqa: E731
     done = {}
     if raw.exists():
         for line in raw.read_text().splitlines():

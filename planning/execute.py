@@ -188,14 +188,14 @@ def run(world: TabletopWorld, adapter, goal, goal_features: np.ndarray | None = 
                                            sorted(predicted), sorted(observed), match, still_valid))
             if on_step is not None:
                 on_step(world)
-            if not still_valid and failure_memory == "state":
-                failed.setdefault(before, set()).add((step[0], tuple(step[1])))
-            if not still_valid and failure_memory == "context":
-                ctx = dict(local_context(problem, set(before), step[1]))
-                key = (step[0], tuple(step[1]))
-                seen = in_context.get(key)
-                in_context[key] = ctx if seen is None else {a: v for a, v in seen.items() if ctx.get(a) == v}
             if not still_valid:
+                key = (step[0], tuple(step[1]))
+                if failure_memory == "state":
+                    failed.setdefault(before, set()).add(key)
+                elif failure_memory == "context":
+                    ctx = dict(local_context(problem, set(before), step[1]))
+                    seen = in_context.get(key)
+                    in_context[key] = ctx if seen is None else {a: v for a, v in seen.items() if ctx.get(a) == v}
                 mismatch = True
                 break
         if table_full or not mismatch or executed >= max_steps or attempt == max_replans:

@@ -189,16 +189,18 @@ def atom_string(fluent_exp) -> str:
     return f"{fluent_exp.fluent().name}({args})"
 
 
-def true_atoms(state, problem: up.Problem) -> set[str]:
-    """Every ground boolean fluent true in a simulator state, as 'name(a, b)' strings."""
-    atoms = set()
+def ground_atoms(problem: up.Problem):
+    """Every ground boolean fluent of `problem`: (fluent expression, its objects' names)."""
     for fluent in problem.fluents:
         domains = [list(problem.objects(p.type)) for p in fluent.signature]
         for combo in itertools.product(*domains):
-            fluent_exp = fluent(*combo)
-            if state.get_value(fluent_exp).bool_constant_value():
-                atoms.add(atom_string(fluent_exp))
-    return atoms
+            yield fluent(*combo), [o.name for o in combo]
+
+
+def true_atoms(state, problem: up.Problem) -> set[str]:
+    """Every ground boolean fluent true in a simulator state, as 'name(a, b)' strings."""
+    return {atom_string(exp) for exp, _ in ground_atoms(problem)
+            if state.get_value(exp).bool_constant_value()}
 
 
 def _apply_steps(sim, problem: up.Problem, steps):
@@ -252,15 +254,8 @@ def local_context(problem: up.Problem, atoms: set[str], args) -> tuple[tuple[str
     """Every ground atom of `problem`'s fluents that names one of `args`, with its truth in
     `atoms` ('name(a, b)' strings): what an action on those objects sees of the state."""
     args = set(args)
-    out = []
-    for fluent in problem.fluents:
-        domains = [list(problem.objects(p.type)) for p in fluent.signature]
-        for combo in itertools.product(*domains):
-            names = [o.name for o in combo]
-            if args & set(names):
-                text = f"{fluent.name}({', '.join(names)})"
-                out.append((text, text in atoms))
-    return tuple(sorted(out))
+    texts = [atom_string(exp) for exp, names in ground_atoms(problem) if args & set(names)]
+    return tuple(sorted((text, text in atoms) for text in texts))
 
 
 def forbid(problem: up.Problem, steps) -> up.Problem:

@@ -18,6 +18,7 @@ import numpy as np
 import pytest
 
 from perception import collect as col
+from tests.helpers.interrupt import interrupt_after_first_shard
 from perception import dataset as ds
 from perception.world import MAX_OBJECTS, WorldConfig
 
@@ -168,18 +169,8 @@ def test_resume_adopts_a_shard_meta_did_not_record(reference, tmp_path):
 def test_ctrl_c_keeps_finished_shards_and_resume_completes(reference, tmp_path):
     out = tmp_path / "data"
     cmd = [sys.executable, "-m", "perception.collect", *ARGS, "--out", str(out), "--workers", "2"]
-    # A shell that runs the suite in the background starts it with SIGINT ignored, and Python
-    # keeps an inherited SIG_IGN: restore the default so that Ctrl-C reaches the collection.
-    proc = subprocess.Popen(cmd, cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
-                            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
-    deadline = time.monotonic() + 60
-    while time.monotonic() < deadline and proc.poll() is None:
-        if os.path.isdir(out / "n2") and any(f.endswith(".npz") for f in os.listdir(out / "n2")):
-            break
-        time.sleep(0.02)
-    proc.send_signal(signal.SIGINT)
-    _, err = proc.communicate(timeout=60)
-    if proc.returncode == 0:  # the whole run finished before the signal: nothing to test
+    code, err = interrupt_after_first_shard(cmd, out, ROOT)
+    if code == 0:  # the whole run finished before the signal: nothing to test
         pytest.skip("collection finished before it could be interrupted")
     assert "interrupted" in err and "--resume" in err and "Traceback" not in err
     meta = json.loads((out / "meta.json").read_text())

@@ -13,14 +13,13 @@ import importlib.util
 import io
 import json
 import os
-import signal
-import subprocess
 import sys
 import time
 
 import pytest
 
 from perception import collect as col
+from tests.helpers.interrupt import interrupt_after_first_shard
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 HAVE_RAY = importlib.util.find_spec("ray") is not None
@@ -124,19 +123,11 @@ def test_ctrl_c_stops_a_ray_run_and_resume_completes(reference, tmp_path):
     out = tmp_path / "data"
     argv = [a if a != "40" else "200" for a in ARGS]  # 10 shards: time to interrupt
     cmd = [sys.executable, "-m", "perception.collect", *argv, "--out", str(out), "--workers", "2", "--backend", "ray"]
-    proc = subprocess.Popen(cmd, cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
-                            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
-    deadline = time.monotonic() + 120
-    while time.monotonic() < deadline and proc.poll() is None:
-        if os.path.isdir(out / "n2") and any(f.endswith(".npz") for f in os.listdir(out / "n2")):
-            break
-        time.sleep(0.02)
-    proc.send_signal(signal.SIGINT)
-    _, err = proc.communicate(timeout=60)
-    if proc.returncode == 0:
+    code, err = interrupt_after_first_shard(cmd, out, ROOT, wait_s=120)
+    if code == 0:
         pytest.skip("collection finished before it could be interrupted")
     lines = [l for l in err.splitlines() if not l.startswith("pybullet build time")]
-    assert proc.returncode == 130 and len(lines) == 1, err
+    assert code == 130 and len(lines) == 1, err
     assert "interrupted" in lines[0] and "--resume" in lines[0]
     meta = json.loads((out / "meta.json").read_text())
     assert meta["runs"][-1]["status"] == "interrupted"
