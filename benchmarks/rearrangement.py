@@ -76,32 +76,35 @@ _WORKER = {}
 
 
 def _init_worker(learned_paths, options, learned=None):
-    """A problem runner's state: its worlds and the learned pair (loaded here in a pool
-    worker; given by the main process when it runs the problems itself)."""
-    from perception.world import TabletopWorld
-
+    """A problem runner's state: the learned pair (loaded here in a pool worker; given by
+    the main process when it runs the problems itself) and the run options."""
     if learned is None and learned_paths is not None:
         learned = load_learned(*learned_paths)
-    _WORKER.update(learned=learned, options=options, worlds=(TabletopWorld(), TabletopWorld()))
+    _WORKER.update(learned=learned, options=options)
 
 
 def _run(task):
+    from perception.world import TabletopWorld
     from planning import goals
     from planning.episode import run_problem
 
     family, n, index, domain = task
     w = _WORKER
-    for attempt in range(20):  # goal towers that cannot stand (e.g. on a short block's edge) are drawn again
-        seed, scene, goal, goal_seed = problem(family, n, index, attempt)
-        if goal is None:
-            goal = goals.Goal(scene=_goal_scene(w["worlds"][0], family, scene, goal_seed))
-        try:
-            row = run_problem(w["worlds"], domain, scene, goal, seed, w["learned"] if domain == "learned" else None,
-                              **w["options"])
-            break
-        except goals.GoalError:
-            if attempt == 19:
-                raise
+    # fresh simulators for every problem (about a second to build): the physics engine keeps
+    # state across resets (contact caches, solver warm starts), so reused worlds made a row
+    # depend on which problems its worker had run before it
+    with TabletopWorld() as goal_world, TabletopWorld() as world:
+        for attempt in range(20):  # goal towers that cannot stand (e.g. on a short block's edge) are drawn again
+            seed, scene, goal, goal_seed = problem(family, n, index, attempt)
+            if goal is None:
+                goal = goals.Goal(scene=_goal_scene(goal_world, family, scene, goal_seed))
+            try:
+                row = run_problem((goal_world, world), domain, scene, goal, seed,
+                                  w["learned"] if domain == "learned" else None, **w["options"])
+                break
+            except goals.GoalError:
+                if attempt == 19:
+                    raise
     row.update(family=family, index=index, attempt=attempt)
     return row
 

@@ -54,13 +54,10 @@ import numpy as np
 
 from benchmarks.common import add_allow_dirty, check_out, command_line, git_head, machine, write_results
 from common.cli import Parser, exit_code
-from symbolic.evaluation import (InputError, check_domain_symbols, domain_size, encode_transitions,
-                                 exact_match_by_objects, extraction_holdout, match_rows, reproduced_holdout,
-                                 summarise_rows)
-from symbolic.evaluation import extraction_time  # noqa: F401 - part of this benchmark's API (tests)
+from symbolic.evaluation import (InputError, domain_size, encode_transitions, exact_match_by_objects, match_rows,
+                                 strict_holdout, summarise_rows)
 from symbolic.evaluation import fresh_transitions as collect_fresh
-from symbolic.grounding import BINARY, UNARY, ground_truth, grounding, stack_states
-from symbolic.grounding import score  # noqa: F401 - part of this benchmark's API (tests)
+from symbolic.grounding import BINARY, UNARY, ground_truth, grounding, heatmap, stack_states
 
 PROG = "benchmarks.symbolic"
 
@@ -172,39 +169,6 @@ def fresh_transitions(cfg: BenchConfig, data_meta: dict):
 # ------------------------------------------------------------------------------------------
 # Report
 # ------------------------------------------------------------------------------------------
-def heatmap(g: dict, path: str | Path) -> Path:
-    """Symbols x predicates: colour = signed MCC (negative: the symbol reads as the negation),
-    text = agreement (with a leading '¬' when negated)."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    panels = [(a, list(g[a]), list(next(iter(g[a].values())).keys()) if g[a] else []) for a in ("unary", "binary")]
-    panels = [p for p in panels if p[1]]
-    fig, axes = plt.subplots(1, len(panels), figsize=(4.2 * len(panels) + 1, 0.45 * max(len(p[1]) for p in panels) + 2),
-                             squeeze=False)
-    im = None
-    for ax, (arity, syms, preds) in zip(axes[0], panels):
-        m = np.array([[(-1 if g[arity][s][p]["negated"] else 1) * (g[arity][s][p]["mcc"] or 0.0) for p in preds]
-                      for s in syms])
-        im = ax.imshow(m, cmap="RdBu_r", vmin=-1, vmax=1, aspect="auto")
-        for i, s in enumerate(syms):
-            for j, p in enumerate(preds):
-                r = g[arity][s][p]
-                ax.text(j, i, ("¬" if r["negated"] else "") + f"{r['agreement']:.2f}", ha="center", va="center",
-                        fontsize=8, color="white" if abs(m[i, j]) > 0.6 else "black")
-        ax.set_xticks(range(len(preds)), preds, rotation=30, ha="right")
-        ax.set_yticks(range(len(syms)), syms)
-        ax.set_title(f"{arity} symbols")
-    fig.colorbar(im, ax=axes[0].tolist(), label="MCC (sign: symbol = predicate or its negation)")
-    fig.suptitle("Grounding: learned symbols vs ground-truth predicates (text: agreement)")
-    path = Path(path)
-    fig.savefig(path, dpi=110, bbox_inches="tight")
-    plt.close(fig)
-    return path
-
-
 def _pct(v) -> str:
     return "-" if v is None else f"{100 * v:.1f}%"
 
@@ -306,27 +270,9 @@ def run(cfg: BenchConfig, argv=None) -> dict:
     ds_test = encode_transitions(encode_fn, np_(data.obj_pre)[test], np_(data.obj_post)[test],
                                  np_(data.action)[test], np_(data.mask)[test], ops, cfg.batch_size, str(cfg.data))
     # which test transitions were also held out of operator learning
-    chk, stored = check_domain_symbols(domain_dir, ds_test, test, S)
-    ext_hold, ext_how = extraction_holdout(domain_dir, S)
-    strict = None
-    reproduced = None
-    if ext_hold is not None and chk.get("same"):
-        strict = np.isin(test, ext_hold)
-        reproduced = reproduced_holdout(ops, domain_dir, ext_hold)
-        strict_how = (f"the test-split transitions that symbolic.extract also kept out of operator learning "
-                      f"({ext_how}; the domain's symbols.npz equals this encoding, so it came from this model and "
-                      f"data; the extraction's held-out exact match recomputed on the reproduced share: "
-                      f"{_pct(reproduced['recomputed'])} over {reproduced['n']}, recorded {_pct(reproduced['recorded'])}).")
-        if reproduced["recorded"] is not None and abs(reproduced["recomputed"] - reproduced["recorded"]) > 1e-9:
-            notes.append("The reproduced extraction holdout does not give the extraction's recorded held-out exact "
-                         "match: the strict columns may include transitions the operators were fit on.")
-    elif ext_hold is None:
-        strict_how = f"not available ({ext_how})."
-    else:
-        strict_how = ("not available: the domain's symbols.npz does not match this model's encoding of this data "
-                      f"({chk.get('why', chk)}), so which transitions the operators saw is unknown.")
-        notes.append("The domain does not seem to come from this run and data (or the model code changed since "
-                     "the extraction): " + strict_how)
+    held = strict_holdout(ops, domain_dir, ds_test, test, S)
+    strict, chk, stored, reproduced, strict_how = (held[k] for k in ("mask", "check", "stored", "reproduced", "how"))
+    notes += held["notes"]
     run_cfg = {}
     try:
         run_cfg = json.loads((Path(cfg.run) / "config.json").read_text())

@@ -38,7 +38,9 @@ GOAL_MODES = ("adjacent", "relations", "relations+bits")
 # centred-first: the centred operators, then all (a hand-set preference); all / centred: one
 # set; cost: all operators, each costing symbolic.pddl.operator_cost (from its leaf's outcome
 # probability), and the planner minimises the plan's cost: a preference learned from data.
-ACTION_SETS = ("centred-first", "all", "centred", "cost")
+# centred-first-cost: centred-first with those costs in each set.
+ACTION_SETS = ("centred-first", "all", "centred", "cost", "centred-first-cost")
+COSTED = ("cost", "centred-first-cost")
 
 
 def centred_only(operators):
@@ -80,11 +82,11 @@ class LearnedAdapter:
             self.action_sets = [operators]
         elif actions == "centred":
             self.action_sets = [centred_only(operators)]  # raises when there is none
-        elif any((0, 0) in op.offsets for op in operators.operators):  # centred-first
+        elif any((0, 0) in op.offsets for op in operators.operators):  # centred-first(-cost)
             self.action_sets = [centred_only(operators), operators]
         else:  # centred-first without centred operators: all of them
             self.action_sets = [operators]
-        self.domains = [domain_problem(ops, costs=actions == "cost") for ops in self.action_sets]
+        self.domains = [domain_problem(ops, costs=actions in COSTED) for ops in self.action_sets]
         from planning.goals import Goal
 
         self.model, self.goal = model, Goal.of(goal)

@@ -7,8 +7,8 @@
 - ``symbolic.features``  the literals the trees split on, atom changes
 - ``symbolic.cart``      the CART tree (simplest split on ties, merged siblings)
 - ``symbolic.successor`` the successor function: ``predict`` / ``apply_operators`` / ``exact_match``
-- ``symbolic.evaluation`` scoring operators on held-out transitions (exact match, domain size)
-- ``symbolic.grounding``  learned symbols vs the simulator's predicates
+- ``symbolic.evaluation`` scoring operators on held-out transitions (exact match, domain size, strict holdout)
+- ``symbolic.grounding``  learned symbols vs the simulator's predicates (scores, heatmap)
 - ``symbolic.pddl``      unified-planning domain and problems, PDDL / PPDDL readers and writers
 - ``symbolic.extract``   ``python -m symbolic.extract``: model + data -> domain folder
 """

@@ -7,7 +7,8 @@
 - encoding transitions with a model, checked against the operators (``encode_transitions``);
 - which transitions symbolic.extract held out of operator learning (``extraction_holdout``,
   checked by ``reproduced_holdout``) and whether a domain's stored symbols come from this
-  model and data (``check_domain_symbols``);
+  model and data (``check_domain_symbols``), and from both the test-split transitions that
+  neither the model nor the operators saw (``strict_holdout``);
 - fresh transitions of scenes no model or operator saw (``fresh_transitions``).
 
 Bad input is an ``InputError`` with a one-line message.
@@ -223,6 +224,43 @@ def check_domain_symbols(domain_dir: Path, ds_test, test_idx: np.ndarray, n_samp
             & (sub.post_rel == ds_test.post_rel).all(axis=(1, 2, 3)) & (sub.action == ds_test.action).all(axis=1))
     frac = float(same.mean()) if same.size else float("nan")
     return {"checked": True, "same": bool(frac >= 0.999), "identical_fraction": frac}, sub
+
+
+def strict_holdout(ops, domain_dir: Path, ds_test, test_idx: np.ndarray, n_samples: int) -> dict:
+    """Which test-split transitions symbolic.extract also kept out of operator learning, so that
+    neither the model nor the operators saw them. Known only when the domain's symbols.npz
+    equals this encoding (``check_domain_symbols``: same model and data) and its config.json
+    records the holdout (``extraction_holdout``, checked by ``reproduced_holdout``).
+    -> {"mask": (T,) bool over the test split or None, "how": one sentence for the report,
+    "notes": warnings for the report, "check": the symbols check, "stored": the domain's
+    symbols of the test split or None, "reproduced": reproduced_holdout's dict or None}."""
+    chk, stored = check_domain_symbols(domain_dir, ds_test, test_idx, n_samples)
+    ext_hold, ext_how = extraction_holdout(domain_dir, n_samples)
+    notes = []
+    strict = None
+    reproduced = None
+    if ext_hold is not None and chk.get("same"):
+        strict = np.isin(test_idx, ext_hold)
+        reproduced = reproduced_holdout(ops, domain_dir, ext_hold)
+        strict_how = (f"the test-split transitions that symbolic.extract also kept out of operator learning "
+                      f"({ext_how}; the domain's symbols.npz equals this encoding, so it came from this model and "
+                      f"data; the extraction's held-out exact match recomputed on the reproduced share: "
+                      f"{_pct(reproduced['recomputed'])} over {reproduced['n']}, recorded {_pct(reproduced['recorded'])}).")
+        if reproduced["recorded"] is not None and abs(reproduced["recomputed"] - reproduced["recorded"]) > 1e-9:
+            notes.append("The reproduced extraction holdout does not give the extraction's recorded held-out exact "
+                         "match: the strict columns may include transitions the operators were fit on.")
+    elif ext_hold is None:
+        strict_how = f"not available ({ext_how})."
+    else:
+        strict_how = ("not available: the domain's symbols.npz does not match this model's encoding of this data "
+                      f"({chk.get('why', chk)}), so which transitions the operators saw is unknown.")
+        notes.append("The domain does not seem to come from this run and data (or the model code changed since "
+                     "the extraction): " + strict_how)
+    return {"mask": strict, "how": strict_how, "notes": notes, "check": chk, "stored": stored, "reproduced": reproduced}
+
+
+def _pct(v) -> str:
+    return "-" if v is None else f"{100 * v:.1f}%"
 
 
 def fresh_transitions(objects, samples: int, seed: int, folder: str | Path, workers: int = 1):

@@ -52,6 +52,7 @@ class ExtractConfig:
     merge_tolerance: float = 0.01
     exists_bit_features: bool = False
     exists_negated_features: bool = False
+    others_in_class: bool = False
     holdout: float = 0.1      # share of transitions kept out of learning to measure exact match
     batch_size: int = 4096
     seed: int = 0
@@ -181,11 +182,14 @@ def report_markdown(cfg: ExtractConfig, ds: SymbolicDataset, ops: OperatorSet,
              f"{st.get('train_exact_match', float('nan')):.4f}"
              + ("" if heldout is None else f"; held-out ({cfg.holdout:.0%}): {heldout:.4f}"),
              f"- per kind (training): {st.get('train_exact_match_per_kind', {})}", "",
-             "| operator | offsets | support | p | preconditions | effects | lifted effects |",
-             "|---|---|---|---|---|---|---|"]
+             "p: share of the leaf's transitions with its effects on ?x, ?y; exact: share of the "
+             "transitions it fires on whose whole post-state it predicts.", "",
+             "| operator | offsets | support | p | exact | preconditions | effects | lifted effects |",
+             "|---|---|---|---|---|---|---|---|"]
     for op in ops.operators:
         lines.append(f"| {op.name} | {' '.join(f'({g},{r})' for g, r in op.offsets)} | {op.support} "
-                     f"| {op.probability:.3f} | {' '.join(c.pddl() for c in op.preconditions)} "
+                     f"| {op.probability:.3f} | {'-' if op.reliability is None else f'{op.reliability:.3f}'} "
+                     f"| {' '.join(c.pddl() for c in op.preconditions)} "
                      f"| {' '.join(e.pddl() for e in op.effects)} | {len(op.lifted_effects)} |")
     return "\n".join(lines) + "\n"
 
@@ -211,7 +215,8 @@ def run(cfg: ExtractConfig) -> dict:
     lc = LearnConfig(max_depth=cfg.max_depth, min_support=cfg.min_support, min_gain=cfg.min_gain,
                      min_probability=cfg.min_probability,
                      exists_bit_features=cfg.exists_bit_features,
-                     exists_negated_features=cfg.exists_negated_features, merge_kinds=cfg.merge_kinds,
+                     exists_negated_features=cfg.exists_negated_features,
+                     others_in_class=cfg.others_in_class, merge_kinds=cfg.merge_kinds,
                      merge_tolerance=cfg.merge_tolerance, seed=cfg.seed)
     try:
         ops = learn_operators(train, lc, progress=cfg.progress)
@@ -262,6 +267,8 @@ def parse_args(argv=None) -> ExtractConfig:
                    help="also existential features with a bit of the other object")
     p.add_argument("--exists-negated-features", action="store_true",
                    help="also existential features with a negated relation (exists ?z: not r(?z, ?y))")
+    p.add_argument("--others-in-class", action="store_true",
+                   help="the operator trees' classes also say whether another object's atoms changed")
     p.add_argument("--holdout", type=float, default=d.holdout)
     p.add_argument("--batch-size", type=int, default=d.batch_size)
     p.add_argument("--seed", type=int, default=d.seed)
@@ -302,7 +309,8 @@ def parse_args(argv=None) -> ExtractConfig:
                          min_probability=a.min_probability, merge_kinds=not a.no_merge_kinds,
                          merge_tolerance=a.merge_tolerance,
                          exists_bit_features=a.exists_bit_features,
-                         exists_negated_features=a.exists_negated_features, holdout=a.holdout,
+                         exists_negated_features=a.exists_negated_features,
+                         others_in_class=a.others_in_class, holdout=a.holdout,
                          batch_size=a.batch_size, seed=a.seed, progress=not a.no_progress)
 
 

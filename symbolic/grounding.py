@@ -11,9 +11,12 @@ rates the oriented MCC can be negative: the agreement then comes from the base r
 
 ``truth_state`` writes the predicates as a symbolic state (bits and relations): the state a
 perfect encoder with those predicates would give. ``stack_states`` pads and concatenates
-states of sources with different object counts.
+states of sources with different object counts. ``heatmap`` draws ``grounding``'s scores as a
+PNG (symbols x predicates).
 """
 from __future__ import annotations
+
+from pathlib import Path
 
 import numpy as np
 
@@ -151,3 +154,36 @@ def stack_states(states) -> tuple:
     rel = np.concatenate([np.pad(x[3], [(0, 0), (0, 0), (0, N - x[3].shape[2]), (0, N - x[3].shape[3])])
                           for x in states])
     return obj, mask, bits, rel
+
+
+def heatmap(g: dict, path: str | Path) -> Path:
+    """Symbols x predicates: colour = signed MCC (negative: the symbol reads as the negation),
+    text = agreement (with a leading '¬' when negated)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    panels = [(a, list(g[a]), list(next(iter(g[a].values())).keys()) if g[a] else []) for a in ("unary", "binary")]
+    panels = [p for p in panels if p[1]]
+    fig, axes = plt.subplots(1, len(panels), figsize=(4.2 * len(panels) + 1, 0.45 * max(len(p[1]) for p in panels) + 2),
+                             squeeze=False)
+    im = None
+    for ax, (arity, syms, preds) in zip(axes[0], panels):
+        m = np.array([[(-1 if g[arity][s][p]["negated"] else 1) * (g[arity][s][p]["mcc"] or 0.0) for p in preds]
+                      for s in syms])
+        im = ax.imshow(m, cmap="RdBu_r", vmin=-1, vmax=1, aspect="auto")
+        for i, s in enumerate(syms):
+            for j, p in enumerate(preds):
+                r = g[arity][s][p]
+                ax.text(j, i, ("¬" if r["negated"] else "") + f"{r['agreement']:.2f}", ha="center", va="center",
+                        fontsize=8, color="white" if abs(m[i, j]) > 0.6 else "black")
+        ax.set_xticks(range(len(preds)), preds, rotation=30, ha="right")
+        ax.set_yticks(range(len(syms)), syms)
+        ax.set_title(f"{arity} symbols")
+    fig.colorbar(im, ax=axes[0].tolist(), label="MCC (sign: symbol = predicate or its negation)")
+    fig.suptitle("Grounding: learned symbols vs ground-truth predicates (text: agreement)")
+    path = Path(path)
+    fig.savefig(path, dpi=110, bbox_inches="tight")
+    plt.close(fig)
+    return path

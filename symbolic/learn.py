@@ -63,7 +63,7 @@ from .features import (atom_changes, bound_feature_specs, bound_literals, change
                        object_literals, others_changed, pair_literals, row_classes)
 from .operators import (Kind, LearnConfig, Operator, OperatorSet, Outcome, action_kinds, is_table_kind,
                         jsonable, one_argument, operator_name)
-from .successor import exact_match
+from .successor import exact_match, predict
 from .symbols import BOUND_VARS, W, X, Y, Z, ExistsLiteral, ForallEffect, Literal, rel, sort_literals
 
 
@@ -102,8 +102,10 @@ class _GroupLearner:
         rows = np.arange(S)
         xs, ys = ds.action[:, 0], ds.action[:, 2]
         C = atom_changes(self.bound_atoms, ds, rows, {X: xs, Y: ys})
-        only_others = (~C.any(1)) & self.others
-        label_rows = np.concatenate([C, only_others[:, None].astype(np.int8)], axis=1)
+        # the last column: "others changed" (every class with others_in_class; otherwise only
+        # the class "only others change", where no atom over ?x, ?y does)
+        others = self.others if cfg.others_in_class else (~C.any(1)) & self.others
+        label_rows = np.concatenate([C, others[:, None].astype(np.int8)], axis=1)
         uniq, y = row_classes(label_rows)
         nothing = np.flatnonzero(~uniq.any(1))
         nothing = int(nothing[0]) if nothing.size else -1
@@ -121,7 +123,7 @@ class _GroupLearner:
         def outcome(label: int, count: int, total: int) -> Outcome:
             row = uniq[label]
             return Outcome(count / total, count, change_literals(self.bound_atoms, row[:-1]),
-                           bool(row.any()))
+                           bool(row[-1]) if self.cfg.others_in_class else bool(row.any()))
 
         ops, leaf_index = [], np.full(S, -1)
         for k, (path, members, counts, major) in enumerate(leaves):
@@ -307,11 +309,26 @@ def learn_operators(ds: SymbolicDataset, config: LearnConfig = LearnConfig(),
     bar.close()
     names = [op.name for op in operators]
     assert len(set(names)) == len(names), "duplicate operator names"
-    result = OperatorSet(B, H, tuple(operators), tuple(group_tuples), jsonable(asdict(cfg)), {})
+    result = OperatorSet(B, H, tuple(with_reliability(operators, ds)), tuple(group_tuples),
+                         jsonable(asdict(cfg)), {})
     per_kind = {f"{g},{r}": float(exact_match(result, part[(g, r)])) for g, r in kinds}
     stats["train_exact_match"] = float(exact_match(result, ds))
     stats["train_exact_match_per_kind"] = per_kind
     return OperatorSet(B, H, result.operators, result.groups, result.config, stats)
+
+
+def with_reliability(operators: Sequence[Operator], ds: SymbolicDataset) -> list[Operator]:
+    """The operators with ``reliability``: the share of the transitions each fires on (the
+    successor function's choice) whose whole post-state it predicts exactly. The leaf's
+    ``probability`` counts only the atoms over ?x and ?y; this counts what happens to every
+    other object too (a block that rides along or drops when the one under it is picked)."""
+    b, r, fired = predict(operators, ds.pre_bits, ds.pre_rel, ds.action, ds.mask)
+    ok = (b == ds.post_bits).all(axis=(1, 2)) & (r == ds.post_rel).all(axis=(1, 2, 3))
+    out = []
+    for k, op in enumerate(operators):
+        on = fired == k
+        out.append(replace(op, reliability=float(ok[on].mean()) if on.any() else None))
+    return out
 
 
 class _NoBar:

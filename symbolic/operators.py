@@ -62,6 +62,10 @@ class LearnConfig:
     # "exists ?z: not r_h(?z, ?y)" etc.: with a head that reads "not on", this is "something
     # is on ?y" (a block that is not clear), which the positive form cannot say
     exists_negated_features: bool = False
+    # the operator tree's class also says whether any other object's atoms changed: a pick of
+    # a block that something stands on (which moves or drops that block) then gets its own
+    # leaves, and the undisturbing ones a precondition that reads "clear"
+    others_in_class: bool = False
     merge_kinds: bool = True            # merge (g, r) kinds whose models predict each other
     merge_tolerance: float = 0.01       # allowed exact-match loss when merging kinds
     min_probability: float = 0.0        # leaves whose majority class is rarer yield no operator
@@ -95,7 +99,9 @@ class Operator:
 
     ``offsets``: the (g, r) action kinds it stands for; the first is the one to execute.
     ``support``: training transitions in its leaf; ``probability``: share of them that showed
-    exactly ``effects`` (+ ``lifted_effects``); ``outcomes``: every class seen in the leaf.
+    exactly ``effects`` (+ ``lifted_effects``); ``outcomes``: every class seen in the leaf;
+    ``reliability``: share of the training transitions it fires on whose whole post-state
+    (every object, lifted effects included) it predicts exactly (None: not measured).
     """
 
     name: str
@@ -108,6 +114,7 @@ class Operator:
     outcomes: tuple[Outcome, ...] = ()
     group: int = 0
     leaf: int = 0
+    reliability: float | None = None
 
     @property
     def offset(self) -> Kind:
@@ -130,7 +137,8 @@ class Operator:
                 "lifted_effects": [le.to_json() for le in self.lifted_effects],
                 "support": int(self.support), "probability": float(self.probability),
                 "outcomes": [o.to_json() for o in self.outcomes],
-                "group": int(self.group), "leaf": int(self.leaf)}
+                "group": int(self.group), "leaf": int(self.leaf),
+                **({} if self.reliability is None else {"reliability": float(self.reliability)})}
 
     @staticmethod
     def from_json(d: Mapping) -> "Operator":
@@ -141,7 +149,8 @@ class Operator:
             lifted_effects=tuple(ForallEffect.from_json(e) for e in d.get("lifted_effects", [])),
             support=int(d.get("support", 0)), probability=float(d.get("probability", 1.0)),
             outcomes=tuple(Outcome.from_json(o) for o in d.get("outcomes", [])),
-            group=int(d.get("group", 0)), leaf=int(d.get("leaf", 0)))
+            group=int(d.get("group", 0)), leaf=int(d.get("leaf", 0)),
+            reliability=None if d.get("reliability") is None else float(d["reliability"]))
 
 
 @dataclass(frozen=True)

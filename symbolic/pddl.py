@@ -44,10 +44,13 @@ def _offsets_text(op: Operator) -> str:
 # Domain as unified-planning objects
 # ------------------------------------------------------------------------------------------
 def operator_cost(op: Operator) -> int:
-    """Action cost from how reliably the operator's leaf showed its effects:
+    """Action cost from how reliably the operator predicts what happens:
     1 + round(-10 ln p) (p = 1: 1, p = 0.9: 2, p = 0.5: 8): a plan's cost is then about ten
-    times its negative log-probability of going as predicted, plus its length."""
-    return 1 + int(round(-10.0 * math.log(max(float(op.probability), 1e-3))))
+    times its negative log-probability of going as predicted, plus its length. p is the
+    operator's ``reliability`` (its whole predicted post-state, every object) where the domain
+    measured it, else its leaf's ``probability`` (the atoms over ?x, ?y only)."""
+    p = op.probability if op.reliability is None else op.reliability
+    return 1 + int(round(-10.0 * math.log(max(float(p), 1e-3))))
 
 
 def domain_problem(ops: OperatorSet, name: str = DOMAIN_NAME, costs: bool = False):

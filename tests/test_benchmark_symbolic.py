@@ -8,6 +8,8 @@ import pytest
 
 from benchmarks import symbolic as bench
 from symbolic.dataset import SymbolicDataset
+from symbolic.evaluation import extraction_time
+from symbolic.grounding import score
 from symbolic.operators import OperatorSet, exact_match
 
 FIXTURE = Path(__file__).parent / "fixtures" / "symbolic_blocks_operators.json"
@@ -64,9 +66,9 @@ def test_symbols_equal_to_predicates_get_agreement_one(scenes):
 
 
 def test_score_of_a_half_right_symbol():
-    s = bench.score([1, 1, 0, 0], [1, 0, 1, 0])
+    s = score([1, 1, 0, 0], [1, 0, 1, 0])
     assert s["agreement"] == 0.5 and s["mcc"] == 0.0
-    s = bench.score([0, 0, 0, 1], [1, 1, 1, 1])  # constant truth: MCC undefined -> 0
+    s = score([0, 0, 0, 1], [1, 1, 1, 1])  # constant truth: MCC undefined -> 0
     assert s["agreement"] == 0.75 and s["negated"] and s["mcc"] == 0.0
 
 
@@ -118,7 +120,7 @@ def test_domain_size_of_the_fixture(tmp_path):
     assert d["lifted_condition_literals"] == 1 and d["lifted_effect_literals"] == 1 and d["total_literals"] == 7
     assert d["extraction_time"]["seconds"] is None
     (tmp_path / "config.json").write_text(json.dumps({"run": "r", "extract_seconds": 12.5}))
-    assert bench.extraction_time(tmp_path)["seconds"] == 12.5
+    assert extraction_time(tmp_path)["seconds"] == 12.5
 
 
 def test_missing_folders_are_one_line_errors(tmp_path, capsys):

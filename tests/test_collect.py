@@ -17,6 +17,7 @@ import time
 import numpy as np
 import pytest
 
+from perception import backends
 from perception import collect as col
 from tests.helpers.interrupt import interrupt_after_first_shard
 from perception import dataset as ds
@@ -194,7 +195,7 @@ def test_ctrl_c_keeps_finished_shards_and_resume_completes(reference, tmp_path):
 @pytest.mark.skipif("fork" not in __import__("multiprocessing").get_all_start_methods(), reason="needs fork")
 def test_killed_worker_loses_no_finished_shard(reference, tmp_path, monkeypatch):
     out = tmp_path / "data"
-    real = col.collect_shard
+    real = backends.collect_shard
 
     def dies_on_one_shard(task, progress=None):
         if (task.objects, task.index) == (3, 1):
@@ -202,13 +203,13 @@ def test_killed_worker_loses_no_finished_shard(reference, tmp_path, monkeypatch)
             os.kill(os.getpid(), signal.SIGKILL)
         return real(task, progress)
 
-    monkeypatch.setattr(col, "collect_shard", dies_on_one_shard)  # inherited by forked workers
+    monkeypatch.setattr(backends, "collect_shard", dies_on_one_shard)  # the pool's; inherited by forked workers
     msg = error_of([*ARGS, "--out", str(out), "--workers", "2"], code=1)  # a failed collection
     assert "died" in msg and "n3/shard_00001.npz" in msg and "--resume" in msg
     meta = json.loads((out / "meta.json").read_text())
     done = {s["file"] for s in meta["shards"] if s["done"]}
     assert {"n2/shard_00000.npz", "n2/shard_00001.npz"} <= done
-    monkeypatch.setattr(col, "collect_shard", real)
+    monkeypatch.setattr(backends, "collect_shard", real)
     assert run(out, "--resume", workers=2) == 0
     assert hashes(out) == hashes(reference)
 

@@ -18,6 +18,7 @@ import time
 
 import pytest
 
+from perception import backends
 from perception import collect as col
 from tests.helpers.interrupt import interrupt_after_first_shard
 
@@ -97,7 +98,7 @@ def test_ray_backend_gives_the_process_backends_bytes(reference, tmp_path):
 @pytest.mark.sim
 def test_failed_ray_task_is_one_line_and_resume_completes(reference, tmp_path, monkeypatch):
     out = tmp_path / "data"
-    real = col._ray_shard
+    real = backends._ray_shard
 
     def fails_on_one_shard(task, counter=None):  # nested: Ray ships it by value to its workers
         if task.index == 1:
@@ -105,13 +106,13 @@ def test_failed_ray_task_is_one_line_and_resume_completes(reference, tmp_path, m
             raise RuntimeError("boom")
         return real(task, counter)
 
-    monkeypatch.setattr(col, "_ray_shard", fails_on_one_shard)
+    monkeypatch.setattr(backends, "_ray_shard", fails_on_one_shard)
     msg = error_of([*ARGS, "--out", str(out), "--workers", "2", "--backend", "ray"], code=1)
     assert "worker failed on n2/shard_00001.npz: RuntimeError: boom" in msg and "--resume" in msg
     meta = json.loads((out / "meta.json").read_text())
     assert meta["runs"][-1]["status"] == "failed"
     assert [s["file"] for s in meta["shards"] if s["done"]] == ["n2/shard_00000.npz"]
-    monkeypatch.setattr(col, "_ray_shard", real)
+    monkeypatch.setattr(backends, "_ray_shard", real)
     assert col.main([*ARGS, "--out", str(out), "--workers", "2", "--resume"]) == 0  # resumed by the pool
     assert hashes(out) == hashes(reference)
 
