@@ -17,6 +17,8 @@ import subprocess
 import sys
 from pathlib import Path
 
+from planning.suite import median_p95  # noqa: F401 - the planning benchmarks' timing summary, defined with the suite
+
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 # what benchmarks write, not the code they measure: kept out of the "+dirty" flag
 RESULT_FOLDERS = ("benchmarks/results", "docs/results")
@@ -134,16 +136,6 @@ def write_results(prog: str, out, name: str, result: dict, markdown_text: str, *
     path = write_json(out / f"{name}.json", result, indent=1, sort_keys=sort_keys)
     write_text(out / f"{name}.md", markdown_text)
     return path
-
-
-def median_p95(values) -> tuple[float | None, float | None]:
-    """Median and 95th percentile of `values` (None, None when there are none)."""
-    import numpy as np
-
-    values = list(values)
-    if not values:
-        return None, None
-    return float(np.median(values)), float(np.percentile(values, 95))
 
 
 def load_learned(run: str | None, domain: str | None):

@@ -5,7 +5,8 @@ needs (positions relative to a fixed point, so a symbol depends on the state alo
     python -m benchmarks.effect_frames --data data/main [--runs runs] [--time-budget 420] [--seed 0]
 
 Trains (or resumes, or reuses when finished) one run per variant in RUNS/<prefix>_<variant>
-with `learning.train --threads 1`, evaluates it on the test split with `learning.evaluate`,
+with `learning.train --threads 1`, evaluates it on the test split with `learning.evaluate`
+(both through learning.sweep),
 and writes benchmarks/results/effect_frames_<data name>.json and .md: effect error (the
 paper's measure, and with padded slots counted), per dimension, and the sequence error
 after 1..5 actions. Variants (run-folder suffix: flags):
@@ -27,8 +28,8 @@ from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
 from benchmarks.common import add_allow_dirty, check_out, machine_text, result_meta, write_results
-from learning import evaluate as lev, train as ltrain
-from common.cli import Parser, exit_code, exit_with
+from learning import sweep
+from common.cli import Parser, exit_code, exit_with, fail
 from common.exit_codes import BAD_INPUT
 
 PROG = "benchmarks.effect_frames"
@@ -73,15 +74,15 @@ def parse(argv=None) -> Config:
 def one(cfg: Config, variant: str) -> dict:
     relation, frame = VARIANTS[variant]
     run = os.path.join(cfg.runs, f"{cfg.prefix}_{variant}")
-    train_argv = ["--data", cfg.data, "--model", "relational", "--relation", relation, "--frame", frame,
-                  "--seed", str(cfg.seed), "--time-budget", str(cfg.time_budget), "--threads", "1",
-                  "--out", run, "--resume", "--no-progress"]
-    ltrain.run_argv(train_argv)  # a finished run stops at once; an interrupted one continues
-    metrics = lev.run_argv(["--run", run, "--data", cfg.data, "--no-plots", "--threads", "1"])
+    flags = ["--data", cfg.data, "--model", "relational", "--relation", relation, "--frame", frame,
+             "--time-budget", str(cfg.time_budget)]
+    # the run folder may hold an evaluation on other data: evaluated again (not reused)
+    out = sweep.run_point(flags, cfg.seed, run, threads=1, evaluate_flags=["--data", cfg.data])
+    metrics, curve = out["evaluate"], out["curve"]
     info = json.loads(Path(run, "config.json").read_text())
-    curve = [json.loads(l) for l in open(os.path.join(run, "metrics.jsonl")) if l.strip()]
+    command = [a for a in sweep.train_argv(flags, cfg.seed, run, 1) if a not in ("--resume", "--no-progress")]
     return {"variant": variant, "relation": relation, "frame": frame, "run": run,
-            "command": "python -m learning.train " + " ".join(train_argv[:-2]),
+            "command": "python -m learning.train " + " ".join(command),
             "epochs": curve[-1]["epoch"] if curve else 0, "train_s": curve[-1]["wall_s"] if curve else 0.0,
             "best_val_cm": min(r["val_error_cm"] for r in curve) if curve else None,
             "n_parameters": info.get("n_parameters"),
@@ -114,7 +115,10 @@ def run_argv(argv=None) -> dict:
     """Parse argv, train, evaluate and tabulate -> {"meta", "rows"}; failures raise
     common.cli.Exit (bad input 2, a failed stage 1)."""
     cfg = parse(argv)
-    rows = [one(cfg, v) for v in cfg.variants]
+    try:
+        rows = [one(cfg, v) for v in cfg.variants]
+    except sweep.SweepError as e:
+        raise fail(PROG, e) from None
     name = Path(cfg.data.rstrip("/")).name
     meta = result_meta(PROG, argv, config=asdict(cfg))
     result = {"meta": meta, "rows": rows}

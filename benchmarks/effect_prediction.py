@@ -32,7 +32,6 @@ if __name__ == "__main__":  # Ctrl-C while torch loads (seconds): one line and e
 
     interrupt_quietly_while_importing("benchmarks.effect_prediction")
 
-import json
 import os
 import time
 from dataclasses import asdict, dataclass, field
@@ -41,7 +40,7 @@ from typing import Optional
 import numpy as np
 
 from benchmarks.common import add_allow_dirty, check_out, machine_text, result_meta, write_results
-from learning import evaluate as lev, train as ltrain
+from learning import evaluate as lev, sweep
 from common.cli import Parser, exit_code, exit_with, fail, note, write_json
 from common.exit_codes import BAD_INPUT
 
@@ -150,30 +149,30 @@ def by_objects(res: dict) -> dict:
 
 
 def one_run(cfg: Config, data_args: list, model: str, seed: int, run_dir: str, mixed: bool = False) -> dict:
+    """Train -> evaluate one run (learning.sweep) -> its row, kept in RUN/done.json."""
+    def row() -> dict:
+        length = ["--epochs", str(cfg.epochs)] if cfg.epochs else ["--time-budget", str(cfg.time_budget)]
+        # --train-args come last: they override the benchmark's flags
+        stages = sweep.run_point([*data_args, *TRAIN_FLAGS[model], *length, "--frame", cfg.frame], seed, run_dir,
+                                 threads=cfg.threads, extra=cfg.train_args)
+        summary, res, curve = stages["train"], stages["evaluate"], stages["curve"]
+        return {"model": model, "seed": seed, "test_error_cm": res["effect"]["sum_cm"],
+                "test_error_padded_cm": res["effect"]["sum_cm_padded"],
+                "per_dim_cm": res["effect"]["per_dim_cm"], "train_s": summary["wall_s"],
+                "epochs": summary["epochs"], "best_epoch": summary["best_epoch"],
+                "samples_per_s": float(np.median([r["samples_per_s"] for r in curve])),
+                "curve": [[r["wall_s"], r["val_error_cm"]] for r in curve],
+                "sequence": {k: res["sequence"][k] for k in ("k", "model", "true_effects", "no_motion")},
+                "by_objects": by_objects(res)}
+
     done_path = os.path.join(run_dir, "done.json")
-    if os.path.isfile(done_path):
-        with open(done_path) as f:
-            out = json.load(f)
-        if mixed and "by_objects" not in out:  # finished before per-count scores existed: add them
-            res = lev.run_argv(["--run", run_dir, "--no-plots", "--threads", str(cfg.threads)])
-            out["by_objects"] = by_objects(res)
-            write_json(done_path, out)
-        return out
-    length = ["--epochs", str(cfg.epochs)] if cfg.epochs else ["--time-budget", str(cfg.time_budget)]
-    summary = ltrain.run_argv([*data_args, *TRAIN_FLAGS[model], "--seed", str(seed), "--out", run_dir,
-                               *length, "--frame", cfg.frame, "--threads", str(cfg.threads), "--resume", "--no-progress",
-                               *cfg.train_args])
-    res = lev.run_argv(["--run", run_dir, "--no-plots", "--threads", str(cfg.threads)])
-    curve = [json.loads(l) for l in open(os.path.join(run_dir, "metrics.jsonl")) if l.strip()]
-    out = {"model": model, "seed": seed, "test_error_cm": res["effect"]["sum_cm"],
-           "test_error_padded_cm": res["effect"]["sum_cm_padded"],
-           "per_dim_cm": res["effect"]["per_dim_cm"], "train_s": summary["wall_s"],
-           "epochs": summary["epochs"], "best_epoch": summary["best_epoch"],
-           "samples_per_s": float(np.median([r["samples_per_s"] for r in curve])),
-           "curve": [[r["wall_s"], r["val_error_cm"]] for r in curve],
-           "sequence": {k: res["sequence"][k] for k in ("k", "model", "true_effects", "no_motion")},
-           "by_objects": by_objects(res)}
-    write_json(done_path, out)
+    out = sweep.read_json(done_path)
+    if out is None:
+        return sweep.once(done_path, row)
+    if mixed and "by_objects" not in out:  # finished before per-count scores existed: add them
+        res = lev.run_argv(["--run", run_dir, "--no-plots", "--threads", str(cfg.threads)])
+        out["by_objects"] = by_objects(res)
+        write_json(done_path, out)
     return out
 
 
@@ -343,7 +342,7 @@ def run_argv(argv=None) -> dict:
         note(f"{PROG}: [{i + 1}/{len(todo)}] {ds} objects, {m}, seed {s}")
         try:
             r = one_run(cfg, data_args, m, s, run_dir, mixed=ds == "2-4")
-        except SystemExit as e:
+        except (SystemExit, sweep.SweepError) as e:
             raise fail(PROG, f"{ds} objects, {m}, seed {s}: {e}") from None
         runs.setdefault(ds, {}).setdefault(m, []).append(r)
     if not runs:

@@ -3,9 +3,11 @@
     python -m benchmarks.planning_ablation --run runs/main_pair --domain domains/main_pair_small \
         [--problems 20] [--objects 2 3 4 5 6]
 
-Runs `benchmarks.planning` (the same seeded problems, indices 0..problems-1) once per
-variant, each in benchmarks/results/ablation/<variant>/ (resumable, like the benchmark), and
-writes benchmarks/results/planning_ablation.json and .md: physical success per object count.
+Runs the suite of `benchmarks.planning` (planning.suite: the same seeded problems, indices
+0..problems-1) once per variant, each in benchmarks/results/ablation/<variant>/ (resumable,
+and written as that benchmark writes it: the planning.json/.md that `benchmarks.planning`
+with the variant's flags and --out there would write), and writes
+benchmarks/results/planning_ablation.json and .md: physical success per object count.
 Variants:
     default          --actions centred-first --goal-mode adjacent --monitor plan
     actions_all      plan with every learned operator (offsets included) from the start
@@ -21,21 +23,21 @@ from __future__ import annotations
 import argparse
 import json
 import math
-import sys
+from dataclasses import dataclass, field
 from pathlib import Path
 
-from benchmarks import planning as bench
-from benchmarks.common import add_allow_dirty, check_out, machine_text, result_meta, write_results
+from benchmarks.common import add_allow_dirty, check_out, load_learned, machine_text, result_meta, write_results
 from common.cli import Parser, exit_code, require_dir
+from planning import suite
 
 PROG = "benchmarks.planning_ablation"
 
 RESULTS = Path(__file__).resolve().parent / "results"
-VARIANTS = {
-    "default": [],
-    "actions_all": ["--actions", "all"],
-    "goal_relations": ["--goal-mode", "relations"],
-    "monitor_state": ["--monitor", "state"],
+VARIANTS = {  # variant -> the planning.suite.SuiteConfig fields it switches
+    "default": {},
+    "actions_all": {"actions": "all"},
+    "goal_relations": {"goal_mode": "relations"},
+    "monitor_state": {"monitor": "state"},
 }
 LABELS = {
     "default": "default (centred-first, adjacent goal, plan monitor)",
@@ -43,6 +45,17 @@ LABELS = {
     "goal_relations": "goal over every pair of a tower",
     "monitor_state": "replan on any symbol mismatch",
 }
+
+
+@dataclass
+class Config:
+    run: str = ""                      # trained model folder
+    domain: str = ""                   # its extracted domain folder
+    problems: int = 20                 # problems per object count (the first of benchmarks.planning)
+    objects: list = field(default_factory=lambda: [2, 3, 4, 5, 6])
+    variants: list = field(default_factory=lambda: list(VARIANTS))
+    timeout: float = 10.0              # seconds per planner call
+    results: str = str(RESULTS)        # results folder (variants in RESULTS/ablation/<variant>/)
 
 
 def _seed_rows(out: Path, problems: int, learned_too: bool) -> None:
@@ -58,65 +71,92 @@ def _seed_rows(out: Path, problems: int, learned_too: bool) -> None:
     raw.write_text("".join(r + "\n" for r in rows))
 
 
+def variant_suite(cfg: Config, name: str) -> tuple[suite.SuiteConfig, list]:
+    """-> (the variant's suite, the benchmarks.planning flags that run the same suite in its folder)."""
+    switched = VARIANTS[name]
+    s = suite.SuiteConfig(objects=list(cfg.objects), problems=cfg.problems, timeout=cfg.timeout, run=cfg.run,
+                          domain=cfg.domain, **switched)
+    flags = ["--run", cfg.run, "--domain", cfg.domain, "--problems", str(cfg.problems),
+             "--objects", *map(str, cfg.objects), "--timeout", str(cfg.timeout),
+             "--out", str(Path(cfg.results) / "ablation" / name)]
+    for key, value in switched.items():
+        flags += [f"--{key.replace('_', '-')}", value]
+    return s, flags
+
+
+def parse(argv) -> Config:
+    """Bad input raises common.cli.Exit / UsageError (one line, exit 2)."""
+    d = Config()
+    p = Parser(prog=PROG, description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--run", required=True)
+    p.add_argument("--domain", required=True)
+    p.add_argument("--problems", type=int, default=d.problems)
+    p.add_argument("--objects", type=int, nargs="+", default=d.objects)
+    p.add_argument("--variants", nargs="+", choices=list(VARIANTS), default=d.variants)
+    p.add_argument("--timeout", type=float, default=d.timeout)
+    p.add_argument("--results", default=d.results)
+    add_allow_dirty(p)
+    a = vars(p.parse_args(argv))
+    allow_dirty = a.pop("allow_dirty")
+    cfg = Config(**a)
+    from perception.world import MAX_OBJECTS
+
+    if not 1 <= cfg.problems <= 1000:  # checked here, before any variant writes its rows
+        p.error(f"--problems must be in 1..1000, got {cfg.problems}")
+    if any(not 2 <= n <= MAX_OBJECTS for n in cfg.objects):
+        p.error(f"--objects must be in 2..{MAX_OBJECTS}, got {' '.join(map(str, cfg.objects))}")
+    if not (math.isfinite(cfg.timeout) and cfg.timeout > 0):
+        p.error(f"--timeout must be a finite number of seconds > 0, got {cfg.timeout}")
+    require_dir(cfg.run, "--run", "run folder")
+    require_dir(cfg.domain, "--domain", "domain folder")
+    check_out(PROG, cfg.results, allow_dirty)
+    for name in cfg.variants:  # each variant's envelope records a dirty tree as RESULTS' does
+        check_out(PROG, Path(cfg.results) / "ablation" / name, allow_dirty)
+    return cfg
+
+
 def main(argv=None) -> int:
     """-> the exit code (common.exit_codes): 0 done, 2 bad input (one line on stderr), 130 Ctrl-C."""
     return exit_code(PROG, _main, argv)
 
 
 def _main(argv) -> int:
-    p = Parser(prog=PROG, description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("--run", required=True)
-    p.add_argument("--domain", required=True)
-    p.add_argument("--problems", type=int, default=20)
-    p.add_argument("--objects", type=int, nargs="+", default=[2, 3, 4, 5, 6])
-    p.add_argument("--variants", nargs="+", choices=list(VARIANTS), default=list(VARIANTS))
-    p.add_argument("--timeout", type=float, default=10.0)
-    p.add_argument("--results", default=str(RESULTS))
-    add_allow_dirty(p)
-    a = p.parse_args(argv)
-    from perception.world import MAX_OBJECTS
-
-    if not 1 <= a.problems <= 1000:  # checked here, before any variant writes its rows
-        p.error(f"--problems must be in 1..1000, got {a.problems}")
-    if any(not 2 <= n <= MAX_OBJECTS for n in a.objects):
-        p.error(f"--objects must be in 2..{MAX_OBJECTS}, got {' '.join(map(str, a.objects))}")
-    if not (math.isfinite(a.timeout) and a.timeout > 0):
-        p.error(f"--timeout must be a finite number of seconds > 0, got {a.timeout}")
-    require_dir(a.run, "--run", "run folder")
-    require_dir(a.domain, "--domain", "domain folder")
-    check_out(PROG, a.results, a.allow_dirty)
-    results = Path(a.results)
+    cfg = parse(argv)
+    learned = load_learned(cfg.run, cfg.domain)  # once for every variant
+    if learned is None:
+        return 2
+    results = Path(cfg.results)
     table = {}
-    for name in a.variants:
+    for name in cfg.variants:
         out = results / "ablation" / name
         if name != "monitor_state":
-            _seed_rows(out, a.problems, learned_too=name == "default")
-        code = bench.main(["--run", a.run, "--domain", a.domain, "--problems", str(a.problems),
-                           "--objects", *map(str, a.objects), "--timeout", str(a.timeout),
-                           "--out", str(out), *VARIANTS[name], "--allow-dirty"])  # checked for --results at start
-        if code != 0:
-            print(f"error: variant {name}: benchmarks.planning exited {code}", file=sys.stderr)
-            return code
-        table[name] = json.loads((out / "planning.json").read_text())["summary"]
+            _seed_rows(out, cfg.problems, learned_too=name == "default")
+        s, flags = variant_suite(cfg, name)
+        summary = suite.summarise(suite.run_suite(s, out / "raw" / "planning.jsonl", learned))
+        # the variant's folder as benchmarks.planning writes it, with the command that remakes it
+        meta = result_meta("benchmarks.planning", flags, **s.meta())
+        write_results(PROG, out, "planning", {"meta": meta, "summary": summary},
+                      suite.markdown(summary, meta, machine_text(meta["machine"])))
+        table[name] = summary
     meta = result_meta(PROG, argv)
     lines = ["# Planning ablation: the learned domain with one choice switched back", "",
              f"Command: `{meta['command']}`  ", f"Machine: {machine_text(meta['machine'])}; code {meta['git_head']}.  ",
-             f"{a.problems} problems per object count (the first {a.problems} of benchmarks.planning); "
+             f"{cfg.problems} problems per object count (the first {cfg.problems} of benchmarks.planning); "
              "physical success, learned domain (reference domain in the last row).", "",
-             "| variant | " + " | ".join(f"{n} objects" for n in a.objects) + " |",
-             "|---|" + "---|" * len(a.objects)]
+             "| variant | " + " | ".join(f"{n} objects" for n in cfg.objects) + " |",
+             "|---|" + "---|" * len(cfg.objects)]
     for name, summary in table.items():
-        cells = [f"{summary[f'learned/{n}']['success_rate']:.0%}" for n in a.objects]
+        cells = [f"{summary[f'learned/{n}']['success_rate']:.0%}" for n in cfg.objects]
         lines.append(f"| {LABELS[name]} | " + " | ".join(cells) + " |")
     ref = next(iter(table.values()))
     lines.append("| reference domain (true predicates) | " + " | ".join(
-        f"{ref[f'reference/{n}']['success_rate']:.0%}" for n in a.objects) + " |")
+        f"{ref[f'reference/{n}']['success_rate']:.0%}" for n in cfg.objects) + " |")
     lines += ["", "Replans per problem and median planning time (s) of the learned domain:", "",
-              "| variant | " + " | ".join(f"{n} objects" for n in a.objects) + " |",
-              "|---|" + "---|" * len(a.objects)]
+              "| variant | " + " | ".join(f"{n} objects" for n in cfg.objects) + " |",
+              "|---|" + "---|" * len(cfg.objects)]
     for name, summary in table.items():
         cells = [f"{summary[f'learned/{n}']['mean_replans']:.2f}, {summary[f'learned/{n}']['planning_s_median']:.2f} s"
-                 for n in a.objects]
+                 for n in cfg.objects]
         lines.append(f"| {LABELS[name]} | " + " | ".join(cells) + " |")
     write_results(PROG, results, "planning_ablation", {"meta": meta, "table": table}, "\n".join(lines) + "\n")
     print("\n".join(lines))

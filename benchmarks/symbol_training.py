@@ -14,17 +14,16 @@ of learning.train flags (comma-separated, e.g. ``sym1=--symbolic-weight=1`` or
      (learning.train; the flags are added after the common ones),
   2. evaluates the effect error on the test split (learning.evaluate),
   3. extracts the operators with symbolic.extract's defaults (the full domain),
-  4. scores them with benchmarks.symbolic (test split for 2-4 objects, fresh 5- and
-     6-object transitions from the cache --fresh-dir),
+  4. scores them as benchmarks.symbolic does (symbolic.scoring: test split for 2-4 objects,
+     fresh 5- and 6-object transitions from the cache --fresh-dir),
 
 and tabulates effect error, exact match per object count and the domain's size.
-Every stage of every run is kept under OUT/raw/NAME/VARIANT/seedS/ and skipped when done,
-so an interrupted benchmark resumes. Writes OUT/NAME.json and OUT/NAME.md.
+Every stage of every run is kept under OUT/raw/NAME/VARIANT/seedS/ and skipped when done
+(learning.sweep), so an interrupted benchmark resumes. Writes OUT/NAME.json and OUT/NAME.md.
 Bad input: one line, exit 2.
 """
 from __future__ import annotations
 
-import json
 import os
 import sys
 import time
@@ -34,12 +33,13 @@ from pathlib import Path
 import numpy as np
 
 from benchmarks.common import add_allow_dirty, check_out, git_head, machine, machine_text, write_results
-from common.cli import Parser, exit_code
+from common.cli import Parser, exit_code, write_json
+from learning import sweep
 
 PROG = "benchmarks.symbol_training"
 
 DEFAULT_VARIANTS = ["paper-loss=", "symbolic-1=--symbolic-weight=1"]
-COMMON_TRAIN = ["--model", "relational", "--relation", "pairwise", "--frame", "state", "--no-progress"]
+COMMON_TRAIN = ["--model", "relational", "--relation", "pairwise", "--frame", "state"]
 DEFAULT_FRESH = "benchmarks/results/raw/symbolic_fresh/n5-6_s500_seed9000"
 
 
@@ -82,6 +82,8 @@ def parse(argv=None) -> Config:
     cfg = Config(**{**a, "variants": a["variants"] or list(DEFAULT_VARIANTS)})
     if cfg.epochs < 1 or cfg.threads < 1:
         p.error("--epochs and --threads must be at least 1")
+    if any(n < 2 for n in cfg.fresh_objects):  # checked here, not by the first run's scoring
+        p.error("--fresh-objects must be >= 2")
     variant_seeds(cfg, variant_flags(cfg.variants, p.error), p.error)
     check_out(PROG, cfg.out, allow_dirty)
     return cfg
@@ -120,47 +122,47 @@ def _raise(message: str):
     raise BenchError(message)
 
 
-def _read(path: Path):
-    return json.loads(path.read_text()) if path.is_file() else None
-
-
 def one_run(cfg: Config, flags: list, seed: int, folder: Path) -> dict:
-    """Train -> evaluate -> extract -> score, each stage skipped when its output exists."""
-    from benchmarks import symbolic as bsym
-    from learning import evaluate as lev, train as ltrain
-    from symbolic import extract
-
+    """Train -> evaluate -> extract -> score (learning.sweep), each stage skipped when its
+    output exists; the run's row is kept in FOLDER/done.json."""
     run, domain, bench = folder / "run", folder / "domain", folder / "bench"
     t0 = time.perf_counter()
-    done = _read(folder / "done.json")
-    if done is not None:
-        return done
-    summary = ltrain.run_argv(["--data", cfg.data, *COMMON_TRAIN, "--seed", str(seed), "--out", str(run),
-                               "--epochs", str(cfg.epochs), "--threads", str(cfg.threads), "--resume", *flags])
-    if not summary.get("finished"):
-        raise BenchError(f"{run}: training did not finish")
-    ev = _read(run / "eval" / "metrics.json") or lev.run_argv(["--run", str(run), "--no-plots",
-                                                                 "--threads", str(cfg.threads)])
-    if _read(domain / "operators.json") is None:
+
+    def extract_domain(_):
+        from symbolic import extract
+
         if extract.main(["--run", str(run), "--data", cfg.data, "--out", str(domain), "--no-progress"]) != 0:
             raise BenchError(f"{domain}: extraction failed")
-    sym = _read(bench / "symbolic.json")
-    if sym is None:
-        # --allow-dirty: the provenance rule was checked for all of cfg.out at start (parse)
-        if bsym.main(["--run", str(run), "--domain", str(domain), "--data", cfg.data, "--out", str(bench),
-                      "--allow-dirty", "--fresh-dir", cfg.fresh_dir, "--fresh-objects", *map(str, cfg.fresh_objects)]) != 0:
-            raise BenchError(f"{bench}: benchmarks.symbolic failed")
-        sym = _read(bench / "symbolic.json")
-    metrics = [json.loads(l) for l in open(run / "metrics.jsonl") if l.strip()]
-    done = {"seed": seed, "flags": flags, "effect_cm": ev["effect"]["sum_cm"], "train_s": summary["wall_s"],
-            "epochs": summary["epochs"], "transition_loss": metrics[-1].get("transition_loss"),
-            "exact": {str(r["objects"]): r["exact"] for r in sym["exact_match"] if r.get("n")},
-            "bits_exact": {str(r["objects"]): r["bits_exact"] for r in sym["exact_match"] if r.get("n")},
-            "rel_exact": {str(r["objects"]): r["rel_exact"] for r in sym["exact_match"] if r.get("n")},
-            "operators": sym["domain"].get("actions"), "grounding": sym["grounding"]["scores"]["best"],
-            "stage_s": time.perf_counter() - t0}
-    (folder / "done.json").write_text(json.dumps(done, indent=1) + "\n")
-    return done
+        return domain
+
+    def score(_):
+        from symbolic.evaluation import InputError
+        from symbolic.scoring import ScoreConfig, score_domain
+
+        try:
+            sym = score_domain(ScoreConfig(str(run), str(domain), cfg.data, tuple(cfg.fresh_objects),
+                                           fresh_dir=cfg.fresh_dir))
+        except InputError as e:
+            raise BenchError(f"{bench}: {e}") from None
+        write_json(bench / "symbolic.json", sym)  # the scores, read back when the row is made again
+        return sym
+
+    def row() -> dict:
+        # the evaluation is reused: this folder is the benchmark's own, evaluated on the run's data
+        out = sweep.run_point(["--data", cfg.data, *COMMON_TRAIN, "--epochs", str(cfg.epochs)], seed, run,
+                              threads=cfg.threads, extra=flags, reuse_evaluation=True,
+                              then=[sweep.Stage("extract", extract_domain, domain / "operators.json", lambda p: p.parent),
+                                    sweep.Stage("score", score, bench / "symbolic.json")])
+        summary, ev, sym, metrics = out["train"], out["evaluate"], out["score"], out["curve"]
+        return {"seed": seed, "flags": flags, "effect_cm": ev["effect"]["sum_cm"], "train_s": summary["wall_s"],
+                "epochs": summary["epochs"], "transition_loss": metrics[-1].get("transition_loss"),
+                "exact": {str(r["objects"]): r["exact"] for r in sym["exact_match"] if r.get("n")},
+                "bits_exact": {str(r["objects"]): r["bits_exact"] for r in sym["exact_match"] if r.get("n")},
+                "rel_exact": {str(r["objects"]): r["rel_exact"] for r in sym["exact_match"] if r.get("n")},
+                "operators": sym["domain"].get("actions"), "grounding": sym["grounding"]["scores"]["best"],
+                "stage_s": time.perf_counter() - t0}
+
+    return sweep.once(folder / "done.json", row)
 
 
 def constant_symbols(best: dict) -> tuple:
@@ -260,7 +262,7 @@ def _main(argv) -> int:
     cfg = parse(argv)
     try:
         r = run(cfg, argv)
-    except BenchError as e:
+    except (BenchError, sweep.SweepError) as e:
         print(f"error: {e}", file=sys.stderr)
         return 2
     for name, row in r["table"].items():

@@ -34,8 +34,8 @@ e.g. ``python -m benchmarks.symbolic --run runs/main_rel --domain domains/main_r
    when the symbol encodes the predicate's negation), MCC and F1; a symbol's best match is the
    predicate with the largest MCC (agreement alone favours rare predicates).
 
-The scoring is library code (``symbolic.evaluation``, ``symbolic.grounding``); this module
-gathers the inputs and writes the report.
+The scoring, inputs included, is library code (``symbolic.scoring``, on ``symbolic.evaluation``
+and ``symbolic.grounding``); this module writes the report.
 
 Writes OUT/symbolic.json, OUT/symbolic.md and OUT/symbolic_grounding.png.
 Bad input (missing run, domain or data folder, a mismatch between them): one line, exit 2.
@@ -43,21 +43,19 @@ Bad input (missing run, domain or data folder, a mismatch between them): one lin
 from __future__ import annotations
 
 import dataclasses
-import json
-import os
 import sys
 import time
 from dataclasses import dataclass
 from pathlib import Path
 
-import numpy as np
-
 from benchmarks.common import add_allow_dirty, check_out, command_line, git_head, machine, write_results
 from common.cli import Parser, exit_code
-from symbolic.evaluation import (InputError, domain_size, encode_transitions, exact_match_by_objects, match_rows,
-                                 strict_holdout, summarise_rows)
-from symbolic.evaluation import fresh_transitions as collect_fresh
-from symbolic.grounding import BINARY, UNARY, ground_truth, grounding, heatmap, stack_states
+from symbolic.evaluation import InputError
+from symbolic.evaluation import domain_size, exact_match_by_objects  # noqa: F401 - part of this benchmark's API (tests)
+from symbolic.grounding import heatmap
+from symbolic.grounding import ground_truth, grounding  # noqa: F401 - part of this benchmark's API (tests)
+from symbolic.scoring import ScoreConfig, fresh_folder, score_domain
+from symbolic.scoring import TARGETS, fresh_data, load_inputs  # noqa: F401 - moved to the library (symbolic.scoring)
 
 PROG = "benchmarks.symbolic"
 
@@ -79,9 +77,6 @@ class BenchConfig:
     workers: int = 1                  # collection workers for the fresh transitions
     out: str = str(RESULTS)
     batch_size: int = 4096
-
-
-TARGETS = {2: 0.95, 3: 0.95, 4: 0.95, 5: 0.90, 6: 0.90}  # issue 4, exact match of the whole state
 
 
 def parse_args(argv=None) -> BenchConfig:
@@ -119,51 +114,6 @@ def parse_args(argv=None) -> BenchConfig:
 
 class BenchError(Exception):
     """A one-line, user-facing error (exit 2)."""
-
-
-# ------------------------------------------------------------------------------------------
-# Inputs
-# ------------------------------------------------------------------------------------------
-def _one_line(e: BaseException) -> str:
-    return (str(e).strip().splitlines() or [type(e).__name__])[0]
-
-
-def load_inputs(cfg: BenchConfig):
-    """-> (encode_fn, ops, data: learning.data.Data); BenchError on bad input."""
-    for flag, path in (("--run", cfg.run), ("--domain", cfg.domain), ("--data", cfg.data)):
-        if not Path(path).is_dir():
-            raise BenchError(f"{flag} {path}: no such folder")
-    from symbolic.extract import ExtractError, load_encoder
-    from symbolic.operators import OperatorSet
-
-    try:
-        encode_fn = load_encoder(cfg.run)
-    except ExtractError as e:
-        raise BenchError(str(e)) from None
-    try:
-        ops = OperatorSet.load(Path(cfg.domain) / "operators.json")
-    except ValueError as e:
-        raise BenchError(_one_line(e)) from None
-    from learning.data import DataError, load as load_data
-
-    try:
-        data = load_data(cfg.data)
-    except (DataError, ValueError) as e:
-        raise BenchError(_one_line(e)) from None
-    return encode_fn, ops, data
-
-
-def fresh_transitions(cfg: BenchConfig, data_meta: dict):
-    """Collect (or reuse) the fresh transitions; -> (TransitionData, folder, meta)."""
-    objects = tuple(sorted(set(cfg.fresh_objects)))
-    train_objects = set(int(n) for n in data_meta.get("objects", []) or [])
-    if data_meta.get("seed") == cfg.fresh_seed and train_objects & set(objects):
-        raise BenchError(f"--fresh-seed {cfg.fresh_seed} is the data's seed and it has {sorted(train_objects & set(objects))}"
-                         f"-object scenes: the fresh transitions would repeat training scenes")
-    folder = Path(cfg.fresh_dir) if cfg.fresh_dir else (
-        Path(cfg.out) / "raw" / "symbolic_fresh"
-        / f"n{'-'.join(map(str, objects))}_s{cfg.fresh_samples}_seed{cfg.fresh_seed}")
-    return collect_fresh(objects, cfg.fresh_samples, cfg.fresh_seed, folder, cfg.workers)
 
 
 # ------------------------------------------------------------------------------------------
@@ -259,115 +209,21 @@ def markdown(r: dict) -> str:
 def run(cfg: BenchConfig, argv=None) -> dict:
     t_start = time.perf_counter()
     env = machine()
-    notes = []
-    encode_fn, ops, data = load_inputs(cfg)
-    domain_dir = Path(cfg.domain)
-    S = len(data)
-    test = data.split["test"].numpy()
-    np_ = lambda t: t.numpy()
-    meta = data.metas[0] if data.metas else {}
-    print(f"encoding the test split: {len(test)} of {S} transitions", file=sys.stderr)
-    ds_test = encode_transitions(encode_fn, np_(data.obj_pre)[test], np_(data.obj_post)[test],
-                                 np_(data.action)[test], np_(data.mask)[test], ops, cfg.batch_size, str(cfg.data))
-    # which test transitions were also held out of operator learning
-    held = strict_holdout(ops, domain_dir, ds_test, test, S)
-    strict, chk, stored, reproduced, strict_how = (held[k] for k in ("mask", "check", "stored", "reproduced", "how"))
-    notes += held["notes"]
-    run_cfg = {}
-    try:
-        run_cfg = json.loads((Path(cfg.run) / "config.json").read_text())
-    except (OSError, ValueError):
-        pass
-    trained_on = (run_cfg.get("train") or {}).get("data") or (run_cfg.get("data") or {}).get("sources")
-    if trained_on and all(os.path.realpath(p) != os.path.realpath(cfg.data) for p in trained_on):
-        notes.append(f"The run was trained on {trained_on}, not on {cfg.data}: the test split of {cfg.data} "
-                     "may not be held out from the model.")
-
-    print(f"applying {len(ops)} operators", file=sys.stderr)
-    rows = match_rows(ops, ds_test)
-    table = []
-    for n in sorted(set(rows["objects"].tolist())):
-        sel = rows["objects"] == n
-        row = {"objects": int(n), "source": "data test split", **summarise_rows(rows, sel)}
-        if strict is not None:
-            row["strict"] = summarise_rows(rows, sel & strict)
-        table.append(row)
-    all_rows = {"test_split": summarise_rows(rows)}
-    stored_match = None
-    if stored is not None and not chk.get("same"):
-        # diagnostic: the operators on the symbols they were learned from (the domain's own encoding)
-        stored_match = {str(k): v for k, v in exact_match_by_objects(ops, stored).items()}
-        notes.append("Exact match on the domain's stored symbols of the same test-split transitions (its own "
-                     "encoding, not this model's): " + ", ".join(
-                         f"{k} objects {_pct(v.get('exact'))} (n={v['n']})" for k, v in stored_match.items()))
-    if strict is not None:
-        all_rows["strict"] = summarise_rows(rows, strict)
-
-    # grounding states: the test split's pre-states (+ the fresh ones below)
-    g_states = [(np_(data.obj_pre)[test], np_(data.mask)[test], ds_test.pre_bits, ds_test.pre_rel, "test split")]
-    fresh_info = None
-    if cfg.fresh_objects:
-        fd, folder, fmeta = fresh_transitions(cfg, meta)
-        fobj_pre, fobj_post = np.asarray(fd.obj_pre), np.asarray(fd.obj_post)
-        fmask, fact = np.asarray(fd.mask, bool), np.asarray(fd.action)
-        print(f"encoding {len(fmask)} fresh transitions", file=sys.stderr)
-        ds_fresh = encode_transitions(encode_fn, fobj_pre, fobj_post, fact, fmask, ops, cfg.batch_size, str(folder))
-        frows = match_rows(ops, ds_fresh)
-        for n in sorted(set(frows["objects"].tolist())):
-            sel = frows["objects"] == n
-            s = summarise_rows(frows, sel)
-            table.append({"objects": int(n), "source": "fresh (never seen)", **s, "strict": s})
-        all_rows["fresh"] = summarise_rows(frows)
-        g_states.append((fobj_pre, fmask, ds_fresh.pre_bits, ds_fresh.pre_rel, "fresh"))
-        fresh_info = {"folder": str(folder), "objects": list(sorted(set(cfg.fresh_objects))),
-                      "samples_per_count": cfg.fresh_samples, "seed": cfg.fresh_seed,
-                      "world_config": (fmeta or {}).get("world_config"),
-                      "collect_seconds": sum(r.get("wall_seconds", 0) for r in (fmeta or {}).get("runs", []))}
-        if (fmeta or {}).get("world_config") != meta.get("world_config"):
-            notes.append("The fresh transitions were collected with the current world configuration, which differs "
-                         f"from the data's (data: {meta.get('world_config')}; fresh: {(fmeta or {}).get('world_config')}).")
-    for row in table:
-        row["target"] = TARGETS.get(row["objects"], 0.90)
-        row["meets_target"] = bool(row.get("n") and row["exact"] >= row["target"])
-
-    print("grounding", file=sys.stderr)
-    obj_g, mask_g, bits_g, rel_g = stack_states([x[:4] for x in g_states])
-    tu, tb = ground_truth(obj_g, mask_g)
-    scores = grounding(bits_g, rel_g, mask_g, tu, tb)
-
+    fresh_dir = cfg.fresh_dir or str(fresh_folder(cfg.out, cfg.fresh_objects, cfg.fresh_samples, cfg.fresh_seed))
+    scores = score_domain(ScoreConfig(cfg.run, cfg.domain, cfg.data, cfg.fresh_objects, cfg.fresh_samples,
+                                      cfg.fresh_seed, fresh_dir, cfg.workers, cfg.batch_size))
     out = Path(cfg.out)
     out.mkdir(parents=True, exist_ok=True)
     files = {"json": str(out / "symbolic.json"), "markdown": str(out / "symbolic.md"),
-             "heatmap": str(heatmap(scores, out / "symbolic_grounding.png"))}
+             "heatmap": str(heatmap(scores["grounding"]["scores"], out / "symbolic_grounding.png"))}
+    inputs = scores.pop("inputs")
     result = {
         "benchmark": "symbolic", "command": command_line(PROG, argv), "machine": env, "git_head": git_head("symbolic", "learning", "perception", "benchmarks/symbolic.py"),
-        "inputs": {"run": cfg.run, "domain": cfg.domain, "data": cfg.data, "run_trained_on": trained_on,
-                   "model": run_cfg.get("model"), "domain_config": _read_json(domain_dir / "config.json")},
-        "config": dataclasses.asdict(cfg),
-        "split": {"how": ("the test split of learning.data.load (80/10/10 of the episodes, permutation seeded with the "
-                          f"data's meta seed {meta.get('seed')!r}): episodes the model never trained on; the operators "
-                          "were fit on a random share of all transitions and saw most of these."),
-                  "strict_how": strict_how, "extraction_holdout_check": reproduced, "test_transitions": int(len(test)),
-                  "test_episodes": int(len(np.unique(np_(data.episode)[test]))), "data_transitions": S,
-                  "domain_symbols_check": chk},
-        "exact_match": table, "exact_match_all": all_rows, "exact_match_stored_symbols": stored_match, "targets": {str(k): v for k, v in TARGETS.items()},
-        "domain": domain_size(ops, domain_dir),
-        "grounding": {"states": int(len(mask_g)), "sources": ", ".join(f"{x[4]} ({len(x[1])})" for x in g_states),
-                      "predicates": {"unary": list(UNARY), "binary": list(BINARY)},
-                      "truth_rates": {k: float(v[mask_g].mean()) for k, v in tu.items()},
-                      "scores": scores},
-        "fresh": fresh_info, "notes": notes, "files": files,
+        "inputs": inputs, "config": dataclasses.asdict(cfg), **scores, "files": files,
         "seconds": time.perf_counter() - t_start,
     }
     write_results(PROG, out, "symbolic", result, markdown(result))
     return result
-
-
-def _read_json(path: Path):
-    try:
-        return json.loads(path.read_text())
-    except (OSError, ValueError):
-        return None
 
 
 def main(argv=None) -> int:

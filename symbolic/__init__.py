@@ -9,6 +9,7 @@
 - ``symbolic.successor`` the successor function: ``predict`` / ``apply_operators`` / ``exact_match``
 - ``symbolic.evaluation`` scoring operators on held-out transitions (exact match, domain size, strict holdout)
 - ``symbolic.grounding``  learned symbols vs the simulator's predicates (scores, heatmap)
+- ``symbolic.scoring``   ``score_domain``: one learned domain's exact match, size and grounding
 - ``symbolic.pddl``      unified-planning domain and problems, PDDL / PPDDL readers and writers
 - ``symbolic.extract``   ``python -m symbolic.extract``: model + data -> domain folder
 """

@@ -137,26 +137,31 @@ def test_every_benchmark_refuses_a_dirty_tree_at_start(name, repo, tmp_path, cap
     assert not (tmp_path / "repo").exists() and not (tmp_path / "runs").exists()  # nothing written
 
 
-def test_allow_dirty_reaches_the_inner_benchmark_and_the_envelope(repo, tmp_path, monkeypatch):
-    from benchmarks import planning, planning_ablation
+def test_allow_dirty_reaches_every_variant_envelope(repo, tmp_path, monkeypatch):
+    from benchmarks import planning_ablation
+    from planning import suite
 
     calls = []
 
-    def fake_planning(argv):  # what benchmarks.planning would write, without planning
-        calls.append(argv)
-        out = pathlib.Path(argv[argv.index("--out") + 1])
-        common.check_out("benchmarks.planning", out, "--allow-dirty" in argv)
-        summary = {f"{d}/2": {"success_rate": 1.0, "mean_replans": 0.0, "planning_s_median": 0.1}
-                   for d in ("learned", "reference")}
-        common.write_results("benchmarks.planning", out, "planning", {"meta": {}, "summary": summary}, "")
-        return 0
+    def fake_suite(cfg, raw, learned, progress=True):  # the rows a suite would give, without planning
+        calls.append(cfg)
+        return [{"domain": d, "objects": 2, "index": 0, "success": True, "symbolic_success": True,
+                 "plan_found": True, "plan_length": 1, "min_moves": 1, "replans": 0, "first_planning_s": 0.1}
+                for d in ("learned", "reference")]
 
-    monkeypatch.setattr(planning, "main", fake_planning)
+    monkeypatch.setattr(suite, "run_suite", fake_suite)
+    monkeypatch.setattr(planning_ablation, "load_learned", lambda run, domain: ("model", "operators"))
     monkeypatch.setattr(planning_ablation, "RESULTS", tmp_path / "main_results")  # no rows to seed from
     argv = ["--run", str(tmp_path), "--domain", str(tmp_path), "--results", str(repo), "--objects", "2",
-            "--variants", "default", "--allow-dirty"]
+            "--variants", "default", "actions_all", "--allow-dirty"]
     assert planning_ablation.main(argv) == 0
-    assert "--allow-dirty" in calls[0]
+    assert [c.actions for c in calls] == ["centred-first", "all"]
+    for name, flags in (("default", ""), ("actions_all", " --actions all")):
+        inner = json.loads((repo / "ablation" / name / "planning.json").read_text())["meta"]
+        assert inner["dirty"] is True and inner["actions"] == calls[name == "actions_all"].actions
+        # the folder as benchmarks.planning writes it, with the command that remakes it
+        assert inner["command"] == (f"python -m benchmarks.planning --run {tmp_path} --domain {tmp_path} --problems 20 "
+                                    f"--objects 2 --timeout 10.0 --out {repo / 'ablation' / name}{flags}")
     meta = json.loads((repo / "planning_ablation.json").read_text())["meta"]
     assert meta["dirty"] is True and meta["git_head"] == "abc1234+dirty"
     assert meta["command"] == "python -m benchmarks.planning_ablation " + " ".join(argv)

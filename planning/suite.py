@@ -1,0 +1,177 @@
+"""A suite of seeded stacking problems, each planned and executed as `planning.solve --execute`
+runs it, resumable from a row log: what benchmarks.planning measures and what
+benchmarks.planning_ablation runs once per variant.
+
+- ``make_problem(n, index)``: the seeded start scene and goal towers of one problem;
+- ``SuiteConfig``: which problems (object counts, indices) and how the learned domain is used;
+- ``run_suite(cfg, raw, learned)``: every problem in the learned (when given) and the
+  reference domain, appending each finished row to the JSON-lines file `raw` and reusing the
+  rows already there that were made with the same model and options;
+- ``summarise(rows)`` and ``markdown(summary, meta)``: the per-domain, per-count table.
+
+Problem seeds are 10_000 + 1000 n + index (index < 1000), away from the collection seeds.
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass, field
+from pathlib import Path
+
+SEED_BASE = 10_000
+
+
+def make_problem(n_objects: int, index: int):
+    """-> (seed, start Scene, towers) of problem `index` with `n_objects` blocks; a random
+    flat scene and one tower of random height, or for N >= 4 in every odd problem two."""
+    import numpy as np
+
+    from planning import goals
+    from planning.episode import random_towers
+
+    seed = SEED_BASE + 1000 * n_objects + index
+    scene = goals.random_scene(n_objects, seed)
+    towers = random_towers(n_objects, np.random.default_rng(seed), two_towers=index % 2 == 1)
+    return seed, scene, towers
+
+
+def run_one(worlds, domain: str, n_objects: int, index: int, learned, planner: str, timeout: float,
+            goal_mode: str = "adjacent", actions: str = "centred-first", monitor: str = "plan") -> dict:
+    """One problem, run as `planning.solve --execute` runs it (planning.episode)."""
+    from planning import goals
+    from planning.episode import run_problem
+
+    seed, scene, towers = make_problem(n_objects, index)
+    row = run_problem(worlds, domain, scene, goals.Goal(towers=towers), seed, learned, planner, timeout,
+                      goal_mode, actions, monitor)
+    row.update(index=index, towers=[list(t) for t in towers])
+    return row
+
+
+@dataclass
+class SuiteConfig:
+    objects: list = field(default_factory=lambda: [2, 3, 4, 5, 6])  # object counts
+    problems: int = 100                # problems per object count
+    first: int = 0                     # index of the first problem: FIRST..FIRST+N-1 per count
+    planner: str = "fast-downward"
+    timeout: float = 30.0              # seconds per planner call
+    goal_mode: str = "adjacent"        # planning.learned: which goal-scene literals form the goal
+    actions: str = "centred-first"     # planning.learned: which learned operators the planner may use
+    monitor: str = "plan"              # planning.execute: when to replan
+    fidelity: str = "fast"             # execution world (perception.world)
+    run: str | None = None             # the learned model's run and domain folders, as given:
+    domain: str | None = None          # part of a learned row's key
+
+    def meta(self) -> dict:
+        """What a result envelope records about the suite (beside its provenance)."""
+        return dict(planner=self.planner, run=self.run, domain=self.domain, goal_mode=self.goal_mode,
+                    actions=self.actions, monitor=self.monitor, fidelity=self.fidelity,
+                    problem_indices=[self.first, self.first + self.problems - 1])
+
+    def row_ids(self, learned: bool) -> tuple[str, str]:
+        """(learned id, reference id): a row counts only for the experiment it was made in,
+        model, domain and choices; the defaults add nothing, so rows made before an option
+        existed keep their keys."""
+        ref_id = "|".join(filter(None, ("" if self.monitor == "plan" else f"monitor={self.monitor}",
+                                        "" if self.fidelity == "fast" else f"fidelity={self.fidelity}")))
+        model_id = "|".join(filter(None, (self.run, self.domain, self.goal_mode, self.actions, ref_id))) \
+            if learned else ""
+        return model_id, ref_id
+
+
+def _key(row: dict) -> tuple:
+    return row["domain"], row["objects"], row["index"], row.get("model", "")
+
+
+def run_suite(cfg: SuiteConfig, raw: str | Path, learned=None, progress: bool = True) -> list[dict]:
+    """Every problem of `cfg` in the learned domain (`learned` = (model, operators); None:
+    the reference domain only) and the reference domain -> the rows, in problem order.
+    Finished rows are appended to `raw` (JSON lines) as they come, so an interrupted suite
+    resumes; rows already there with the same key are reused."""
+    from tqdm import tqdm
+
+    from perception.world import TabletopWorld, WorldConfig
+
+    raw = Path(raw)
+    raw.parent.mkdir(parents=True, exist_ok=True)
+    domains = ["reference"] if learned is None else ["learned", "reference"]
+    model_id, ref_id = cfg.row_ids(learned is not None)
+    done = {}
+    if raw.exists():
+        for line in raw.read_text().splitlines():
+            row = json.loads(line)
+            done[_key(row)] = row
+    todo = [(d, n, i) for n in cfg.objects for i in range(cfg.first, cfg.first + cfg.problems) for d in domains]
+    with raw.open("a") as log, TabletopWorld() as goal_world, TabletopWorld(WorldConfig(fidelity=cfg.fidelity)) as world:
+        for d, n, i in tqdm(todo, desc="problems", disable=not progress):
+            k = (d, n, i, model_id if d == "learned" else ref_id)
+            if k in done:
+                continue
+            row = run_one((goal_world, world), d, n, i, learned, cfg.planner, cfg.timeout, cfg.goal_mode,
+                          cfg.actions, cfg.monitor)
+            row["model"] = k[3]
+            row["fidelity"] = cfg.fidelity
+            log.write(json.dumps(row) + "\n")
+            log.flush()
+            done[k] = row
+    return [done[(d, n, i, model_id if d == "learned" else ref_id)] for d, n, i in todo]
+
+
+def median_p95(values) -> tuple[float | None, float | None]:
+    """Median and 95th percentile of `values` (None, None when there are none)."""
+    import numpy as np
+
+    values = list(values)
+    if not values:
+        return None, None
+    return float(np.median(values)), float(np.percentile(values, 95))
+
+
+def summarise(rows: list[dict]) -> dict:
+    """{"<domain>/<n>": success, symbolic success, plan found, plan length over the minimum
+    number of moves, replans, first planning time median / p95} over the rows."""
+    import numpy as np
+
+    out = {}
+    for domain in sorted({r["domain"] for r in rows}):
+        for n in sorted({r["objects"] for r in rows}):
+            sel = [r for r in rows if r["domain"] == domain and r["objects"] == n]
+            if not sel:
+                continue
+            times = [r["first_planning_s"] for r in sel if r["first_planning_s"] is not None]
+            found = [r for r in sel if r["plan_found"]]
+            out[f"{domain}/{n}"] = {
+                "domain": domain, "objects": n, "problems": len(sel),
+                "success_rate": float(np.mean([r["success"] for r in sel])),
+                "symbolic_success_rate": float(np.mean([r["symbolic_success"] for r in sel])),
+                "plan_found_rate": len(found) / len(sel),
+                "plan_length_over_min": float(np.mean([r["plan_length"] / max(r["min_moves"], 1) for r in found])) if found else None,
+                "mean_replans": float(np.mean([r["replans"] for r in sel])),
+                **dict(zip(("planning_s_median", "planning_s_p95"), median_p95(times))),
+            }
+    return out
+
+
+def markdown(summary: dict, meta: dict, machine: str) -> str:
+    """The summary as a markdown table; `meta`: the envelope's command, git head and
+    SuiteConfig.meta(); `machine`: one line about the machine it ran on."""
+    lines = [
+        "# Planning: stacking goals planned and executed in the simulator",
+        "",
+        f"Command: `{meta['command']}`  ",
+        f"Machine: {machine}; code {meta['git_head']}; planner {meta['planner']}; "
+        f"learned domain with --goal-mode {meta.get('goal_mode')} --actions {meta.get('actions')} "
+        f"--monitor {meta.get('monitor')}; executed in the {meta.get('fidelity', 'fast')} fidelity.",
+        "",
+        "| domain | objects | problems | success (physical) | symbolic success | plan found | plan length / min moves | replans | planning s median | p95 |",
+        "|---|---|---|---|---|---|---|---|---|---|",
+    ]
+    fmt = lambda v, f="{:.2f}": "-" if v is None else f.format(v)  # noqa: E731
+    for row in summary.values():
+        lines.append(
+            f"| {row['domain']} | {row['objects']} | {row['problems']} | {fmt(row['success_rate'], '{:.0%}')} | "
+            f"{fmt(row['symbolic_success_rate'], '{:.0%}')} | {fmt(row['plan_found_rate'], '{:.0%}')} | "
+            f"{fmt(row['plan_length_over_min'])} | {fmt(row['mean_replans'])} | {fmt(row['planning_s_median'])} | "
+            f"{fmt(row['planning_s_p95'])} |"
+        )
+    return "\n".join(lines) + "\n"
