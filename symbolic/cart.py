@@ -40,7 +40,7 @@ def best_split(F: np.ndarray, y: np.ndarray, rows: np.ndarray, min_leaf: int,
 
 
 def tree_leaves(F: np.ndarray, y: np.ndarray, max_depth: int | None, min_leaf: int,
-                min_gain: float = 0.0):
+                min_gain: float = 0.0, merge: bool = True):
     """A CART decision tree (Gini) on boolean features; returns its leaves as
     [(path, member rows)], path = [(column, value)]. A split must lower the impurity summed
     over all rows by more than ``min_gain`` times the number of rows (as scikit-learn's
@@ -51,7 +51,8 @@ def tree_leaves(F: np.ndarray, y: np.ndarray, max_depth: int | None, min_leaf: i
     taken; scikit-learn's DecisionTreeClassifier breaks such ties at random, which let
     operators learned from 2-3-object scenes test a relation or an existential that
     coincides with the right unary literal only in small scenes. Sibling leaves that
-    predict the same class are merged back (same predictions, shorter preconditions)."""
+    predict the same class are merged back (same predictions, shorter preconditions), unless
+    ``merge`` is off (where the leaves' class shares matter, not only their majorities)."""
     min_leaf = max(1, int(min_leaf))
     out, stack = [], [(np.arange(len(y)), ())]
     while stack:
@@ -64,7 +65,7 @@ def tree_leaves(F: np.ndarray, y: np.ndarray, max_depth: int | None, min_leaf: i
         f = F[rows, j]
         stack.append((rows[~f], path + ((j, False),)))
         stack.append((rows[f], path + ((j, True),)))
-    return merge_siblings(out, y)
+    return merge_siblings(out, y) if merge else [(list(p), m) for p, m in sorted(out, key=lambda t: t[0])]
 
 
 def majority(labels: np.ndarray) -> int:

@@ -53,6 +53,8 @@ class ExtractConfig:
     exists_bit_features: bool = False
     exists_negated_features: bool = False
     others_in_class: bool = False
+    reliability_depth: int = 0
+    reliability_min_support: int = 50
     holdout: float = 0.1      # share of transitions kept out of learning to measure exact match
     batch_size: int = 4096
     seed: int = 0
@@ -216,7 +218,8 @@ def run(cfg: ExtractConfig) -> dict:
                      min_probability=cfg.min_probability,
                      exists_bit_features=cfg.exists_bit_features,
                      exists_negated_features=cfg.exists_negated_features,
-                     others_in_class=cfg.others_in_class, merge_kinds=cfg.merge_kinds,
+                     others_in_class=cfg.others_in_class, reliability_depth=cfg.reliability_depth,
+                     reliability_min_support=cfg.reliability_min_support, merge_kinds=cfg.merge_kinds,
                      merge_tolerance=cfg.merge_tolerance, seed=cfg.seed)
     try:
         ops = learn_operators(train, lc, progress=cfg.progress)
@@ -269,6 +272,11 @@ def parse_args(argv=None) -> ExtractConfig:
                    help="also existential features with a negated relation (exists ?z: not r(?z, ?y))")
     p.add_argument("--others-in-class", action="store_true",
                    help="the operator trees' classes also say whether another object's atoms changed")
+    p.add_argument("--reliability-depth", type=int, default=d.reliability_depth,
+                   help="split each operator by where its whole prediction holds, to this depth (0: no split); "
+                        "the copies' reliability sets the action costs of --actions centred-first-cost")
+    p.add_argument("--reliability-min-support", type=int, default=d.reliability_min_support,
+                   help="min transitions per reliability leaf")
     p.add_argument("--holdout", type=float, default=d.holdout)
     p.add_argument("--batch-size", type=int, default=d.batch_size)
     p.add_argument("--seed", type=int, default=d.seed)
@@ -276,6 +284,8 @@ def parse_args(argv=None) -> ExtractConfig:
     a = p.parse_args(argv)
     checks = [(a.min_support >= 1, "--min-support must be >= 1"),
               (a.max_depth >= 0, "--max-depth must be >= 0 (0: unlimited)"),
+              (a.reliability_depth >= 0, "--reliability-depth must be >= 0 (0: no split)"),
+              (a.reliability_min_support >= 1, "--reliability-min-support must be >= 1"),
               (math.isfinite(a.min_gain) and a.min_gain >= 0, "--min-gain must be a finite number >= 0"),
               (0 <= a.min_probability <= 1, "--min-probability must be in 0..1"),
               (0 <= a.merge_tolerance <= 1, "--merge-tolerance must be in 0..1"),
@@ -310,7 +320,8 @@ def parse_args(argv=None) -> ExtractConfig:
                          merge_tolerance=a.merge_tolerance,
                          exists_bit_features=a.exists_bit_features,
                          exists_negated_features=a.exists_negated_features,
-                         others_in_class=a.others_in_class, holdout=a.holdout,
+                         others_in_class=a.others_in_class, reliability_depth=a.reliability_depth,
+                         reliability_min_support=a.reliability_min_support, holdout=a.holdout,
                          batch_size=a.batch_size, seed=a.seed, progress=not a.no_progress)
 
 

@@ -64,7 +64,8 @@ from .features import (atom_changes, bound_feature_specs, bound_literals, change
 from .operators import (Kind, LearnConfig, Operator, OperatorSet, Outcome, action_kinds, is_table_kind,
                         jsonable, one_argument, operator_name)
 from .successor import exact_match, predict
-from .symbols import BOUND_VARS, W, X, Y, Z, ExistsLiteral, ForallEffect, Literal, rel, sort_literals
+from .symbols import (BOUND_VARS, W, X, Y, Z, ExistsLiteral, ForallEffect, Literal, merge_y_into_x, rel,
+                      sort_literals)
 
 
 @dataclass(frozen=True)
@@ -309,12 +310,21 @@ def learn_operators(ds: SymbolicDataset, config: LearnConfig = LearnConfig(),
     bar.close()
     names = [op.name for op in operators]
     assert len(set(names)) == len(names), "duplicate operator names"
-    result = OperatorSet(B, H, tuple(with_reliability(operators, ds)), tuple(group_tuples),
-                         jsonable(asdict(cfg)), {})
+    operators = with_reliability(operators, ds)
+    if cfg.reliability_depth:
+        operators = split_by_reliability(operators, ds, F, specs, cfg)
+    result = OperatorSet(B, H, tuple(operators), tuple(group_tuples), jsonable(asdict(cfg)), {})
     per_kind = {f"{g},{r}": float(exact_match(result, part[(g, r)])) for g, r in kinds}
     stats["train_exact_match"] = float(exact_match(result, ds))
     stats["train_exact_match_per_kind"] = per_kind
     return OperatorSet(B, H, result.operators, result.groups, result.config, stats)
+
+
+def _exact_where_fired(operators: Sequence[Operator], ds: SymbolicDataset):
+    """(S,) whether the successor function predicts transition s exactly, (S,) the operator it fired."""
+    b, r, fired = predict(operators, ds.pre_bits, ds.pre_rel, ds.action, ds.mask)
+    ok = (b == ds.post_bits).all(axis=(1, 2)) & (r == ds.post_rel).all(axis=(1, 2, 3))
+    return ok, fired
 
 
 def with_reliability(operators: Sequence[Operator], ds: SymbolicDataset) -> list[Operator]:
@@ -322,12 +332,37 @@ def with_reliability(operators: Sequence[Operator], ds: SymbolicDataset) -> list
     successor function's choice) whose whole post-state it predicts exactly. The leaf's
     ``probability`` counts only the atoms over ?x and ?y; this counts what happens to every
     other object too (a block that rides along or drops when the one under it is picked)."""
-    b, r, fired = predict(operators, ds.pre_bits, ds.pre_rel, ds.action, ds.mask)
-    ok = (b == ds.post_bits).all(axis=(1, 2)) & (r == ds.post_rel).all(axis=(1, 2, 3))
+    ok, fired = _exact_where_fired(operators, ds)
     out = []
     for k, op in enumerate(operators):
         on = fired == k
         out.append(replace(op, reliability=float(ok[on].mean()) if on.any() else None))
+    return out
+
+
+def split_by_reliability(operators: Sequence[Operator], ds: SymbolicDataset, F: np.ndarray, specs: list,
+                         cfg: LearnConfig) -> list[Operator]:
+    """Each operator as copies over a partition of its preconditions (a CART tree of depth
+    ``cfg.reliability_depth`` on the operator-tree features ``F``, grown on the transitions it
+    fires on, class: whether its whole predicted post-state held), each with its own
+    ``reliability``. The effects stay, so every prediction stays as it was; what changes is
+    what a plan's cost knows (``symbolic.pddl.operator_cost``)."""
+    ok, fired = _exact_where_fired(operators, ds)
+    out = []
+    for k, op in enumerate(operators):
+        rows = np.flatnonzero(fired == k)
+        leaves = tree_leaves(F[rows], ok[rows].astype(np.int64), cfg.reliability_depth,
+                             cfg.reliability_min_support, cfg.min_gain, merge=False) if len(rows) else []
+        if len(leaves) < 2:
+            out.append(op)
+            continue
+        pre = set(op.preconditions)
+        for i, (path, members) in enumerate(leaves):
+            extra = [(specs[f] if v else ~specs[f]) for f, v in path]
+            if op.to_table:  # learned with ?y bound to ?x (one_argument)
+                extra = [merge_y_into_x(c) for c in extra]
+            out.append(replace(op, name=f"{op.name}-ctx{i + 1}", preconditions=sort_literals(pre | set(extra)),
+                               support=int(len(members)), reliability=float(ok[rows[members]].mean())))
     return out
 
 

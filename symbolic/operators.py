@@ -66,6 +66,12 @@ class LearnConfig:
     # a block that something stands on (which moves or drops that block) then gets its own
     # leaves, and the undisturbing ones a precondition that reads "clear"
     others_in_class: bool = False
+    # split each operator by where its whole predicted post-state holds (a tree of this depth
+    # on the same features, on the transitions it fires on; 0: no split): copies with the same
+    # effects, extra preconditions and their own reliability, so that action costs can tell
+    # e.g. picking a clear block from picking one that something stands on
+    reliability_depth: int = 0
+    reliability_min_support: int = 50   # min transitions per reliability leaf
     merge_kinds: bool = True            # merge (g, r) kinds whose models predict each other
     merge_tolerance: float = 0.01       # allowed exact-match loss when merging kinds
     min_probability: float = 0.0        # leaves whose majority class is rarer yield no operator

@@ -66,3 +66,32 @@ def test_reliability_round_trips_and_sets_the_action_cost(riding_world, tmp_path
     assert operator_cost(replace(op, reliability=None)) == 1  # older domains: the leaf probability
     problem = domain_problem(ops, costs=True)
     assert problem.quality_metrics  # plans minimise the total cost
+
+
+def test_reliability_split_keeps_every_prediction_and_tells_contexts_apart():
+    """Where a covered block is picked, the rider often ends somewhere the operators cannot
+    foresee (here: a relation of another object flipped in 70% of those transitions): the
+    split gives those picks a copy of their own, with ?x not clear and a low reliability."""
+    from symbolic.successor import exact_match
+
+    ds = make_dataset(3000, [2, 3, 4], 1, seed=5)
+    rng = np.random.default_rng(0)
+    # make whole-state predictions fail on a share of the covered picks: flip a relation
+    # between two other objects there (what a rider landing somewhere unforeseen looks like)
+    covered = np.array([ds.pre_rel[s, 0, :, ds.action[s, 0]].any() for s in range(ds.n_samples)])
+    noisy = covered & (rng.random(ds.n_samples) < 0.7) & (ds.mask.sum(1) >= 3)
+    post_rel = ds.post_rel.copy()
+    for s in np.flatnonzero(noisy):
+        x, y = ds.action[s, 0], ds.action[s, 2]
+        others = [o for o in np.flatnonzero(ds.mask[s]) if o not in (x, y)]
+        post_rel[s, 0, others[0], x] = ~post_rel[s, 0, others[0], x]
+    ds = replace(ds, post_rel=post_rel)
+    plain = learn_operators(ds, LearnConfig())
+    split = learn_operators(ds, LearnConfig(reliability_depth=2, reliability_min_support=30))
+    assert len(split) > len(plain)
+    assert exact_match(split, ds) == exact_match(plain, ds)  # same effects, same predictions
+    ctx = [op for op in split if op.name.rsplit("-", 1)[-1].startswith("ctx")]
+    assert ctx
+    lo, hi = min(ctx, key=lambda op: op.reliability), max(ctx, key=lambda op: op.reliability)
+    assert hi.reliability - lo.reliability > 0.4
+    assert operator_cost(lo) > operator_cost(hi)
