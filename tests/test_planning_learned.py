@@ -10,6 +10,7 @@ from perception.world import TabletopWorld
 from planning import goals
 from planning.learned import LearnedAdapter, centred_only
 from symbolic.operators import OperatorSet
+from symbolic.pddl import operator_cost
 
 pytestmark = pytest.mark.sim
 
@@ -101,3 +102,13 @@ def test_cost_action_set_plans_with_costs_from_outcome_probabilities(default):
     _, result, _, _ = plan_preferred(adapter, start)
     assert result.status == "solved" and len(result.actions) >= 3  # a 4-tower from a flat scene
     assert {name for name, _ in result.actions} <= set(costs)
+
+
+def test_centred_first_cost_keeps_the_preference_and_adds_costs(default):
+    model, ops, goal_features, towers = default
+    adapter = LearnedAdapter(model, ops, goal_features, towers, actions="centred-first-cost")
+    first, second = adapter.action_sets
+    assert all(op.offsets in (((0, 0),), ((0, 2),)) for op in first) and second is ops
+    for domain, set_ in zip(adapter.domains, adapter.action_sets):
+        (metric,) = domain.quality_metrics
+        assert {a.name: int(str(c)) for a, c in metric.costs.items()} == {op.name: operator_cost(op) for op in set_}
