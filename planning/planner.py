@@ -282,4 +282,14 @@ def forbid(problem: up.Problem, steps) -> up.Problem:
             atom = fluents[fname](*objs)
             same.append(atom if value else up.Not(atom))
         act.add_precondition(up.Not(up.And(*same)))
+    # action costs are keyed by the action objects, whose hash changes with a precondition:
+    # key them anew by name (else the writer finds no cost for a changed action)
+    metrics = list(out.quality_metrics)
+    out.clear_quality_metrics()
+    for metric in metrics:
+        if metric.is_minimize_action_costs():
+            by_name = {a.name: c for a, c in metric.costs.items()}
+            metric = up.MinimizeActionCosts({out.action(n): c for n, c in by_name.items()}, default=metric.default,
+                                            environment=out.environment)
+        out.add_quality_metric(metric)
     return out

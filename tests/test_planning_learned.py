@@ -112,3 +112,29 @@ def test_centred_first_cost_keeps_the_preference_and_adds_costs(default):
     for domain, set_ in zip(adapter.domains, adapter.action_sets):
         (metric,) = domain.quality_metrics
         assert {a.name: int(str(c)) for a, c in metric.costs.items()} == {op.name: operator_cost(op) for op in set_}
+
+
+def test_a_banned_step_keeps_the_action_costs(default):
+    """`planner.forbid` adds a precondition to a copied action; the costs must follow it
+    (they are keyed by the action, whose hash changes), or the PDDL writer fails."""
+    from planning.execute import plan_preferred
+    from planning.planner import forbid, local_context
+
+    model, ops, goal_features, towers = default
+    adapter = LearnedAdapter(model, ops, goal_features, towers, actions="centred-first-cost")
+    scene = goals.random_scene(4, 2)
+    with TabletopWorld() as world:
+        world.place(scene.types, scene.positions)
+        world.settle()
+        start = world.observe()
+    problem, first, _, _ = plan_preferred(adapter, start)
+    assert first.status == "solved", first.message
+    name, args = first.actions[0]
+    context = tuple(sorted(local_context(problem, adapter.atoms(start), args)))
+    banned = forbid(problem, [(name, args, context)])
+    (metric,) = banned.quality_metrics
+    assert {a.name: int(str(c)) for a, c in metric.costs.items()} == {
+        a.name: int(str(c)) for a, c in problem.quality_metrics[0].costs.items()}
+    _, again, _, _ = plan_preferred(adapter, start, banned=[(name, args, context)])
+    assert again.status == "solved", again.message
+    assert again.actions[0] != first.actions[0]
