@@ -1,21 +1,35 @@
 """Throughput of data collection (perception.collect) on this machine.
 
-    python -m benchmarks.collect_throughput [--quick] [--repeats R]
+    python -m benchmarks.collect_throughput [--quick] [--repeats R] [--shard-size M]
 
-Runs the real collection (`perception.collect.collect`, fresh world per shard, shards
-written to a temporary folder) in the fast mode with 1 and 2 workers, for 2, 3 and 4
-objects and for the paper's mix (samples in the ratio 120K : 180K : 240K), and the full
-mode with 1 worker. Each configuration is repeated and the median is reported.
+Runs the real collection (`perception.collect.collect`: a fresh world per shard, shards
+written to a temporary folder) in the fast mode with 1 and 2 workers for 2, 3 and 4
+objects, on production shards (`CollectConfig().shard_size` samples, so that world
+building weighs what it weighs in a real collection; --quick: 100-sample shards), and the
+full mode with 1 worker (small shards: it is about ten times slower). Each configuration is
+repeated and the median is reported. The paper's mix (120K : 180K : 240K samples with
+2 : 3 : 4 objects) is derived from the per-count rates: total samples / the time each
+count's share takes at its own rate.
 
-Per run it measures
-- accepted samples/s: kept samples / wall time of the run (worker start-up, world
-  building, collection, writing shards and meta.json: everything);
-- interactions/s per worker: executed actions (kept + dropped) / wall time / workers;
-- steady interactions/s per worker: interactions / the workers' time inside shards less
-  world building (what a long run approaches);
-and derives the 2-worker scaling factor, the time the paper's 540K samples take here, and
-the comparison with the authors' environment measured on this machine (0.43 interactions/s
-per core, 0.30 kept samples/s: about 500 core-hours for 540K samples).
+Two kinds of figures, kept apart:
+- CPU time (what a core gives the collection, start-up aside): kept samples and
+  interactions per CPU-second of the workers inside their shards, world building included
+  (steady: left out), world building's CPU time, simulation steps per interaction. Less
+  load-dependent than wall time but not free of it: on cores shared with other jobs a
+  CPU-second does less (caches, memory bandwidth; seen here: tens of percent between a quiet
+  and a loaded machine), so compare CPU-time figures measured under similar load;
+- wall time (load-dependent: other jobs on the same cores slow them down): accepted
+  samples/s (kept samples / wall time of the whole run: worker start-up, world building,
+  collection, writing shards and meta.json), interactions/s per worker, the 2-worker scaling,
+  and the CPU share (the workers' CPU time / their wall time inside shards: below 100%, the
+  cores were shared).
+The outcome statistics of the same runs (grasp success, ride-along, dropped interactions,
+tallest tower) are reported with them, so that a speed-up that changes the physics shows.
+
+The authors' figures (AUTHORS) are an external measurement, not made by this script: 0.43
+interactions/s per process and 0.30 kept samples/s with 4 objects, about 3,425 simulation
+steps and 2.3 s per interaction, measured on a 2-core Xeon with the authors' environment at
+tag v1.0-reldeepsym (12 random actions).
 
 Writes benchmarks/results/collect_throughput.json and collect_throughput.md.
 """
@@ -39,8 +53,20 @@ PROG = "benchmarks.collect_throughput"
 RESULTS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "results")
 PAPER_COUNTS = {2: 120_000, 3: 180_000, 4: 240_000}
 PAPER_TOTAL = sum(PAPER_COUNTS.values())
-AUTHORS = {"interactions_per_s_per_core": 0.43, "kept_samples_per_s": 0.30, "core_hours_540k": 500}
+# An external measurement (not made by this script nor on this machine): the authors'
+# environment at tag v1.0-reldeepsym, 12 random actions, on a 2-core Xeon; one process.
+AUTHORS = {
+    "interactions_per_s_per_process": 0.43, "kept_samples_per_s": 0.30, "objects": 4,
+    "sim_steps_per_interaction": 3425, "seconds_per_interaction": 2.3, "core_hours_540k": 500,
+    "source": "external measurement: the authors' environment at tag v1.0-reldeepsym (12 random actions), "
+              "4 objects, one process, on a 2-core Xeon; not measured by this benchmark",
+}
+AUTHORS_TEXT = ("0.43 interactions/s per process and 0.30 kept samples/s with 4 objects, about 3,425 simulation "
+                "steps and 2.3 s per interaction, measured on a 2-core Xeon with the authors' environment at tag "
+                "v1.0-reldeepsym (12 random actions)")
 PRODUCTION_SHARD = CollectConfig().shard_size
+QUICK_SHARD = 100
+TARGETS = {"cpu_kept_samples_per_s": 150, "scaling_2w": 1.8, "speedup_vs_authors": 300}
 
 
 def one_run(objects, samples, workers, fidelity, shard_size, seed) -> dict:
@@ -58,27 +84,39 @@ def one_run(objects, samples, workers, fidelity, shard_size, seed) -> dict:
     build = sum(s["build_seconds"] for s in shards)
     cpu = sum(s["cpu_seconds"] for s in shards)
     build_cpu = sum(s["build_cpu_seconds"] for s in shards)
+    steps = sum(s.get("sim_steps", 0) for s in shards)
+    total = meta["stats"]["total"]
+    tallest = {k: v / kept for k, v in total["tallest_stack"].items()}
     return {
-        "wall_s": wall, "samples": kept, "interactions": inter, "dropped": sum(s["stats"]["dropped"] for s in shards),
-        "shards": len(shards), "samples_per_s": kept / wall, "interactions_per_s_per_worker": inter / wall / workers,
-        "steady_interactions_per_s_per_worker": inter / (busy - build),
-        "steady_samples_per_s_per_worker": kept / (busy - build),
-        "cpu_interactions_per_s": inter / cpu,
-        "cpu_samples_per_s": kept / cpu,
-        "steady_cpu_interactions_per_s": inter / (cpu - build_cpu),
-        "world_build_cpu_s": build_cpu / len(shards),
+        # CPU time
+        "cpu_s": cpu, "cpu_samples_per_s": kept / cpu, "cpu_interactions_per_s": inter / cpu,
+        "steady_cpu_samples_per_s": kept / (cpu - build_cpu), "steady_cpu_interactions_per_s": inter / (cpu - build_cpu),
+        "world_build_cpu_s": build_cpu / len(shards), "sim_steps_per_interaction": steps / inter,
+        # wall time (load-dependent)
+        "wall_s": wall, "samples_per_s": kept / wall, "interactions_per_s_per_worker": inter / wall / workers,
+        "steady_samples_per_s_per_worker": kept / (busy - build), "world_build_s": build / len(shards),
         "cpu_share": cpu / busy,
-        "world_build_s": build / len(shards),
-        "grasp_success_rate": meta["stats"]["total"]["grasp_success_rate"],
+        # what was collected
+        "samples": kept, "interactions": inter, "shards": len(shards), "dropped": total["dropped"],
+        "dropped_fraction": total["dropped_fraction"], "grasp_success_rate": total["grasp_success_rate"],
+        "ride_along_fraction": total["ride_along_fraction"],
+        **{f"tallest_{k}": v for k, v in tallest.items()},
     }
 
 
 def median_of(runs: list[dict]) -> dict:
-    keys = [k for k in runs[0] if isinstance(runs[0][k], (int, float))]
-    out = {k: statistics.median(r[k] for r in runs) for k in keys}
+    keys = sorted({k for r in runs for k, v in r.items() if isinstance(v, (int, float))})
+    out = {k: statistics.median(r.get(k, 0.0) for r in runs) for k in keys}
     out["repeats"] = len(runs)
+    out["cpu_samples_per_s_all"] = [round(r["cpu_samples_per_s"], 2) for r in runs]
     out["samples_per_s_all"] = [round(r["samples_per_s"], 2) for r in runs]
     return out
+
+
+def paper_mix(rates: dict) -> float:
+    """Samples/s over the paper's 540K from per-count rates {n: samples/s}: 540K / the summed
+    time each count's samples take at its rate."""
+    return PAPER_TOTAL / sum(c / rates[n] for n, c in PAPER_COUNTS.items())
 
 
 def write(result: dict, out: str) -> str:
@@ -94,94 +132,80 @@ def main(argv=None) -> int:
 
 def _main(argv) -> int:
     p = Parser(prog=PROG, description=__doc__.split("\n\n")[0])
-    p.add_argument("--quick", action="store_true", help="small runs, one repeat (about half a minute)")
+    p.add_argument("--quick", action="store_true",
+                   help=f"{QUICK_SHARD}-sample shards, one repeat (a few minutes; world building then weighs more)")
     p.add_argument("--repeats", type=int, default=None, help="repeats per configuration (default 3, quick 1)")
+    p.add_argument("--shard-size", type=int, default=None,
+                   help=f"samples per shard in the fast-mode runs (default {PRODUCTION_SHARD}, the production size; "
+                        f"quick {QUICK_SHARD})")
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--out", default=RESULTS, help="results folder")
     add_allow_dirty(p)
     args = p.parse_args(argv)
     if args.repeats is not None and args.repeats < 1:
         p.error(f"--repeats must be at least 1, got {args.repeats}")
+    if args.shard_size is not None and args.shard_size < 1:
+        p.error(f"--shard-size must be at least 1, got {args.shard_size}")
     if args.seed < 0:
         p.error(f"--seed must be >= 0, got {args.seed}")
     check_out(PROG, args.out, args.allow_dirty)
     repeats = args.repeats or (1 if args.quick else 3)
-    shard = 40 if args.quick else 60  # samples per shard in these runs (production: PRODUCTION_SHARD)
-    per_worker_shards = 2
-    full_samples = 15 if args.quick else 20
+    shard = args.shard_size or (QUICK_SHARD if args.quick else PRODUCTION_SHARD)
+    per_worker_shards = 1
+    full_samples = 10 if args.quick else 20
     env = machine()
     print(f"machine: {env['nproc']} cores, {env['cpu_model']}, load {env['loadavg_1_5_15']}", file=sys.stderr)
 
-    mixes = {"2": ([2], None), "3": ([3], None), "4": ([4], None), "mix": ([2, 3, 4], (2, 3, 4))}
     fast = {}
     t_start = time.perf_counter()
-    for name, (objects, ratio) in mixes.items():
+    for n in (2, 3, 4):
         for workers in (1, 2):
-            total = shard * per_worker_shards * workers
-            if ratio is None:
-                samples = total
-            else:  # the paper's 120K : 180K : 240K, scaled to the same total work
-                samples = tuple(max(1, round(total * r / sum(ratio))) for r in ratio)
             runs = []
             for rep in range(repeats):
-                r = one_run(objects, samples, workers, "fast", shard, args.seed + rep)
+                r = one_run([n], shard * per_worker_shards * workers, workers, "fast", shard, args.seed + rep)
                 runs.append(r)
-                print(f"fast {name:>3} objects, {workers} worker(s), repeat {rep + 1}: "
-                      f"{r['samples_per_s']:.1f} samples/s, {r['interactions_per_s_per_worker']:.1f} interactions/s/worker",
+                print(f"fast {n} objects, {workers} worker(s), repeat {rep + 1}: {r['cpu_samples_per_s']:.1f} kept "
+                      f"samples per CPU-second, {r['samples_per_s']:.1f} samples/s wall, CPU share {r['cpu_share']:.0%}",
                       file=sys.stderr)
-            fast[f"{name}/{workers}"] = median_of(runs)
+            fast[f"{n}/{workers}"] = median_of(runs)
     full = {}
     for n in (2, 3, 4):
         runs = []
         for rep in range(repeats):
             r = one_run([n], full_samples, 1, "full", full_samples, args.seed + rep)
             runs.append(r)
-            print(f"full {n} objects, 1 worker, repeat {rep + 1}: {r['interactions_per_s_per_worker']:.1f} interactions/s",
+            print(f"full {n} objects, 1 worker, repeat {rep + 1}: {r['cpu_samples_per_s']:.1f} kept samples per CPU-second",
                   file=sys.stderr)
         full[str(n)] = median_of(runs)
 
-    # --- derived figures ---
-    scaling = {name: fast[f"{name}/2"]["samples_per_s"] / fast[f"{name}/1"]["samples_per_s"] for name in mixes}
-    build = statistics.median(v["world_build_s"] for v in fast.values())
+    # --- derived figures: the paper's mix from the per-count rates ---
+    def mix(key: str, workers: int = 1) -> float:
+        return paper_mix({n: fast[f"{n}/{workers}"][key] for n in PAPER_COUNTS})
 
-    def paper_hours(workers: int) -> float:
-        """Wall hours for 120K/180K/240K at the per-count rates measured with `workers`."""
-        return sum(c / fast[f"{n}/{workers}"]["samples_per_s"] for n, c in PAPER_COUNTS.items()) / 3600
-
-    def paper_hours_steady(workers: int) -> float:
-        """Same at the steady per-worker rates, plus one world build per production shard."""
-        seconds = 0.0
-        for n, c in PAPER_COUNTS.items():
-            seconds += c / fast[f"{n}/1"]["steady_samples_per_s_per_worker"] + (c / PRODUCTION_SHARD) * build
-        return seconds / workers / 3600
-
-    mix1, mix2 = fast["mix/1"], fast["mix/2"]
-    core_hours = sum(c / fast[f"{n}/1"]["samples_per_s"] for n, c in PAPER_COUNTS.items()) / 3600
-    cpu_hours = sum(c / fast[f"{n}/1"]["cpu_samples_per_s"] for n, c in PAPER_COUNTS.items()) / 3600
+    cpu_mix, steady_cpu_mix = mix("cpu_samples_per_s"), mix("steady_cpu_samples_per_s")
+    wall1, wall2 = mix("samples_per_s", 1), mix("samples_per_s", 2)
+    scaling = {str(n): fast[f"{n}/2"]["samples_per_s"] / fast[f"{n}/1"]["samples_per_s"] for n in PAPER_COUNTS}
+    scaling["mix"] = wall2 / wall1
+    four_cpu, four_wall = fast["4/1"]["cpu_samples_per_s"], fast["4/1"]["samples_per_s"]
     summary = {
-        "fast_interactions_per_s_per_worker_1w": mix1["interactions_per_s_per_worker"],
-        "fast_interactions_per_s_per_worker_2w": mix2["interactions_per_s_per_worker"],
-        "fast_steady_interactions_per_s_per_worker": mix1["steady_interactions_per_s_per_worker"],
-        "fast_samples_per_s_1w": mix1["samples_per_s"],
-        "fast_samples_per_s_2w": mix2["samples_per_s"],
-        "scaling_2w": scaling,
-        "full_interactions_per_s_per_worker": statistics.median(v["interactions_per_s_per_worker"] for v in full.values()),
-        "world_build_s": build,
-        "paper_540k_hours_1w": paper_hours(1),
-        "paper_540k_hours_2w": paper_hours(2),
-        "paper_540k_hours_2w_production_shards": paper_hours_steady(2),
-        "paper_540k_core_hours": core_hours,
-        "paper_540k_cpu_hours": cpu_hours,
-        "fast_cpu_interactions_per_s": mix1["cpu_interactions_per_s"],
-        "fast_steady_cpu_interactions_per_s": mix1["steady_cpu_interactions_per_s"],
-        "cpu_share_1w": mix1["cpu_share"], "cpu_share_2w": mix2["cpu_share"],
-        "speedup_vs_authors_interactions_per_core": mix1["interactions_per_s_per_worker"] / AUTHORS["interactions_per_s_per_core"],
-        "speedup_vs_authors_core_hours": AUTHORS["core_hours_540k"] / core_hours,
-        "speedup_vs_authors_cpu_hours": AUTHORS["core_hours_540k"] / cpu_hours,
-        "target_interactions_per_s_per_core": 150, "target_scaling_2w": 1.8, "target_speedup": 300,
+        "cpu_samples_per_s_mix": cpu_mix, "steady_cpu_samples_per_s_mix": steady_cpu_mix,
+        "cpu_samples_per_s_4_objects": four_cpu,
+        "paper_540k_cpu_hours": PAPER_TOTAL / cpu_mix / 3600,
+        "samples_per_s_mix_1w": wall1, "samples_per_s_mix_2w": wall2, "scaling_2w": scaling,
+        "paper_540k_hours_2w": PAPER_TOTAL / wall2 / 3600,
+        "cpu_share_1w": statistics.median(fast[f"{n}/1"]["cpu_share"] for n in PAPER_COUNTS),
+        "cpu_share_2w": statistics.median(fast[f"{n}/2"]["cpu_share"] for n in PAPER_COUNTS),
+        "world_build_cpu_s": statistics.median(v["world_build_cpu_s"] for v in fast.values()),
+        "world_build_s": statistics.median(v["world_build_s"] for v in fast.values()),
+        "full_cpu_samples_per_s": statistics.median(v["cpu_samples_per_s"] for v in full.values()),
+        # against the authors' external figure (4 objects, one process, wall time on their machine)
+        "speedup_vs_authors_4_objects_cpu": four_cpu / AUTHORS["kept_samples_per_s"],
+        "speedup_vs_authors_4_objects_wall": four_wall / AUTHORS["kept_samples_per_s"],
+        "targets": TARGETS,
     }
-    command = "python -m benchmarks.collect_throughput" + (" --quick" if args.quick else "") + (
-        f" --repeats {args.repeats}" if args.repeats else "")
+    command = ("python -m benchmarks.collect_throughput" + (" --quick" if args.quick else "")
+               + (f" --repeats {args.repeats}" if args.repeats else "") + (f" --shard-size {args.shard_size}" if args.shard_size else "")
+               + (f" --seed {args.seed}" if args.seed else ""))
     result = {
         "benchmark": "collect_throughput", "command": command, "machine": env,
         "machine_after": machine()["loadavg_1_5_15"], "seconds": time.perf_counter() - t_start,
@@ -197,61 +221,86 @@ def _main(argv) -> int:
 
 
 def markdown(r: dict) -> str:
-    s, m = r["summary"], r["machine"]
+    s, m, st = r["summary"], r["machine"], r["settings"]
+    production = "the production size" if st["shard_size"] == st["production_shard_size"] else \
+        f"production: {st['production_shard_size']}"
     lines = [
         "# Data collection throughput",
         "",
         f"Command: `{r['command']}`; machine: {m['nproc']} cores, {m['cpu_model']}; "
-        f"load average (1/5/15 min) {m['loadavg_1_5_15']} at the start, {r['machine_after']} at the end "
-        "(other jobs share these cores, so the figures are noisy). "
-        f"Median of {r['settings']['repeats']} repeats; shards of {r['settings']['shard_size']} samples, "
-        f"{r['settings']['shards_per_worker']} per worker, episodes of {r['settings']['episode_length']} actions; "
-        f"world: {r['world_config']['solver_iterations']} solver iterations, time step {r['world_config']['time_step']:.4f} s "
-        f"(code {r['git_head']}).",
+        f"load average (1/5/15 min) {m['loadavg_1_5_15']} at the start, {r['machine_after']} at the end. "
+        f"Median of {st['repeats']} repeats; fast mode: shards of {st['shard_size']} samples ({production}), "
+        f"{st['shards_per_worker']} per worker; full mode: {st['full_samples']}-sample shards; episodes of "
+        f"{st['episode_length']} actions; world: {r['world_config']['solver_iterations']} solver iterations, "
+        f"time step {r['world_config']['time_step']:.4f} s (code {r['git_head']}).",
         "",
-        "| mode | objects | workers | accepted samples/s | interactions/s per worker | steady interactions/s per worker "
-        "| interactions per CPU-second (steady) | CPU share | dropped | 2-worker scaling |",
-        "|---|---|---|---|---|---|---|---|---|---|",
+        "## CPU time",
+        "",
+        "Per CPU-second of the workers inside their shards (world building included; steady: left out). Less "
+        "load-dependent than the wall-time figures below, not free of it: on shared cores a CPU-second does less "
+        "(caches, memory bandwidth), so compare runs made under similar load (see the load averages above).",
+        "",
+        "| mode | objects | workers | kept samples per CPU-second (steady) | interactions per CPU-second | "
+        "world building, CPU s | simulation steps per interaction |",
+        "|---|---|---|---|---|---|---|",
     ]
-    for key, v in r["fast"].items():
-        name, w = key.split("/")
-        label = "2,3,4 (paper's mix)" if name == "mix" else name
-        scale = f"{s['scaling_2w'][name]:.2f}x" if w == "2" else ""
-        lines.append(f"| fast | {label} | {w} | {v['samples_per_s']:.1f} | {v['interactions_per_s_per_worker']:.1f} | "
-                     f"{v['steady_interactions_per_s_per_worker']:.1f} | {v['cpu_interactions_per_s']:.1f} ({v['steady_cpu_interactions_per_s']:.1f}) | {v['cpu_share']:.0%} | "
-                     f"{v['dropped'] / max(v['interactions'], 1):.1%} | {scale} |")
-    for n, v in r["full"].items():
-        lines.append(f"| full | {n} | 1 | {v['samples_per_s']:.1f} | {v['interactions_per_s_per_worker']:.1f} | "
-                     f"{v['steady_interactions_per_s_per_worker']:.1f} | {v['cpu_interactions_per_s']:.1f} ({v['steady_cpu_interactions_per_s']:.1f}) | {v['cpu_share']:.0%} | "
-                     f"{v['dropped'] / max(v['interactions'], 1):.1%} | |")
+    rows = [("fast", k, v) for k, v in r["fast"].items()] + [("full", f"{k}/1", v) for k, v in r["full"].items()]
+    for mode, key, v in rows:
+        n, w = key.split("/")
+        lines.append(f"| {mode} | {n} | {w} | {v['cpu_samples_per_s']:.1f} ({v['steady_cpu_samples_per_s']:.1f}) | "
+                     f"{v['cpu_interactions_per_s']:.1f} | {v['world_build_cpu_s']:.2f} | {v['sim_steps_per_interaction']:.0f} |")
+    lines += [
+        "",
+        f"The paper's mix (2 / 3 / 4 objects as 120K / 180K / 240K), fast mode, 1 worker: "
+        f"**{s['cpu_samples_per_s_mix']:.1f} kept samples per CPU-second** ({s['steady_cpu_samples_per_s_mix']:.1f} "
+        f"steady; target >= {s['targets']['cpu_kept_samples_per_s']}); the 540K samples take "
+        f"{s['paper_540k_cpu_hours']:.2f} CPU-hours.",
+        "",
+        "## Wall time (load-dependent)",
+        "",
+        "Accepted samples/s = kept samples / wall time of the whole run (worker start-up, world building, collection, "
+        "writing the shards and meta.json); CPU share = the workers' CPU time / their wall time inside shards (below "
+        "100%: other jobs held the cores, which also holds back the 2-worker scaling).",
+        "",
+        "| mode | objects | workers | accepted samples/s | interactions/s per worker | CPU share | 2-worker scaling |",
+        "|---|---|---|---|---|---|---|",
+    ]
+    for mode, key, v in rows:
+        n, w = key.split("/")
+        scale = f"{s['scaling_2w'][n]:.2f}x" if mode == "fast" and w == "2" else ""
+        lines.append(f"| {mode} | {n} | {w} | {v['samples_per_s']:.1f} | {v['interactions_per_s_per_worker']:.1f} | "
+                     f"{v['cpu_share']:.0%} | {scale} |")
+    lines += [
+        "",
+        f"The paper's mix: {s['samples_per_s_mix_1w']:.1f} accepted samples/s with 1 worker, "
+        f"{s['samples_per_s_mix_2w']:.1f} with 2 ({s['scaling_2w']['mix']:.2f}x; target >= {s['targets']['scaling_2w']}x), "
+        f"so {s['paper_540k_hours_2w']:.2f} wall hours for the 540K samples with 2 workers; median CPU share "
+        f"{s['cpu_share_1w']:.0%} (1 worker) and {s['cpu_share_2w']:.0%} (2 workers).",
+        "",
+        "## What was collected",
+        "",
+        "| mode | objects | workers | samples | grasp success | ride-along | dropped | tallest tower 1 / 2 / 3 / 4 |",
+        "|---|---|---|---|---|---|---|---|",
+    ]
+    for mode, key, v in rows:
+        n, w = key.split("/")
+        tall = " / ".join(f"{v.get(f'tallest_{h}', 0.0):.0%}" for h in ("1", "2", "3", "4"))
+        lines.append(f"| {mode} | {n} | {w} | {v['samples']:.0f} | {v['grasp_success_rate']:.1%} | "
+                     f"{v['ride_along_fraction']:.1%} | {v['dropped_fraction']:.1%} | {tall} |")
     a = r["authors"]
     lines += [
         "",
-        "The paper's 540K samples (120K / 180K / 240K with 2 / 3 / 4 objects), at the rates above:",
+        "## Against the authors' environment",
         "",
-        "| | this project | authors' environment (same machine) |",
-        "|---|---|---|",
-        f"| interactions/s per core (fast, mix, 1 worker) | {s['fast_interactions_per_s_per_worker_1w']:.1f} | {a['interactions_per_s_per_core']} |",
-        f"| kept samples/s, 1 worker | {s['fast_samples_per_s_1w']:.1f} | {a['kept_samples_per_s']} |",
-        f"| kept samples/s, 2 workers | {s['fast_samples_per_s_2w']:.1f} | |",
-        f"| 540K samples: core-hours | {s['paper_540k_core_hours']:.2f} | about {a['core_hours_540k']} |",
-        f"| 540K samples: CPU-hours (time on a core) | {s['paper_540k_cpu_hours']:.2f} | |",
-        f"| 540K samples: wall hours with 2 workers | {s['paper_540k_hours_2w']:.2f} "
-        f"({s['paper_540k_hours_2w_production_shards']:.2f} with {r['settings']['production_shard_size']}-sample shards) | |",
-        f"| speed-up in core-hours (in CPU-hours) | {s['speedup_vs_authors_core_hours']:.0f}x "
-        f"({s['speedup_vs_authors_cpu_hours']:.0f}x) | 1x |",
+        f"The authors' figures are an external measurement, not made by this benchmark nor on this machine: "
+        f"{AUTHORS_TEXT}. They are wall-time figures of one process (about {a['core_hours_540k']} core-hours for 540K "
+        f"samples). With 4 objects and 1 worker this project gives {s['cpu_samples_per_s_4_objects']:.1f} kept samples "
+        f"per CPU-second, {s['speedup_vs_authors_4_objects_cpu']:.0f}x their 0.30 kept samples/s "
+        f"({s['speedup_vs_authors_4_objects_wall']:.0f}x in wall time on this machine under its load; target >= "
+        f"{s['targets']['speedup_vs_authors']}x).",
         "",
-        "Columns: accepted samples/s = kept samples / wall time of the whole run; interactions/s per worker = "
-        "executed actions / wall time / workers; steady = the same over the time inside shards less world building; "
-        "interactions per CPU-second = executed actions / the workers' CPU time (what a free core gives; "
-        "steady: world building left out); "
-        "CPU share = the workers' CPU time / their wall time inside shards (below 100%: the cores were shared "
-        "with other jobs, which is what holds back the 2-worker scaling here).",
-        "",
-        f"Full (motor-controlled) mode: {s['full_interactions_per_s_per_worker']:.1f} interactions/s per worker. "
-        f"Building a world (loading the UR10) costs {s['world_build_s']:.2f} s per shard. "
-        f"Targets: >= {s['target_interactions_per_s_per_core']} interactions/s per core in the fast mode, "
-        f">= {s['target_scaling_2w']}x with 2 workers, >= {s['target_speedup']}x the authors' environment.",
+        f"Full (motor-controlled) mode: {s['full_cpu_samples_per_s']:.1f} kept samples per CPU-second. Building a world "
+        f"(loading the UR10) costs {s['world_build_cpu_s']:.2f} CPU-s ({s['world_build_s']:.2f} s wall) per shard.",
         "",
     ]
     return "\n".join(lines)

@@ -46,6 +46,23 @@ def path_clear(client: int, bodies, palm_from, palm_to) -> bool:
     return True
 
 
+def finger_span_clear(client: int, bodies, palm) -> bool:
+    """Does the box between the open fingers of a gripper with its palm at `palm` (both
+    fingers and the gap between them, from the palm down to the fingertips: what the fingers
+    sweep when they close from open, or open from closed) meet no block's bounding box by more
+    than 1 mm?"""
+    cid = dict(physicsClientId=client)
+    x, y, z = (float(v) for v in palm)
+    half_x = FINGER_OPEN + FINGER_HALF[0]
+    lo = (x - half_x, y - FINGER_HALF[1], z - PALM_HALF[2] - 2 * FINGER_HALF[2])
+    hi = (x + half_x, y + FINGER_HALF[1], z - PALM_HALF[2])
+    for body in bodies:
+        amin, amax = pb.getAABB(body, **cid)
+        if all(amin[k] < hi[k] - 1e-3 and amax[k] > lo[k] + 1e-3 for k in range(3)):
+            return False
+    return True
+
+
 def sweep_clear(client: int, gripper: int, palm, bodies, held: int | None, waypoints, exclude=()) -> bool:
     """Does the gripper (palm and both fingers, at their present opening; its palm now at
     `palm`) and the block it holds (if any), carried with the palm along the straight
@@ -58,19 +75,26 @@ def sweep_clear(client: int, gripper: int, palm, bodies, held: int | None, waypo
     included. Boxes that meet by less than 1 mm (resting contacts) do not count.
     """
     cid = dict(physicsClientId=client)
+    px, py, pz = (float(v) for v in palm)
     parts = [pb.getAABB(gripper, link, **cid) for link in (-1, 0, 1)]
     if held is not None:
         parts.append(pb.getAABB(held, **cid))
-    parts = [(np.asarray(lo) - palm, np.asarray(hi) - palm) for lo, hi in parts]
-    others = [pb.getAABB(b, **cid) for b in bodies if b not in exclude]
-    others = [(np.asarray(lo) + 1e-3, np.asarray(hi) - 1e-3) for lo, hi in others]
-    points = [np.asarray(p, float) for p in waypoints]
+    parts = [((lo[0] - px, lo[1] - py, lo[2] - pz), (hi[0] - px, hi[1] - py, hi[2] - pz)) for lo, hi in parts]
+    others = []
+    for body in bodies:
+        if body not in exclude:
+            lo, hi = pb.getAABB(body, **cid)
+            others.append(((lo[0] + 1e-3, lo[1] + 1e-3, lo[2] + 1e-3), (hi[0] - 1e-3, hi[1] - 1e-3, hi[2] - 1e-3)))
+    points = [tuple(float(v) for v in p) for p in waypoints]
     for a, b in zip(points[:-1], points[1:]):
-        seg_lo, seg_hi = np.minimum(a, b), np.maximum(a, b)
+        seg_lo = (min(a[0], b[0]), min(a[1], b[1]), min(a[2], b[2]))
+        seg_hi = (max(a[0], b[0]), max(a[1], b[1]), max(a[2], b[2]))
         for rel_lo, rel_hi in parts:
-            swept_lo, swept_hi = seg_lo + rel_lo, seg_hi + rel_hi
+            s_lo = (seg_lo[0] + rel_lo[0], seg_lo[1] + rel_lo[1], seg_lo[2] + rel_lo[2])
+            s_hi = (seg_hi[0] + rel_hi[0], seg_hi[1] + rel_hi[1], seg_hi[2] + rel_hi[2])
             for lo, hi in others:
-                if np.all(lo < swept_hi) and np.all(hi > swept_lo):
+                if (lo[0] < s_hi[0] and lo[1] < s_hi[1] and lo[2] < s_hi[2]
+                        and hi[0] > s_lo[0] and hi[1] > s_lo[1] and hi[2] > s_lo[2]):
                     return False
     return True
 

@@ -15,7 +15,8 @@ Phases of one action and what is measured:
    instantaneous when the open gripper's swept volume meets no object's bounding box.
 2. grasp: the fingers close until they stop. The grasp succeeds only if both fingers touch
    the commanded object; the object is then fixed to the palm (a rigid constraint, as a
-   firm grip would hold it).
+   firm grip would hold it). In the fast mode fingers that close on nothing (no object's
+   bounding box in the box between the open fingers) close instantly and the grasp fails.
 3. lift: the palm rises `lift_height`; blocks resting on the grasped one ride along or
    slide off as friction decides. `effect[:, :3]` = position change over this phase.
    In the fast mode the lift is instantaneous when nothing but the fingers and its support
@@ -33,16 +34,24 @@ Phases of one action and what is measured:
    block's bounding box; otherwise, and always in the full mode, it is simulated. The
    simulated descent to the hover pose is guarded: it stops (and the block is released
    there) where the gripper first touches something new, e.g. the top of a stack beside
-   the target that the fingers reach over. `carry` = palm displacement from the end of
-   the lift to the commanded hover pose.
+   the target that the fingers reach over, and backs off by the depth it went in during
+   that step, so that the opening fingers do not drag what they rest on. `carry` = palm
+   displacement from the end of the lift to the commanded hover pose.
 5. release: the fingers open, the gripper retracts (the full mode rises 8 cm first; then,
-   in both modes, it is put back home), the blocks settle.
+   in both modes, it is put back home), the blocks settle. In the fast mode an empty
+   gripper that touched nothing (fingers closed on nothing, every move teleported) and
+   whose fingers open on nothing leaves the scene as it was: nothing is simulated unless
+   something still moves.
    `effect[:, 3:]` = position change from the hover pose to the settled state.
 
 The two fidelities (`WorldConfig.fidelity`):
 
 - fast: the gripper alone is dragged by a constraint along waypoint paths (the UR10 is
   kinematic and touches nothing); free-space moves whose path is clear are instantaneous.
+  Blocks found at rest by a settle are put to sleep (`WorldConfig.sleep_at_rest`): the
+  solver skips them, and they stay exactly where they are, until something awake touches
+  them (which wakes them in the same step) or they are moved by hand between actions
+  (`execute` and `settle` wake those).
 - full: every contact phase (the approach's descent, grasp, lift, carry, release and the
   first 8 cm of the retreat) is motor-controlled through the UR10's joints and simulated,
   every arm link colliding; the free-space moves before the approach (to above the grasp
@@ -50,6 +59,10 @@ The two fidelities (`WorldConfig.fidelity`):
 
 `StepResult.simulated` names the moves ("approach", "lift", "carry") that were simulated
 rather than teleported in one action.
+
+The engine sorts its overlapping pairs every step, so the solver meets the contacts in an
+order that does not depend on the world's history: the same scene placed again and the same
+action give the same numbers in a fresh world and in a used one.
 
 Positions are metres in the world frame; the table top is at z = TABLE_TOP_Z. The table's
 and the blocks' geometry, the random scenes and the table placement's spot are in
@@ -59,6 +72,7 @@ the fast mode's free-space checks in perception.freespace, the grip in perceptio
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -70,7 +84,7 @@ from perception.freespace import carry_path, path_clear, top_under
 from perception.layouts import (BLOCK_HALF, LONG, SHORT, TABLE_CENTER_XY, TABLE_GRID,  # noqa: F401
                                 TABLE_HALF_XY, TABLE_MARGIN, TABLE_TOP_Z, TYPE_NAMES, WIDE_WORKSPACE,
                                 WORKSPACE, TableFullError, sample_layout, sample_piles)
-from perception.robot import FINGER_HALF, FINGER_OPEN, PALM_HALF, Arm
+from perception.robot import DOWN, FINGER_HALF, FINGER_OPEN, PALM_HALF, Arm
 
 ROBOT_BASE = (0.0, 0.0, TABLE_TOP_Z)
 HOME_PALM = (0.45, 0.0, TABLE_TOP_Z + 0.45)  # where the gripper waits between actions
@@ -100,6 +114,14 @@ class WorldConfig:
     settle_tol: float = 5e-3  # settled when every block moves less than this (m/s)...
     max_settle_steps: int = 240  # ...or after this many steps
     friction: float = 0.6
+    # Fast mode only (the full mode ignores both): blocks at rest after a settle are put to
+    # sleep (the solver skips them until something awake touches them); and, off by default,
+    # the blocks and the table as rigid bodies (maximal coordinates) rather than multibodies:
+    # about 1.35x faster per step, but another contact model (the rigid-body solver's
+    # friction is not the multibodies' friction cone), which changes individual outcomes
+    # beyond noise (docs/results/collection.md).
+    sleep_at_rest: bool = True
+    rigid_blocks: bool = False
 
     def __post_init__(self):
         if self.fidelity not in FIDELITIES:
@@ -128,8 +150,12 @@ class TabletopWorld:
         self.client = pb.connect(pb.GUI if config.gui else pb.DIRECT)
         cid = self._cid = dict(physicsClientId=self.client)
         pb.setGravity(0, 0, -9.81, **cid)
+        # Overlapping pairs sorted every step: the solver then meets the contacts in an order that
+        # does not depend on the world's history (which bodies came and went before), so the same
+        # scene and action give the same result in a fresh world and in a used one.
         pb.setPhysicsEngineParameter(
-            fixedTimeStep=config.time_step, numSolverIterations=config.solver_iterations, **cid
+            fixedTimeStep=config.time_step, numSolverIterations=config.solver_iterations,
+            deterministicOverlappingPairs=1, **cid
         )
         table_half = (TABLE_HALF_XY[0], TABLE_HALF_XY[1], TABLE_TOP_Z / 2)
         self.table = pb.createMultiBody(
@@ -137,7 +163,7 @@ class TabletopWorld:
             pb.createCollisionShape(pb.GEOM_BOX, halfExtents=table_half, **cid),
             pb.createVisualShape(pb.GEOM_BOX, halfExtents=table_half, rgbaColor=(0.75, 0.6, 0.45, 1), **cid),
             basePosition=(TABLE_CENTER_XY[0] - 0.25, TABLE_CENTER_XY[1], TABLE_TOP_Z / 2),
-            **cid,
+            useMaximalCoordinates=config.fidelity == "fast" and config.rigid_blocks, **cid,
         )
         pb.changeDynamics(self.table, -1, lateralFriction=config.friction, **cid)
         self.arm = Arm(self.client, ROBOT_BASE, config.fidelity)
@@ -151,22 +177,31 @@ class TabletopWorld:
         self.bodies: list[int] = []
         self.types: list[int] = []
         self.sim_steps = 0
+        self._home_q = None  # the fast mode's home posture of the arm, once solved (`_home`)
+        self._asleep = {}  # body -> its pose when put to sleep (`_sleep`)
 
     # --- scene ---------------------------------------------------------------------------
     def place(self, types, positions, orientations=None) -> None:
         """Build a scene from explicit block types and base positions (and quaternions)."""
         for body in self.bodies:
             pb.removeBody(body, **self._cid)
-        self.bodies, self.types = [], [int(t) for t in types]
+        self.bodies, self.types, self._asleep = [], [int(t) for t in types], {}
+        rigid = self.config.fidelity == "fast" and self.config.rigid_blocks
         for i, kind in enumerate(self.types):
             if kind not in BLOCK_HALF:
                 raise ValueError(f"unknown block type {kind} (0 short, 1 long)")
             col, vis = self._shapes[kind]
             orn = (0, 0, 0, 1) if orientations is None else tuple(orientations[i])
-            body = pb.createMultiBody(BLOCK_MASS, col, vis, basePosition=tuple(positions[i]), baseOrientation=orn, **self._cid)
+            body = pb.createMultiBody(BLOCK_MASS, col, vis, basePosition=tuple(positions[i]), baseOrientation=orn,
+                                      useMaximalCoordinates=rigid, **self._cid)
             pb.changeDynamics(body, -1, lateralFriction=self.config.friction, **self._cid)
+            if self._sleeps():
+                # Sleeping allowed, but only explicitly (`_sleep`): a body falls asleep by itself
+                # only after moving slower than 0.1 mm/s for two simulated seconds.
+                pb.changeDynamics(body, -1, activationState=pb.ACTIVATION_STATE_ENABLE_SLEEPING,
+                                  sleepThreshold=1e-8, **self._cid)
             self.bodies.append(body)
-        self.arm.reset_home(HOME_PALM)
+        self._home()
 
     def reset(self, n_objects: int, rng: np.random.Generator, types=None, stacked: bool = False) -> None:
         """A random scene: random types (unless given) and non-overlapping poses, all on the
@@ -209,19 +244,47 @@ class TabletopWorld:
     def settle(self, max_steps: int | None = None) -> None:
         """Step until every block is (nearly) at rest at two checks in a row."""
         max_steps = self.config.max_settle_steps if max_steps is None else max_steps
+        self._wake_moved()
         done, quiet = 0, 0
         while done < max_steps and quiet < 2:
             self.step(4)
             done += 4
             quiet = quiet + 1 if self._max_speed(self.bodies) < self.config.settle_tol else 0
+        if quiet >= 2:
+            self._sleep(self.bodies)
+
+    def _sleeps(self) -> bool:
+        return self.config.fidelity == "fast" and self.config.sleep_at_rest
+
+    def _sleep(self, bodies) -> None:
+        """Fast mode: put resting blocks to sleep (their velocities, below `settle_tol`, set to
+        zero). A sleeping block costs the solver nothing and stays where it is until something
+        awake touches it (which wakes it, and everything touching it, in the same step) or it
+        is moved by hand (`_wake_moved`)."""
+        if self._sleeps():
+            for body in bodies:
+                pb.resetBaseVelocity(body, (0, 0, 0), (0, 0, 0), **self._cid)
+                pb.changeDynamics(body, -1, activationState=pb.ACTIVATION_STATE_SLEEP, **self._cid)
+                self._asleep[body] = pb.getBasePositionAndOrientation(body, **self._cid)
+
+    def _wake(self, bodies) -> None:
+        for body in bodies:
+            if self._asleep.pop(body, None) is not None:
+                pb.changeDynamics(body, -1, activationState=pb.ACTIVATION_STATE_WAKE_UP, **self._cid)
+
+    def _wake_moved(self) -> None:
+        """Wake the sleeping blocks that were moved by hand since (e.g. by resetBasePositionAndOrientation
+        from outside), which does not wake a body by itself."""
+        moved = [b for b, pose in self._asleep.items() if pb.getBasePositionAndOrientation(b, **self._cid) != pose]
+        self._wake(moved)
 
     def _max_speed(self, bodies) -> float:
         """Largest linear speed (m/s) or rim speed of rotation (rad/s * 5 cm) among bodies."""
-        fastest = 0.0
+        fastest = 0.0  # squared
         for body in bodies:
-            lin, ang = pb.getBaseVelocity(body, **self._cid)
-            fastest = max(fastest, float(np.linalg.norm(lin)), 0.05 * float(np.linalg.norm(ang)))
-        return fastest
+            (vx, vy, vz), (wx, wy, wz) = pb.getBaseVelocity(body, **self._cid)
+            fastest = max(fastest, vx * vx + vy * vy + vz * vz, 0.0025 * (wx * wx + wy * wy + wz * wz))
+        return math.sqrt(fastest)
 
     def _steps(self, seconds: float) -> int:
         return max(1, int(round(seconds / self.config.time_step)))
@@ -251,12 +314,14 @@ class TabletopWorld:
             duration = distance / (self.config.speed if speed is None else speed)
         n = max(2, int(np.ceil(duration / self.config.time_step)))
         fast = self.config.fidelity == "fast"
-        # IK only at a few waypoints in the fast mode (the arm is kinematic there).
-        q_every = max(1, n // 4) if fast else 1
+        # The fast mode's arm is kinematic and touches nothing: its joints follow the palm (IK at
+        # a few waypoints) only where it is shown (a GUI or a picture's copy of the arm); else
+        # the free-space move home at the end of the action sets them.
+        q_every = (max(1, n // 4) if self._arm_shown() else 0) if fast else 1
         for k in range(1, n + 1):
-            s = 0.5 - 0.5 * np.cos(np.pi * k / n)
+            s = 0.5 - 0.5 * math.cos(math.pi * k / n)
             target = start + s * (goal - start)
-            q = self.arm.ik(target) if (k % q_every == 0 or k == n) else None
+            q = self.arm.ik(target) if q_every and (k % q_every == 0 or k == n) else None
             self.arm.command_palm(target, q)
             self.step()
             if guarded and self._gripper_touches_any(ignore):
@@ -282,6 +347,7 @@ class TabletopWorld:
         if action.to_table:  # before anything moves: a full table is refused with the scene untouched
             self.free_table_spot(action.grasp_obj)
         steps_before = self.sim_steps
+        self._wake_moved()
         pre = self.observe()
         reachable = self.over_table()
         if not reachable[action.grasp_obj] or not (action.to_table or reachable[action.target_obj]):
@@ -302,17 +368,23 @@ class TabletopWorld:
         self.arm.set_fingers(FINGER_OPEN)
         simulated = []
         if fast and path_clear(self.client, self.bodies, palm_above, palm_grasp):
-            self.arm.teleport_palm(palm_grasp)  # nothing in the swept volume of the gripper
+            self._put_palm(palm_grasp)  # nothing in the swept volume of the gripper
         else:
-            self.arm.teleport_palm(palm_above)
+            self._put_palm(palm_above)
             self.step(2)
             self._move(palm_above, palm_grasp, guarded=palm_above[2] > palm_grasp[2] + 1e-6)
             simulated.append("approach")
 
-        # 2. grasp: close until the fingers stop; success needs both fingers on the block.
+        # 2. grasp: close until the fingers stop; success needs both fingers on the block. In the
+        # fast mode, fingers that close on nothing (no block in the box between them) fail in no time.
         self.arm.set_fingers(0.0)
-        self.step(self._steps(0.06))
-        grasp_ok = self._touching(held, 0) and self._touching(held, 1)
+        closed_free = fast and freespace.finger_span_clear(self.client, self.bodies, self.arm.palm_position())
+        if closed_free:
+            self._set_finger_joints(0.0)
+            grasp_ok = False
+        else:
+            self.step(self._steps(0.06))
+            grasp_ok = self._touching(held, 0) and self._touching(held, 1)
         # Read the contacts before attaching: changing collision filters clears them.
         alone = grasp_ok and grasp.held_alone(self.client, self.arm.gripper, self.table, held)
         grip = grasp.attach(self.client, self.arm, held) if grasp_ok else None
@@ -357,18 +429,23 @@ class TabletopWorld:
             simulated.append("carry")
         at_hover = self.positions()
 
-        # 5. release, retract, settle.
+        # 5. release, retract, settle. In the fast mode an empty gripper that touched nothing all
+        # along (its fingers closed in free space, every move teleported) and whose fingers open
+        # in free space again leaves the scene as it was: it settles only if something moves.
+        untouched = closed_free and not simulated and freespace.finger_span_clear(self.client, self.bodies, self.arm.palm_position())
         if grip is not None:
             pb.removeConstraint(grip, **cid)
         self.arm.set_fingers(FINGER_OPEN)
-        self.step(self._steps(0.04))
+        if not untouched:
+            self.step(self._steps(0.04))
         if grip is not None:  # the fingers are clear of the block again
             grasp.finger_contacts(self.client, self.arm.gripper, held, enabled=True)
         palm_now = self.arm.palm_position()
         if not fast:
             self._move(palm_now, palm_now + (0.0, 0.0, 0.08), speed=1.0)
-        self.arm.reset_home(HOME_PALM)  # a free-space move back to the home posture
-        self.settle()
+        self._home()  # a free-space move back to the home posture
+        if not untouched or self._max_speed(self.bodies) >= cfg.settle_tol:
+            self.settle()
         post = self.observe()
         release = post[:, 2:5] - at_hover
         effect = np.concatenate([lift, release], axis=1)
@@ -386,13 +463,53 @@ class TabletopWorld:
         cid = self._cid
         if held is not None:
             rel_pos, rel_orn = grasp.relative_to_palm(self.client, self.arm.gripper, held)
-        self.arm.teleport_palm(palm_position)
+        self._put_palm(palm_position)
         if held is not None:
             palm_orn = pb.getBasePositionAndOrientation(self.arm.gripper, **cid)[1]
             new_pos, new_orn = pb.multiplyTransforms(palm_position, palm_orn, rel_pos, rel_orn)
             pb.resetBasePositionAndOrientation(held, new_pos, new_orn, **cid)
             pb.resetBaseVelocity(held, (0, 0, 0), (0, 0, 0), **cid)
+            self._wake([held])
         self.step(2)
+
+    def _home(self) -> None:
+        """Open the fingers and put the gripper (and the arm) at its waiting pose, a free-space
+        move (`Arm.reset_home`). The fast mode's kinematic arm takes the same posture there every
+        time (IK from the same start), so its IK is solved once per world."""
+        arm = self.arm
+        if self.config.fidelity != "fast" or self._home_q is None:
+            arm.reset_home(HOME_PALM)
+            if self.config.fidelity == "fast":
+                self._home_q = [pb.getJointState(arm.ur10, j, physicsClientId=arm.arm_client)[0] for j in arm.joints]
+            return
+        arm.set_arm_joints(self._home_q)
+        arm.set_fingers(FINGER_OPEN)
+        self._set_finger_joints(FINGER_OPEN)
+        cid = self._cid
+        pb.resetBasePositionAndOrientation(arm.gripper, HOME_PALM, DOWN, **cid)
+        pb.resetBaseVelocity(arm.gripper, (0, 0, 0), (0, 0, 0), **cid)
+        arm.command_palm(HOME_PALM, self._home_q)
+
+    def _set_finger_joints(self, opening: float) -> None:
+        """Put both fingers at `opening` in no time (a free-space move of the fingers)."""
+        for f in (0, 1):
+            pb.resetJointState(self.arm.gripper, f, opening, **self._cid)
+
+    def _arm_shown(self) -> bool:
+        """Is the arm on view (a GUI, or the fast mode's picture copy of it)?"""
+        return self.config.gui or self.arm.visual_ur10 is not None
+
+    def _put_palm(self, palm_position) -> None:
+        """Place the gripper (and the arm) at a pose instantly (`Arm.teleport_palm`): free-space
+        moves only. The fast mode's kinematic arm touches nothing, so where it is not on view its
+        joints are left for the move home at the end of the action to set (no IK here)."""
+        if self.config.fidelity != "fast" or self._arm_shown():
+            self.arm.teleport_palm(palm_position)
+            return
+        cid = self._cid
+        pb.resetBasePositionAndOrientation(self.arm.gripper, palm_position, DOWN, **cid)
+        pb.resetBaseVelocity(self.arm.gripper, (0, 0, 0), (0, 0, 0), **cid)
+        self.arm.command_palm(palm_position)
 
     def _sweep_clear(self, held: int | None, waypoints, exclude=()) -> bool:
         """Do the gripper and the block it holds (if any), carried along the palm `waypoints`,
@@ -423,7 +540,11 @@ class TabletopWorld:
             if guarded:
                 ignore |= {c[2] for c in pb.getContactPoints(bodyA=self.arm.gripper, **self._cid)}
             if not self._move(a, b, max_accel=self.config.gentle_accel, guarded=guarded, ignore=ignore):
-                self.arm.command_palm(self.arm.palm_position())  # stop there: hold, do not press on
+                # Stop there and hold, not pressing on: the palm backs off by the depth the gripper
+                # went into what it touched during the step that found the contact.
+                depth = min([c[8] for c in pb.getContactPoints(bodyA=self.arm.gripper, **self._cid)
+                             if c[2] not in ignore], default=0.0)
+                self.arm.command_palm(self.arm.palm_position() + (0.0, 0.0, max(0.0, -depth)))
         self.step(4)
 
     # --- lifetime ----------------------------------------------------------------------------

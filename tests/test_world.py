@@ -215,3 +215,60 @@ def test_forced_teleport_would_put_the_fingers_inside_the_stack(monkeypatch):
     assert r.simulated == ()
     assert seen["fingertip_z"] < seen["stack_top"] - 0.05  # 5 cm and more below its top...
     assert seen["finger_reach_x"] > seen["stack_face_x"] + 0.003  # ...and more than 3 mm inside it
+
+
+# --- the fast mode's time savings (issue 14, item 1) --------------------------------------------
+def test_fingers_closing_on_nothing_simulate_nothing():
+    """A grasp 7.5 cm off a short block's centre closes on nothing: in the fast mode it fails in
+    no simulated time, and the scene is left as it was (no release, no settle: nothing moves
+    but by the contact solver's micrometres)."""
+    with TabletopWorld() as w:
+        w.place([SHORT, SHORT], [(0.6, -0.2, Z + 0.025), (0.75, 0.2, Z + 0.025)])
+        w.settle()
+        r = w.execute(Action(0, 1, 1, 0))
+    assert not r.grasp_ok and r.valid and r.simulated == ()
+    assert r.sim_steps <= 4  # the two teleports' steps, no grasp, release or settle steps
+    assert np.abs(r.post - r.pre).max() < 1e-5 and np.abs(r.effect).max() < 1e-5
+
+
+@pytest.mark.parametrize("config", [WorldConfig(), WorldConfig(rigid_blocks=True), WorldConfig(fidelity="full")],
+                         ids=["fast", "fast-rigid", "full"])
+def test_a_sleeping_block_moved_by_hand_is_woken(config):
+    """Settled blocks sleep in the fast mode; one put elsewhere by hand (here in the air) is
+    woken by the next settle and falls, as in the full mode (a rigid body, unlike a multibody,
+    is not woken by the move itself)."""
+    import pybullet as pb
+
+    with TabletopWorld(config) as world:
+        _moved_by_hand(world, pb)
+
+
+def _moved_by_hand(world, pb):
+    world.place([SHORT, SHORT], [(0.6, -0.2, Z + 0.025), (0.75, 0.2, Z + 0.025)])
+    world.settle()
+    pb.resetBasePositionAndOrientation(world.bodies[1], (0.75, 0.2, Z + 0.2), (0, 0, 0, 1), physicsClientId=world.client)
+    world.settle(max_steps=480)
+    assert world.positions()[1, 2] == pytest.approx(Z + 0.025, abs=0.002)
+    # and an action right after a move by hand sees it where it was put
+    pb.resetBasePositionAndOrientation(world.bodies[1], (0.75, 0.2, Z + 0.1), (0, 0, 0, 1), physicsClientId=world.client)
+    r = world.execute(Action(0, 0, 1, 0))
+    assert r.pre[1, 4] == pytest.approx(Z + 0.1, abs=1e-6)
+    assert r.post[1, 4] == pytest.approx(Z + 0.025, abs=0.002)
+
+
+@pytest.mark.parametrize("fidelity", ["fast", "full"])
+def test_the_same_scene_gives_the_same_numbers_in_a_used_world(fidelity):
+    """No hidden state carries over from one scene to the next (the engine sorts its overlapping
+    pairs every step): a scene placed in a used world gives what it gives in a fresh one."""
+    scene = ([SHORT, SHORT, LONG], [(0.6, -0.2, Z + 0.025), (0.75, 0.2, Z + 0.025), (0.85, -0.1, Z + 0.025)])
+    results = []
+    with TabletopWorld(WorldConfig(fidelity=fidelity)) as used:
+        rng = np.random.default_rng(3)
+        used.reset(3, rng)
+        for _ in range(2):
+            used.execute(Action.random(3, rng))
+        results.append(run(used, *scene, Action(0, 0, 2, 1)))
+    with TabletopWorld(WorldConfig(fidelity=fidelity)) as fresh:
+        results.append(run(fresh, *scene, Action(0, 0, 2, 1)))
+    assert np.array_equal(results[0].post, results[1].post)
+    assert np.array_equal(results[0].effect, results[1].effect)
