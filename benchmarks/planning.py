@@ -13,7 +13,7 @@ plan-found rate, plan length vs the minimum number of moves, replans, planning t
 find no plan, the fallback). Problem seeds start at 10_000 (10_000 + 1000 n + index, index
 0..99 unless --first moves them), away from the
 collection seeds. The learned domain is used as `planning.solve` uses it: --goal-mode
-(adjacent), --actions (centred-first), --monitor (plan); benchmarks.planning_ablation
+(adjacent), --actions (centred-first-cost), --monitor (plan); benchmarks.planning_ablation
 switches them one at a time. --fidelity is the execution world's (perception.world: fast, or
 full with the motor-controlled UR10; the goal scenes are settled in a fast world either way).
 Writes benchmarks/results/planning.json and planning.md; finished problems are kept in

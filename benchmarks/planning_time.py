@@ -6,8 +6,9 @@ For each object count, `--scenes` random flat scenes (seeds 70_000 + 100 N + i, 
 types; 11+ blocks are laid out in perception.world.WIDE_WORKSPACE) and one goal tower of the
 first six objects (o0 at the bottom), as in the issue that asked for it. The goal scene is
 built and settled in the simulator and encoded with the model, the start scene too; then the
-learned domain (default: the embedded one, `--actions centred-first` as planning.solve) is
-planned with Fast Downward (planning.planner.SEARCH) through unified-planning: nothing is executed.
+learned domain (default: the embedded one, with planning.solve's default `--actions`) is
+planned with Fast Downward (planning.planner.SEARCH, or COST_SEARCH with action costs) through
+unified-planning: nothing is executed.
 Reported per count: median and p95 of the whole planning call (problem building, PDDL
 writing, Fast Downward's translator and search) and of the problem building alone, the plan
 length and the share solved. Wall-clock times depend on the load: the machine line gives it.
@@ -44,7 +45,7 @@ def scene(n: int, seed: int):
     return goals.Scene(tuple(int(t) for t in types), tuple(tuple(map(float, p)) for p in positions))
 
 
-def measure(n: int, index: int, learned, planner: str, timeout: float, worlds) -> dict:
+def measure(n: int, index: int, learned, planner: str, timeout: float, worlds, actions: str) -> dict:
     from planning import goals
     from planning.execute import plan_preferred
     from planning.learned import LearnedAdapter
@@ -57,7 +58,7 @@ def measure(n: int, index: int, learned, planner: str, timeout: float, worlds) -
     world.place(start.types, start.positions)
     world.settle()
     features = world.observe()
-    adapter = LearnedAdapter(learned[0], learned[1], goal_features, goals.Goal(towers=towers))
+    adapter = LearnedAdapter(learned[0], learned[1], goal_features, goals.Goal(towers=towers), actions=actions)
     t0 = time.perf_counter()
     adapter.problem(features)
     build_s = time.perf_counter() - t0
@@ -85,7 +86,8 @@ def markdown(summary: dict, meta: dict) -> str:
     lines = ["# Planning time of the learned domain, 4-16 objects (symbolic only)", "",
              f"Command: `{meta['command']}`  ",
              f"Machine: {machine_text(meta['machine'])}; code {meta['git_head']}; planner {meta['planner']}; "
-             f"model {meta['run'] or 'default_model'}, domain {meta['domain'] or 'default_model/domain'}.", "",
+             f"model {meta['run'] or 'default_model'}, domain {meta['domain'] or 'default_model/domain'}, "
+             f"--actions {meta.get('actions', 'centred-first')}.", "",
              "One goal tower of six blocks on a random flat scene; the whole planning call (problem, "
              "PDDL, Fast Downward translate + search), and the problem building alone.", "",
              "| objects | scenes | solved | planning s median | p95 | problem building s median | plan length median |",
@@ -110,11 +112,18 @@ def _main(argv) -> int:
     p.add_argument("--scenes", type=int, default=5)
     p.add_argument("--planner", default="fast-downward", choices=("fast-downward", "pyperplan"))
     p.add_argument("--timeout", type=float, default=120.0)
+    p.add_argument("--actions", default="centred-first-cost",
+                   help="learned operators the planner may use (planning.learned.ACTION_SETS)")
     p.add_argument("--out", default=str(RESULTS))
     add_allow_dirty(p)
     args = p.parse_args(argv)
     if args.scenes < 1 or any(not 2 <= n <= 20 for n in args.objects) or not args.timeout > 0:
         print("error: --scenes must be positive, --objects in 2..20, --timeout > 0", file=sys.stderr)
+        return 2
+    from planning.learned import ACTION_SETS
+
+    if args.actions not in ACTION_SETS:
+        print(f"error: --actions must be one of {', '.join(ACTION_SETS)}", file=sys.stderr)
         return 2
     if (args.run is None) != (args.domain is None):
         print("error: give both --run and --domain, or neither for the embedded default", file=sys.stderr)
@@ -129,10 +138,10 @@ def _main(argv) -> int:
     with TabletopWorld() as goal_world, TabletopWorld() as world:
         for n in args.objects:
             for i in range(args.scenes):
-                rows.append(measure(n, i, learned, args.planner, args.timeout, (goal_world, world)))
+                rows.append(measure(n, i, learned, args.planner, args.timeout, (goal_world, world), args.actions))
                 print(json.dumps(rows[-1]), flush=True)
     summary = summarise(rows)
-    meta = result_meta(PROG, argv, planner=args.planner, run=args.run, domain=args.domain)
+    meta = result_meta(PROG, argv, planner=args.planner, run=args.run, domain=args.domain, actions=args.actions)
     write_results(PROG, args.out, "planning_time", {"meta": meta, "summary": summary, "rows": rows},
                   markdown(summary, meta))
     print(markdown(summary, meta))

@@ -182,7 +182,7 @@ def parse_args(argv=None):
     p.add_argument("--first", type=int, default=0, help="index of the first problem (e.g. 500: a disjoint set)")
     p.add_argument("--planner", default="fast-downward", choices=("fast-downward", "pyperplan"))
     p.add_argument("--timeout", type=float, default=30.0)
-    p.add_argument("--actions", default="centred-first",
+    p.add_argument("--actions", default="centred-first-cost",
                    help="learned operators the planner may use (planning.learned.ACTION_SETS)")
     p.add_argument("--obs-noise", type=float, default=0.0, metavar="MM",
                    help="Gaussian noise (mm) on the positions (and yaw) the domains observe")

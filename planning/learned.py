@@ -38,9 +38,12 @@ GOAL_MODES = ("adjacent", "relations", "relations+bits")
 # centred-first: the centred operators, then all (a hand-set preference); all / centred: one
 # set; cost: all operators, each costing symbolic.pddl.operator_cost (from its leaf's outcome
 # probability), and the planner minimises the plan's cost: a preference learned from data.
-# centred-first-cost: centred-first with those costs in each set.
+# centred-first-cost (the default): centred-first with those costs in each set, so that among
+# the centred operators the planner prefers the steps the data says go as predicted (a domain
+# extracted with --reliability-depth knows e.g. that picking a covered block rarely does).
 ACTION_SETS = ("centred-first", "all", "centred", "cost", "centred-first-cost")
 COSTED = ("cost", "centred-first-cost")
+DEFAULT_ACTIONS = "centred-first-cost"
 
 
 def centred_only(operators):
@@ -53,9 +56,9 @@ def centred_only(operators):
     symbolically and not physically. Planning with the centred kind only is the
     stacking skill of the paper's action space; the operators themselves stay as learned.
     Without a put-down in the domain a centred action always puts the block on top of
-    another, so a wrong stack cannot be undone with it alone: `actions="centred-first"` (the
-    default) plans with the centred operators and falls back to all operators when that
-    finds no plan.
+    another, so a wrong stack cannot be undone with it alone: `actions="centred-first"` (and
+    the default, "centred-first-cost") plans with the centred operators and falls back to all
+    operators when that finds no plan.
     """
     from dataclasses import replace
 
@@ -70,7 +73,7 @@ def centred_only(operators):
 
 class LearnedAdapter:
     def __init__(self, model, operators, goal_features: np.ndarray, goal, goal_mode: str = "adjacent",
-                 actions: str = "centred-first"):
+                 actions: str = DEFAULT_ACTIONS):
         if goal_mode not in GOAL_MODES:
             raise ValueError(f"unknown goal mode {goal_mode!r}; expected one of {GOAL_MODES}")
         if actions not in ACTION_SETS:

@@ -59,7 +59,7 @@ class SolveConfig:
     planner: str = "fast-downward"  # or "pyperplan"
     timeout: float = 30.0  # planner time limit per call (s)
     goal_mode: str = "adjacent"  # which goal-scene literals become the goal (planning.learned)
-    actions: str = "centred-first"  # learned operators to plan with (planning.learned.centred_only)
+    actions: str = "centred-first-cost"  # learned operators to plan with (planning.learned.DEFAULT_ACTIONS)
     execute: bool = False  # run the plan in the simulator, monitor and replan
     max_replans: int = 8  # planning.execute.MAX_REPLANS (tests check they agree)
     obs_noise: float = 0.0  # mm: Gaussian noise on the observed positions (and yaw) the domain sees
@@ -95,7 +95,8 @@ def parse_args(argv=None) -> SolveConfig:
     p.add_argument("--timeout", type=float, default=d.timeout)
     p.add_argument("--goal-mode", choices=GOAL_MODES, default=d.goal_mode)
     p.add_argument("--actions", choices=ACTION_SETS, default=d.actions,
-                   help="centred-first: plan with the centred operators, else with all of them")
+                   help="centred-first: plan with the centred operators, else with all of them; "
+                        "-cost: each operator costs what its measured reliability says")
     p.add_argument("--execute", action="store_true")
     p.add_argument("--max-replans", type=int, default=d.max_replans)
     p.add_argument("--obs-noise", type=float, default=d.obs_noise, metavar="MM",

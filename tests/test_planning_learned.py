@@ -92,8 +92,10 @@ def test_cost_action_set_plans_with_costs_from_outcome_probabilities(default):
     (metric,) = adapter.domain.quality_metrics
     costs = {a.name: int(str(c)) for a, c in metric.costs.items()}
     assert costs == {op.name: operator_cost(op) for op in ops}
-    assert min(costs.values()) >= 1 and operator_cost(replace(ops.operators[0], probability=1.0)) == 1
-    assert operator_cost(replace(ops.operators[0], probability=0.5)) == 8
+    op = replace(ops.operators[0], reliability=None)  # a domain without reliabilities: the leaf probability
+    assert min(costs.values()) >= 1 and operator_cost(replace(op, probability=1.0)) == 1
+    assert operator_cost(replace(op, probability=0.5)) == 8
+    assert operator_cost(replace(op, probability=1.0, reliability=0.5)) == 8  # measured: the reliability
     scene = goals.random_scene(4, 2)
     with TabletopWorld() as world:
         world.place(scene.types, scene.positions)
@@ -138,3 +140,18 @@ def test_a_banned_step_keeps_the_action_costs(default):
     _, again, _, _ = plan_preferred(adapter, start, banned=[(name, args, context)])
     assert again.status == "solved", again.message
     assert again.actions[0] != first.actions[0]
+
+
+def test_every_entry_point_plans_with_the_same_default_action_set():
+    import inspect
+
+    from benchmarks import planning_time, rearrangement
+    from planning import episode, suite
+    from planning.learned import DEFAULT_ACTIONS
+    from planning.solve import SolveConfig
+
+    assert SolveConfig().actions == suite.SuiteConfig().actions == DEFAULT_ACTIONS
+    for fn in (episode.run_problem, suite.run_one, LearnedAdapter.__init__):
+        assert inspect.signature(fn).parameters["actions"].default == DEFAULT_ACTIONS
+    assert rearrangement.parse_args([]).actions == DEFAULT_ACTIONS
+    assert f'"--actions", default="{DEFAULT_ACTIONS}"' in inspect.getsource(planning_time)
