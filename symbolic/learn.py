@@ -44,6 +44,12 @@ the pooled transitions predicts each member kind's transitions (nearly, ``merge_
 as exactly as that kind's own model. A merged operator lists every kind it stands for in
 ``offsets``; its name carries the one to execute (the most central offsets).
 
+Every operator's ``reliability`` is the share of the transitions it fires on whose whole
+post-state it predicts (``with_reliability``); with ``reliability_depth`` each operator is then
+split, by one more CART tree on the same features, into copies that differ only in extra
+preconditions and their reliability (``split_by_reliability``): what a plan's action costs
+read (``symbolic.pddl.operator_cost``).
+
 All effects are evaluated on the pre-state (PDDL semantics: deletes first, then adds). The
 semantics is implemented once, in ``symbolic.successor`` (``predict`` / ``apply_operators``),
 and the PDDL written by ``symbolic.pddl`` says the same thing. The structs the learner builds
