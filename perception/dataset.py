@@ -1,32 +1,13 @@
 """The on-disk transition dataset: shards, meta.json, and the loader.
 
-A dataset folder (written by `python -m perception.collect`) looks like::
+The format (the folder's layout, the shard members with their dtypes and shapes, the names,
+the episode ids, `DatasetError`) is in `perception.dataset_format`; its names are importable
+from here as well.
 
-    DIR/meta.json              the run's config, field names, units, counts, statistics
-    DIR/n2/shard_00000.npz     transitions of scenes with 2 objects, shard 0
-    DIR/n2/shard_00001.npz
-    DIR/n3/shard_00000.npz     ...
-
-A shard holds S transitions of scenes with a fixed object count n, as uncompressed-header,
-deflate-compressed `.npy` members of a zip file (readable with `numpy.load`):
-
-    obj_pre   (S, n, 9) float32  object features before the action (`FEATURES`, world frame, m)
-    obj_post  (S, n, 9) float32  object features after the action, settled
-    action    (S, 4)    int64    grasp_obj, grasp_offset, target_obj, release_offset
-                                 (target_obj == grasp_obj: a table placement, release offset 0)
-    effect    (S, n, 6) float32  lift dx, dy, dz, release dx, dy, dz (m)
-    carry     (S, 3)    float32  palm displacement from the end of the lift to the hover pose (m)
-    grasp_ok  (S,)      bool     both fingers held the grasped block
-    episode   (S,)      int64    episode id, unique in the dataset (see `episode_id`)
-    step      (S,)      int32    index of the action in its episode (0, 1, ...)
-    interactions ()     int64    actions executed to produce the shard (kept + dropped)
-    dropped      ()     int64    interactions dropped because an object left the table
-
-The two scalars make a shard self-describing for the statistics in meta.json (they are not
-part of `TransitionData`). Shards are byte-deterministic: every zip entry carries the same
-fixed timestamp, so the same arrays give the same file, whatever the clock or the machine
-that wrote them. Shards and meta.json are written atomically (a temporary name in the same
-folder, then `os.replace`), so a reader never sees half a file.
+Shards are byte-deterministic: every zip entry carries the same fixed timestamp, so the
+same arrays give the same file, whatever the clock or the machine that wrote them. Shards
+and meta.json are written atomically (a temporary name in the same folder, then
+`os.replace`), so a reader never sees half a file.
 
 `load(path)` merges the shards into one `TransitionData`, padded to the largest object
 count with a mask, in a fixed order (object count, then shard index). Whatever is wrong
@@ -48,47 +29,10 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from common.cli import atomic_file, dumps
+from perception.dataset_format import (  # noqa: F401 - the format's names, importable from here as well
+    ACTION_FIELDS, CARRY_NAMES, EFFECT_NAMES, FORMAT_VERSION, MAX_EPISODES_PER_SHARD, MAX_SHARDS, META_NAME,
+    SHARD_ARRAYS, SHARD_SCALARS, ZIP_DATE, DatasetError, check_arrays, episode_id, shard_name)
 from perception.world import FEATURES, N_FEATURES
-
-FORMAT_VERSION = 1
-META_NAME = "meta.json"
-EFFECT_NAMES = ("lift_dx", "lift_dy", "lift_dz", "release_dx", "release_dy", "release_dz")
-ACTION_FIELDS = ("grasp_obj", "grasp_offset", "target_obj", "release_offset")
-CARRY_NAMES = ("dx", "dy", "dz")
-ZIP_DATE = (1980, 1, 1, 0, 0, 0)  # the earliest date a zip entry can hold; fixed for determinism
-
-# name -> (dtype, shape with "S" for the sample count and "n" for the object count)
-SHARD_ARRAYS = {
-    "obj_pre": (np.float32, ("S", "n", N_FEATURES)),
-    "obj_post": (np.float32, ("S", "n", N_FEATURES)),
-    "action": (np.int64, ("S", 4)),
-    "effect": (np.float32, ("S", "n", len(EFFECT_NAMES))),
-    "carry": (np.float32, ("S", 3)),
-    "grasp_ok": (np.bool_, ("S",)),
-    "episode": (np.int64, ("S",)),
-    "step": (np.int32, ("S",)),
-}
-SHARD_SCALARS = {"interactions": np.int64, "dropped": np.int64}
-
-# Episode ids: ((n * MAX_SHARDS) + shard index) * MAX_EPISODES_PER_SHARD + local episode.
-MAX_SHARDS = 100_000
-MAX_EPISODES_PER_SHARD = 1_000_000
-
-
-class DatasetError(ValueError):
-    """A dataset folder, meta.json or shard that cannot be used; the message names the file."""
-
-
-def episode_id(n_objects: int, shard_index: int, local_episode: int) -> int:
-    """Globally unique episode id of the `local_episode`-th episode of shard `shard_index`."""
-    if not (0 <= shard_index < MAX_SHARDS and 0 <= local_episode < MAX_EPISODES_PER_SHARD):
-        raise ValueError(f"episode id out of range: shard {shard_index}, episode {local_episode}")
-    return (int(n_objects) * MAX_SHARDS + int(shard_index)) * MAX_EPISODES_PER_SHARD + int(local_episode)
-
-
-def shard_name(n_objects: int, shard_index: int) -> str:
-    """Path of a shard relative to the dataset folder (always with '/')."""
-    return f"n{int(n_objects)}/shard_{int(shard_index):05d}.npz"
 
 
 # --- atomic, deterministic writing ------------------------------------------------------------
@@ -116,42 +60,6 @@ def remove_temporaries(folder) -> int:
                 except OSError:
                     pass
     return removed
-
-
-def _check_arrays(arrays: dict, where: str, n_objects: int | None = None) -> tuple[int, int]:
-    """Check names, dtypes and shapes of shard arrays; -> (S, n). Raises DatasetError."""
-    missing = [k for k in (*SHARD_ARRAYS, *SHARD_SCALARS) if k not in arrays]
-    if missing:
-        raise DatasetError(f"{where}: missing arrays {', '.join(missing)}")
-    pre = arrays["obj_pre"]
-    if pre.ndim != 3 or pre.shape[2] != N_FEATURES:
-        raise DatasetError(f"{where}: obj_pre has shape {pre.shape}, expected (S, n, {N_FEATURES})")
-    S, n = int(pre.shape[0]), int(pre.shape[1])
-    if n_objects is not None and n != n_objects:
-        raise DatasetError(f"{where}: holds {n}-object scenes, expected {n_objects}")
-    for name, (dtype, shape) in SHARD_ARRAYS.items():
-        arr = arrays[name]
-        want = tuple(S if d == "S" else n if d == "n" else d for d in shape)
-        if arr.shape != want:
-            raise DatasetError(f"{where}: {name} has shape {arr.shape}, expected {want} (S={S}, n={n})")
-        if arr.dtype != np.dtype(dtype):
-            raise DatasetError(f"{where}: {name} has dtype {arr.dtype}, expected {np.dtype(dtype)}")
-    for name, dtype in SHARD_SCALARS.items():
-        arr = arrays[name]
-        if arr.shape != () or arr.dtype != np.dtype(dtype):
-            raise DatasetError(f"{where}: {name} must be a {np.dtype(dtype)} scalar, got {arr.dtype} {arr.shape}")
-    for name in ("obj_pre", "obj_post", "effect", "carry"):
-        if not np.isfinite(arrays[name]).all():
-            raise DatasetError(f"{where}: {name} has non-finite values")
-    action = arrays["action"]
-    if S and ((action[:, [0, 2]] < 0).any() or (action[:, [0, 2]] >= n).any()):
-        raise DatasetError(f"{where}: action object indices out of range 0..{n - 1}")
-    # grasp == target is the table placement (perception.world.Action.put_down): release offset 0
-    if S and (action[action[:, 0] == action[:, 2], 3] != 0).any():
-        raise DatasetError(f"{where}: a table placement (grasp == target) with a release offset other than 0")
-    if S and not np.isin(action[:, [1, 3]], (-1, 0, 1)).all():
-        raise DatasetError(f"{where}: action offsets must be -1, 0 or 1")
-    return S, n
 
 
 def shard_bytes(arrays: dict) -> bytes:
@@ -182,7 +90,7 @@ def write_shard(path, arrays: dict) -> str:
         converted[name] = np.asarray(arrays[name]).astype(dtype, copy=False)
     for name, dtype in SHARD_SCALARS.items():
         converted[name] = np.asarray(arrays.get(name, 0), dtype=dtype).reshape(())
-    _check_arrays(converted, os.fspath(path))
+    check_arrays(converted, os.fspath(path))
     data = shard_bytes(converted)
     os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
     atomic_write_bytes(path, data)
@@ -218,7 +126,7 @@ def read_shard(path, n_objects: int | None = None, samples: int | None = None, s
         raise DatasetError(f"{where}: corrupt or truncated shard ({type(e).__name__}: {str(e).splitlines()[0] if str(e) else 'unreadable'})") from None
     except Exception as e:  # zlib.error and friends: any decoding failure is a corrupt shard
         raise DatasetError(f"{where}: corrupt or truncated shard ({type(e).__name__})") from None
-    S, _n = _check_arrays(arrays, where, n_objects)
+    S, _n = check_arrays(arrays, where, n_objects)
     if samples is not None and S != samples:
         raise DatasetError(f"{where}: holds {S} samples, meta.json says {samples}")
     return arrays

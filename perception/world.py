@@ -67,12 +67,13 @@ action give the same numbers in a fresh world and in a used one.
 Positions are metres in the world frame; the table top is at z = TABLE_TOP_Z. The table's
 and the blocks' geometry, the random scenes and the table placement's spot are in
 perception.layouts, the action in perception.action (both importable from here as well);
-the fast mode's free-space checks in perception.freespace, the grip in perception.grasp.
+the fast mode's free-space checks in perception.freespace, the grip in perception.grasp,
+the gripper's moves (simulated and free-space) in perception.motion, and the settling and
+the fast mode's sleeping blocks in perception.settle.
 """
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -84,7 +85,9 @@ from perception.freespace import carry_path, path_clear, top_under
 from perception.layouts import (BLOCK_HALF, LONG, SHORT, TABLE_CENTER_XY, TABLE_GRID,  # noqa: F401
                                 TABLE_HALF_XY, TABLE_MARGIN, TABLE_TOP_Z, TYPE_NAMES, WIDE_WORKSPACE,
                                 WORKSPACE, TableFullError, sample_layout, sample_piles)
-from perception.robot import DOWN, FINGER_HALF, FINGER_OPEN, PALM_HALF, Arm
+from perception.motion import Motion
+from perception.robot import FINGER_HALF, FINGER_OPEN, PALM_HALF, Arm
+from perception.settle import Sleepers, max_speed, until_calm, until_rest
 
 ROBOT_BASE = (0.0, 0.0, TABLE_TOP_Z)
 HOME_PALM = (0.45, 0.0, TABLE_TOP_Z + 0.45)  # where the gripper waits between actions
@@ -177,15 +180,17 @@ class TabletopWorld:
         self.bodies: list[int] = []
         self.types: list[int] = []
         self.sim_steps = 0
-        self._home_q = None  # the fast mode's home posture of the arm, once solved (`_home`)
-        self._asleep = {}  # body -> its pose when put to sleep (`_sleep`)
+        # The fast mode's sleeping blocks (perception.settle) and the gripper's moves (perception.motion).
+        self.sleepers = Sleepers(self.client, config.fidelity == "fast" and config.sleep_at_rest)
+        self.motion = Motion(self.arm, config, HOME_PALM, self.step, self.sleepers.wake)
 
     # --- scene ---------------------------------------------------------------------------
     def place(self, types, positions, orientations=None) -> None:
         """Build a scene from explicit block types and base positions (and quaternions)."""
         for body in self.bodies:
             pb.removeBody(body, **self._cid)
-        self.bodies, self.types, self._asleep = [], [int(t) for t in types], {}
+        self.bodies, self.types = [], [int(t) for t in types]
+        self.sleepers.forget()
         rigid = self.config.fidelity == "fast" and self.config.rigid_blocks
         for i, kind in enumerate(self.types):
             if kind not in BLOCK_HALF:
@@ -195,13 +200,9 @@ class TabletopWorld:
             body = pb.createMultiBody(BLOCK_MASS, col, vis, basePosition=tuple(positions[i]), baseOrientation=orn,
                                       useMaximalCoordinates=rigid, **self._cid)
             pb.changeDynamics(body, -1, lateralFriction=self.config.friction, **self._cid)
-            if self._sleeps():
-                # Sleeping allowed, but only explicitly (`_sleep`): a body falls asleep by itself
-                # only after moving slower than 0.1 mm/s for two simulated seconds.
-                pb.changeDynamics(body, -1, activationState=pb.ACTIVATION_STATE_ENABLE_SLEEPING,
-                                  sleepThreshold=1e-8, **self._cid)
+            self.sleepers.allow(body)
             self.bodies.append(body)
-        self._home()
+        self.motion.home()
 
     def reset(self, n_objects: int, rng: np.random.Generator, types=None, stacked: bool = False) -> None:
         """A random scene: random types (unless given) and non-overlapping poses, all on the
@@ -242,96 +243,15 @@ class TabletopWorld:
         self.sim_steps += n
 
     def settle(self, max_steps: int | None = None) -> None:
-        """Step until every block is (nearly) at rest at two checks in a row."""
+        """Step until every block is (nearly) at rest at two checks in a row; the fast mode then
+        puts them to sleep (`perception.settle.Sleepers`)."""
         max_steps = self.config.max_settle_steps if max_steps is None else max_steps
-        self._wake_moved()
-        done, quiet = 0, 0
-        while done < max_steps and quiet < 2:
-            self.step(4)
-            done += 4
-            quiet = quiet + 1 if self._max_speed(self.bodies) < self.config.settle_tol else 0
-        if quiet >= 2:
-            self._sleep(self.bodies)
-
-    def _sleeps(self) -> bool:
-        return self.config.fidelity == "fast" and self.config.sleep_at_rest
-
-    def _sleep(self, bodies) -> None:
-        """Fast mode: put resting blocks to sleep (their velocities, below `settle_tol`, set to
-        zero). A sleeping block costs the solver nothing and stays where it is until something
-        awake touches it (which wakes it, and everything touching it, in the same step) or it
-        is moved by hand (`_wake_moved`)."""
-        if self._sleeps():
-            for body in bodies:
-                pb.resetBaseVelocity(body, (0, 0, 0), (0, 0, 0), **self._cid)
-                pb.changeDynamics(body, -1, activationState=pb.ACTIVATION_STATE_SLEEP, **self._cid)
-                self._asleep[body] = pb.getBasePositionAndOrientation(body, **self._cid)
-
-    def _wake(self, bodies) -> None:
-        for body in bodies:
-            if self._asleep.pop(body, None) is not None:
-                pb.changeDynamics(body, -1, activationState=pb.ACTIVATION_STATE_WAKE_UP, **self._cid)
-
-    def _wake_moved(self) -> None:
-        """Wake the sleeping blocks that were moved by hand since (e.g. by resetBasePositionAndOrientation
-        from outside), which does not wake a body by itself."""
-        moved = [b for b, pose in self._asleep.items() if pb.getBasePositionAndOrientation(b, **self._cid) != pose]
-        self._wake(moved)
-
-    def _max_speed(self, bodies) -> float:
-        """Largest linear speed (m/s) or rim speed of rotation (rad/s * 5 cm) among bodies."""
-        fastest = 0.0  # squared
-        for body in bodies:
-            (vx, vy, vz), (wx, wy, wz) = pb.getBaseVelocity(body, **self._cid)
-            fastest = max(fastest, vx * vx + vy * vy + vz * vz, 0.0025 * (wx * wx + wy * wy + wz * wz))
-        return math.sqrt(fastest)
+        self.sleepers.wake_moved()
+        if until_rest(self.step, self.client, self.bodies, self.config.settle_tol, max_steps):
+            self.sleepers.sleep(self.bodies)
 
     def _steps(self, seconds: float) -> int:
         return max(1, int(round(seconds / self.config.time_step)))
-
-    def _touching(self, other: int, link: int | None = None) -> bool:
-        kwargs = {} if link is None else dict(linkIndexA=link)
-        return len(pb.getContactPoints(self.arm.gripper, other, **kwargs, **self._cid)) > 0
-
-    def _gripper_touches_any(self, ignore=()) -> bool:
-        """Does the gripper touch a block (`ignore` aside) or the table?"""
-        arm = self.arm.ur10 if self.config.fidelity == "full" else None  # fast: not in this client
-        return any(c[2] != arm and c[2] not in ignore for c in pb.getContactPoints(bodyA=self.arm.gripper, **self._cid))
-
-    def _move(self, start, goal, guarded: bool = False, speed: float | None = None, max_accel: float | None = None,
-              ignore=()) -> bool:
-        """Drive the palm along a straight line with a smooth (cosine) position profile.
-
-        The duration is set by the average `speed`, or, with `max_accel`, by the profile's
-        peak acceleration pi^2 d / (2 T^2). With `guarded`, stop as soon as the gripper
-        touches anything but the bodies in `ignore`; returns False then.
-        """
-        start, goal = np.asarray(start, float), np.asarray(goal, float)
-        distance = float(np.linalg.norm(goal - start))
-        if max_accel is not None:
-            duration = np.pi * np.sqrt(distance / (2.0 * max_accel))
-        else:
-            duration = distance / (self.config.speed if speed is None else speed)
-        n = max(2, int(np.ceil(duration / self.config.time_step)))
-        fast = self.config.fidelity == "fast"
-        # The fast mode's arm is kinematic and touches nothing: its joints follow the palm (IK at
-        # a few waypoints) only where it is shown (a GUI or a picture's copy of the arm); else
-        # the free-space move home at the end of the action sets them.
-        q_every = (max(1, n // 4) if self._arm_shown() else 0) if fast else 1
-        for k in range(1, n + 1):
-            s = 0.5 - 0.5 * math.cos(math.pi * k / n)
-            target = start + s * (goal - start)
-            q = self.arm.ik(target) if q_every and (k % q_every == 0 or k == n) else None
-            self.arm.command_palm(target, q)
-            self.step()
-            if guarded and self._gripper_touches_any(ignore):
-                return False
-        if not fast:  # let the motor-controlled arm catch up with the last target
-            for _ in range(60):
-                self.step()
-                if np.linalg.norm(self.arm.palm_position() - goal) < 2e-3:
-                    break
-        return True
 
     # --- the action ------------------------------------------------------------------------
     def execute(self, action: Action) -> StepResult:
@@ -342,12 +262,12 @@ class TabletopWorld:
             raise ValueError(f"offsets must be in {{-1, 0, 1}}: {action}")
         if action.to_table and action.release_offset != 0:
             raise ValueError(f"a table placement has release offset 0: {action}")
-        cfg, cid = self.config, self._cid
+        cfg, cid, motion = self.config, self._cid, self.motion
         fast = cfg.fidelity == "fast"
         if action.to_table:  # before anything moves: a full table is refused with the scene untouched
             self.free_table_spot(action.grasp_obj)
         steps_before = self.sim_steps
-        self._wake_moved()
+        self.sleepers.wake_moved()
         pre = self.observe()
         reachable = self.over_table()
         if not reachable[action.grasp_obj] or not (action.to_table or reachable[action.target_obj]):
@@ -368,11 +288,11 @@ class TabletopWorld:
         self.arm.set_fingers(FINGER_OPEN)
         simulated = []
         if fast and path_clear(self.client, self.bodies, palm_above, palm_grasp):
-            self._put_palm(palm_grasp)  # nothing in the swept volume of the gripper
+            motion.put_palm(palm_grasp)  # nothing in the swept volume of the gripper
         else:
-            self._put_palm(palm_above)
+            motion.put_palm(palm_above)
             self.step(2)
-            self._move(palm_above, palm_grasp, guarded=palm_above[2] > palm_grasp[2] + 1e-6)
+            motion.move(palm_above, palm_grasp, guarded=palm_above[2] > palm_grasp[2] + 1e-6)
             simulated.append("approach")
 
         # 2. grasp: close until the fingers stop; success needs both fingers on the block. In the
@@ -380,11 +300,11 @@ class TabletopWorld:
         self.arm.set_fingers(0.0)
         closed_free = fast and freespace.finger_span_clear(self.client, self.bodies, self.arm.palm_position())
         if closed_free:
-            self._set_finger_joints(0.0)
+            motion.set_finger_joints(0.0)
             grasp_ok = False
         else:
             self.step(self._steps(0.06))
-            grasp_ok = self._touching(held, 0) and self._touching(held, 1)
+            grasp_ok = motion.touching(held, 0) and motion.touching(held, 1)
         # Read the contacts before attaching: changing collision filters clears them.
         alone = grasp_ok and grasp.held_alone(self.client, self.arm.gripper, self.table, held)
         grip = grasp.attach(self.client, self.arm, held) if grasp_ok else None
@@ -395,11 +315,12 @@ class TabletopWorld:
         holding = held if grasp_ok else None
         # After a failed grasp the commanded block stays behind: the empty gripper must clear it too.
         mine = [held] if grasp_ok else []
-        if fast and (alone or not grasp_ok) and self._sweep_clear(holding, [palm_now, palm_lift], exclude=mine):
-            self._teleport_holding(holding, palm_lift)
+        may_teleport = fast and (alone or not grasp_ok)
+        if may_teleport and motion.sweep_clear(self.bodies, holding, [palm_now, palm_lift], exclude=mine):
+            motion.teleport_holding(holding, palm_lift)
         else:
-            self._move(palm_now, palm_lift, max_accel=cfg.gentle_accel)
-            self._settle_except(held, max_steps=60)
+            motion.move(palm_now, palm_lift, max_accel=cfg.gentle_accel)
+            until_calm(self.step, self.client, [b for b in self.bodies if b != held], max_steps=60)
             simulated.append("lift")
         after_lift = self.positions()
         lift = after_lift - pre[:, 2:5]
@@ -421,11 +342,11 @@ class TabletopWorld:
             palm_hover = np.array((*target_xy, palm_lift[2]))
         carry = palm_hover - palm_start
         path = carry_path(self.client, self.bodies, held, riders, palm_start, palm_hover)
-        if fast and not riders and self._sweep_clear(holding, path, exclude=mine):
+        if fast and not riders and motion.sweep_clear(self.bodies, holding, path, exclude=mine):
             # Nothing rides on the held block and the free-space path touches nothing.
-            self._teleport_holding(holding, palm_hover)
+            motion.teleport_holding(holding, palm_hover)
         else:
-            self._carry(path, moving=[held, *riders])
+            motion.carry(path, moving=[held, *riders])
             simulated.append("carry")
         at_hover = self.positions()
 
@@ -442,9 +363,9 @@ class TabletopWorld:
             grasp.finger_contacts(self.client, self.arm.gripper, held, enabled=True)
         palm_now = self.arm.palm_position()
         if not fast:
-            self._move(palm_now, palm_now + (0.0, 0.0, 0.08), speed=1.0)
-        self._home()  # a free-space move back to the home posture
-        if not untouched or self._max_speed(self.bodies) >= cfg.settle_tol:
+            motion.move(palm_now, palm_now + (0.0, 0.0, 0.08), speed=1.0)
+        motion.home()  # a free-space move back to the home posture
+        if not untouched or max_speed(self.client, self.bodies) >= cfg.settle_tol:
             self.settle()
         post = self.observe()
         release = post[:, 2:5] - at_hover
@@ -457,95 +378,6 @@ class TabletopWorld:
         `origin` (default: where the block is now), blocks in `exclude` aside
         (`perception.layouts.free_table_spot`); TableFullError when no spot is free."""
         return layouts.free_table_spot(self.client, self.bodies, index, exclude, origin, margin)
-
-    def _teleport_holding(self, held: int | None, palm_position) -> None:
-        """Free-space move of the gripper and (if any) the block it holds, in no time."""
-        cid = self._cid
-        if held is not None:
-            rel_pos, rel_orn = grasp.relative_to_palm(self.client, self.arm.gripper, held)
-        self._put_palm(palm_position)
-        if held is not None:
-            palm_orn = pb.getBasePositionAndOrientation(self.arm.gripper, **cid)[1]
-            new_pos, new_orn = pb.multiplyTransforms(palm_position, palm_orn, rel_pos, rel_orn)
-            pb.resetBasePositionAndOrientation(held, new_pos, new_orn, **cid)
-            pb.resetBaseVelocity(held, (0, 0, 0), (0, 0, 0), **cid)
-            self._wake([held])
-        self.step(2)
-
-    def _home(self) -> None:
-        """Open the fingers and put the gripper (and the arm) at its waiting pose, a free-space
-        move (`Arm.reset_home`). The fast mode's kinematic arm takes the same posture there every
-        time (IK from the same start), so its IK is solved once per world."""
-        arm = self.arm
-        if self.config.fidelity != "fast" or self._home_q is None:
-            arm.reset_home(HOME_PALM)
-            if self.config.fidelity == "fast":
-                self._home_q = [pb.getJointState(arm.ur10, j, physicsClientId=arm.arm_client)[0] for j in arm.joints]
-            return
-        arm.set_arm_joints(self._home_q)
-        arm.set_fingers(FINGER_OPEN)
-        self._set_finger_joints(FINGER_OPEN)
-        cid = self._cid
-        pb.resetBasePositionAndOrientation(arm.gripper, HOME_PALM, DOWN, **cid)
-        pb.resetBaseVelocity(arm.gripper, (0, 0, 0), (0, 0, 0), **cid)
-        arm.command_palm(HOME_PALM, self._home_q)
-
-    def _set_finger_joints(self, opening: float) -> None:
-        """Put both fingers at `opening` in no time (a free-space move of the fingers)."""
-        for f in (0, 1):
-            pb.resetJointState(self.arm.gripper, f, opening, **self._cid)
-
-    def _arm_shown(self) -> bool:
-        """Is the arm on view (a GUI, or the fast mode's picture copy of it)?"""
-        return self.config.gui or self.arm.visual_ur10 is not None
-
-    def _put_palm(self, palm_position) -> None:
-        """Place the gripper (and the arm) at a pose instantly (`Arm.teleport_palm`): free-space
-        moves only. The fast mode's kinematic arm touches nothing, so where it is not on view its
-        joints are left for the move home at the end of the action to set (no IK here)."""
-        if self.config.fidelity != "fast" or self._arm_shown():
-            self.arm.teleport_palm(palm_position)
-            return
-        cid = self._cid
-        pb.resetBasePositionAndOrientation(self.arm.gripper, palm_position, DOWN, **cid)
-        pb.resetBaseVelocity(self.arm.gripper, (0, 0, 0), (0, 0, 0), **cid)
-        self.arm.command_palm(palm_position)
-
-    def _sweep_clear(self, held: int | None, waypoints, exclude=()) -> bool:
-        """Do the gripper and the block it holds (if any), carried along the palm `waypoints`,
-        stay clear of every block's bounding box (`exclude` aside)? (perception.freespace)"""
-        return freespace.sweep_clear(self.client, self.arm.gripper, self.arm.palm_position(), self.bodies,
-                                     held, waypoints, exclude)
-
-    def _settle_except(self, held: int, max_steps: int) -> None:
-        """Let whatever the lift set in motion come to rest (the held block excepted)."""
-        others = [b for b in self.bodies if b != held]
-        done = 0
-        while done < max_steps:
-            self.step(4)
-            done += 4
-            if self._max_speed(others) < 0.02:
-                break
-
-    def _carry(self, path, moving) -> None:
-        """Drive the palm along the carry's waypoints (simulated), gently. The last segment, the
-        descent to the hover pose, is guarded: it stops where the gripper first touches
-        anything new (neither what it carries, `moving`, nor what touched it already), e.g. a
-        stack beside the target that the fingers reach over, and holds there rather than
-        pressing into it."""
-        last = len(path) - 2
-        for k, (a, b) in enumerate(zip(path[:-1], path[1:])):
-            guarded = k == last and float(np.linalg.norm(np.subtract(a, b))) > 1e-6
-            ignore = set(moving)
-            if guarded:
-                ignore |= {c[2] for c in pb.getContactPoints(bodyA=self.arm.gripper, **self._cid)}
-            if not self._move(a, b, max_accel=self.config.gentle_accel, guarded=guarded, ignore=ignore):
-                # Stop there and hold, not pressing on: the palm backs off by the depth the gripper
-                # went into what it touched during the step that found the contact.
-                depth = min([c[8] for c in pb.getContactPoints(bodyA=self.arm.gripper, **self._cid)
-                             if c[2] not in ignore], default=0.0)
-                self.arm.command_palm(self.arm.palm_position() + (0.0, 0.0, max(0.0, -depth)))
-        self.step(4)
 
     # --- lifetime ----------------------------------------------------------------------------
     def close(self) -> None:

@@ -167,15 +167,15 @@ def _record_at_hover(world, monkeypatch) -> dict:
         seen["stack_face_x"] = min(lo[0] for lo, _ in stack)
         seen["depth"] = min([p[8] for b in world.bodies[2:] for p in pb.getClosestPoints(world.arm.gripper, b, 0.0, **cid)], default=0.0)
 
-    for name in ("_carry", "_teleport_holding"):
-        original = getattr(world, name)
+    for name in ("carry", "teleport_holding"):  # the gripper's moves (perception.motion)
+        original = getattr(world.motion, name)
 
         def wrapped(*args, _original=original, **kwargs):
             out = _original(*args, **kwargs)
             measure()
             return out
 
-        monkeypatch.setattr(world, name, wrapped)
+        monkeypatch.setattr(world.motion, name, wrapped)
     return seen
 
 
@@ -210,7 +210,7 @@ def test_forced_teleport_would_put_the_fingers_inside_the_stack(monkeypatch):
     with TabletopWorld() as w:
         _target_scene(w, stack=True)
         seen = _record_at_hover(w, monkeypatch)
-        monkeypatch.setattr(w, "_sweep_clear", lambda *args, **kwargs: True)
+        monkeypatch.setattr(w.motion, "sweep_clear", lambda *args, **kwargs: True)
         r = w.execute(Action(0, 0, 1, 0))
     assert r.simulated == ()
     assert seen["fingertip_z"] < seen["stack_top"] - 0.05  # 5 cm and more below its top...
