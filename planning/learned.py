@@ -24,7 +24,11 @@ Tower goals (`goal.towers`):
 
 Goal scenes (`goal.scene`, a whole configuration): every relation atom between every ordered
 pair of objects, as it is in the encoded goal scene (bits are left out: they describe the
-objects, not the configuration).
+objects, not the configuration); with `adjacent` (the default) pairs two or more steps apart
+in a head that the encoded goal scene shows as a strict order (transitive and antisymmetric:
+"above") are left out, as in a tower goal (`chain_distant_pairs`): a pile is then a chain of
+adjacent pairs, and the planner is not asked for patterns between far-apart blocks that the
+operators, fit on 2-4 object scenes, rarely produce.
 """
 
 from __future__ import annotations
@@ -69,6 +73,21 @@ def centred_only(operators):
     if not any(op.offsets == ((0, 0),) for op in keep):  # put-downs alone stack nothing
         raise ValueError("the domain has no operator for the centred action (g=0, r=0)")
     return replace(operators, operators=keep)
+
+
+def chain_distant_pairs(rel: np.ndarray) -> np.ndarray:
+    """(N, N) pairs (a, b) that are two or more steps apart, in either direction, in some head
+    of `rel` (H, N, N) whose relation among distinct objects is a strict order in this scene
+    (transitive and antisymmetric, e.g. a learned "above"); heads that are not (e.g. "not on",
+    or one that holds for every pair) mark nothing."""
+    N = rel.shape[1]
+    distinct = ~np.eye(N, dtype=bool)
+    far = np.zeros((N, N), dtype=bool)
+    for R in rel.astype(bool) & distinct:
+        two_steps = (R.astype(np.int64) @ R.astype(np.int64)) > 0  # a -> c -> b
+        if R.any() and not (two_steps & ~R & distinct).any() and not (R & R.T).any():
+            far |= R & two_steps
+    return far | far.T
 
 
 class LearnedAdapter:
@@ -120,9 +139,10 @@ class LearnedAdapter:
 
         N = bits.shape[0]
         if not towers:  # a goal scene: the whole relational configuration
+            far = chain_distant_pairs(rel) if goal_mode == "adjacent" else np.zeros((N, N), dtype=bool)
             for a in range(N):
                 for b in range(N):
-                    if a != b:
+                    if a != b and not far[a, b]:
                         for h in range(rel.shape[0]):
                             add(f"(r{h} o{a} o{b})", bool(rel[h, a, b]))
             return literals

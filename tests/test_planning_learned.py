@@ -2,6 +2,7 @@
 
 from dataclasses import replace
 
+import numpy as np
 import pytest
 
 from learning.checkpoint import load_model
@@ -55,11 +56,15 @@ def test_tower_goal_says_nothing_else_stands_on_a_tower_block(default):
     assert not any(" o2 o3)" in l or " o3 o2)" in l for l in literals)  # the others' own relations are free
 
 
-def test_goal_scene_asks_for_every_pair(default):
-    model, ops, goal_features, _ = default
+def test_goal_scene_asks_for_every_pair_but_those_two_levels_apart(default):
+    model, ops, goal_features, _ = default  # the goal scene: the tower o0 o1 o2 o3
     scene = goals.Scene((0, 0, 0, 0), tuple(map(tuple, goal_features[:, 2:5])))
+    every = LearnedAdapter(model, ops, goal_features, goals.Goal(scene=scene), "relations").goal_literals
+    assert len(every) == 4 * 3 * ops.n_heads
     literals = LearnedAdapter(model, ops, goal_features, goals.Goal(scene=scene)).goal_literals
-    assert len(literals) == 4 * 3 * ops.n_heads
+    # the encoded "above" is an order on the tower: (o0, o2), (o0, o3), (o1, o3) and back are left out
+    assert len(literals) == 3 * 2 * ops.n_heads and set(literals) <= set(every)
+    assert not any(" o2 o0)" in l or " o0 o3)" in l or " o3 o1)" in l for l in literals)
 
 
 def test_centred_first_plans_with_centred_operators_then_all(default):
@@ -155,3 +160,19 @@ def test_every_entry_point_plans_with_the_same_default_action_set():
         assert inspect.signature(fn).parameters["actions"].default == DEFAULT_ACTIONS
     assert rearrangement.parse_args([]).actions == DEFAULT_ACTIONS
     assert f'"--actions", default="{DEFAULT_ACTIONS}"' in inspect.getsource(planning_time)
+
+
+def test_goal_scene_of_a_pile_leaves_out_pairs_two_levels_apart():
+    from planning.learned import chain_distant_pairs
+
+    above = np.zeros((4, 4), dtype=bool)  # a pile: 3 on 2 on 1 on 0
+    for a, b in [(3, 2), (3, 1), (3, 0), (2, 1), (2, 0), (1, 0)]:
+        above[a, b] = True
+    not_on = ~np.eye(4, dtype=bool) & ~np.array([[0, 0, 0, 0], [1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0]], bool)
+    everything = ~np.eye(4, dtype=bool)  # a head that holds for every pair is no order
+    far = chain_distant_pairs(np.stack([above, not_on, everything]))
+    assert {(int(a), int(b)) for a, b in np.argwhere(far)} == {(3, 1), (1, 3), (3, 0), (0, 3), (2, 0), (0, 2)}
+    assert not chain_distant_pairs(np.stack([not_on, everything])).any()  # no order, nothing left out
+    noisy = above.copy()
+    noisy[3, 0] = False  # not transitive: the head is not read as an order
+    assert not chain_distant_pairs(noisy[None]).any()
