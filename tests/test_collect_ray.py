@@ -102,7 +102,12 @@ def test_failed_ray_task_is_one_line_and_resume_completes(reference, tmp_path, m
 
     def fails_on_one_shard(task, counter=None):  # nested: Ray ships it by value to its workers
         if task.index == 1:
-            time.sleep(2.0)  # let the other shard finish first
+            # fail only once the other shard is on disk, however loaded the machine (a fixed
+            # sleep was not always long enough)
+            written = out / "n2" / "shard_00000.npz"
+            deadline = time.monotonic() + 300
+            while not written.exists() and time.monotonic() < deadline:
+                time.sleep(0.1)
             raise RuntimeError("boom")
         return real(task, counter)
 
