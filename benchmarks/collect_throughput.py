@@ -244,9 +244,9 @@ def markdown(r: dict) -> str:
         "world building, CPU s | simulation steps per interaction |",
         "|---|---|---|---|---|---|---|",
     ]
-    rows = [("fast", k, v) for k, v in r["fast"].items()] + [("full", f"{k}/1", v) for k, v in r["full"].items()]
-    for mode, key, v in rows:
-        n, w = key.split("/")
+    # (mode, objects, workers, measurements) of every configuration, for each table below
+    rows = [("fast", *k.split("/"), v) for k, v in r["fast"].items()] + [("full", k, "1", v) for k, v in r["full"].items()]
+    for mode, n, w, v in rows:
         lines.append(f"| {mode} | {n} | {w} | {v['cpu_samples_per_s']:.1f} ({v['steady_cpu_samples_per_s']:.1f}) | "
                      f"{v['cpu_interactions_per_s']:.1f} | {v['world_build_cpu_s']:.2f} | {v['sim_steps_per_interaction']:.0f} |")
     lines += [
@@ -265,8 +265,7 @@ def markdown(r: dict) -> str:
         "| mode | objects | workers | accepted samples/s | interactions/s per worker | CPU share | 2-worker scaling |",
         "|---|---|---|---|---|---|---|",
     ]
-    for mode, key, v in rows:
-        n, w = key.split("/")
+    for mode, n, w, v in rows:
         scale = f"{s['scaling_2w'][n]:.2f}x" if mode == "fast" and w == "2" else ""
         lines.append(f"| {mode} | {n} | {w} | {v['samples_per_s']:.1f} | {v['interactions_per_s_per_worker']:.1f} | "
                      f"{v['cpu_share']:.0%} | {scale} |")
@@ -282,8 +281,7 @@ def markdown(r: dict) -> str:
         "| mode | objects | workers | samples | grasp success | ride-along | dropped | tallest tower 1 / 2 / 3 / 4 |",
         "|---|---|---|---|---|---|---|---|",
     ]
-    for mode, key, v in rows:
-        n, w = key.split("/")
+    for mode, n, w, v in rows:
         tall = " / ".join(f"{v.get(f'tallest_{h}', 0.0):.0%}" for h in ("1", "2", "3", "4"))
         lines.append(f"| {mode} | {n} | {w} | {v['samples']:.0f} | {v['grasp_success_rate']:.1%} | "
                      f"{v['ride_along_fraction']:.1%} | {v['dropped_fraction']:.1%} | {tall} |")

@@ -27,6 +27,15 @@ def default():
     return model, ops, goal_features, towers
 
 
+def flat_start(n_objects: int, seed: int):
+    """The settled features of a random flat scene."""
+    scene = goals.random_scene(n_objects, seed)
+    with TabletopWorld() as world:
+        world.place(scene.types, scene.positions)
+        world.settle()
+        return world.observe()
+
+
 def test_adjacent_goal_names_only_neighbouring_pairs(default):
     model, ops, goal_features, towers = default
     heads = ops.n_heads
@@ -101,11 +110,7 @@ def test_cost_action_set_plans_with_costs_from_outcome_probabilities(default):
     assert min(costs.values()) >= 1 and operator_cost(replace(op, probability=1.0)) == 1
     assert operator_cost(replace(op, probability=0.5)) == 8
     assert operator_cost(replace(op, probability=1.0, reliability=0.5)) == 8  # measured: the reliability
-    scene = goals.random_scene(4, 2)
-    with TabletopWorld() as world:
-        world.place(scene.types, scene.positions)
-        world.settle()
-        start = world.observe()
+    start = flat_start(4, 2)
     _, result, _, _ = plan_preferred(adapter, start)
     assert result.status == "solved" and len(result.actions) >= 3  # a 4-tower from a flat scene
     assert {name for name, _ in result.actions} <= set(costs)
@@ -129,11 +134,7 @@ def test_a_banned_step_keeps_the_action_costs(default):
 
     model, ops, goal_features, towers = default
     adapter = LearnedAdapter(model, ops, goal_features, towers, actions="centred-first-cost")
-    scene = goals.random_scene(4, 2)
-    with TabletopWorld() as world:
-        world.place(scene.types, scene.positions)
-        world.settle()
-        start = world.observe()
+    start = flat_start(4, 2)
     problem, first, _, _ = plan_preferred(adapter, start)
     assert first.status == "solved", first.message
     name, args = first.actions[0]
