@@ -40,8 +40,9 @@ from symbolic.pddl import domain_problem, make_problem
 
 GOAL_MODES = ("adjacent", "relations", "relations+bits")
 # centred-first: the centred operators, then all (a hand-set preference); all / centred: one
-# set; cost: all operators, each costing symbolic.pddl.operator_cost (from its leaf's outcome
-# probability), and the planner minimises the plan's cost: a preference learned from data.
+# set; cost: all operators, each costing symbolic.pddl.operator_cost (from its measured
+# reliability, else its leaf probability), and the planner minimises the plan's cost: a
+# preference learned from data.
 # centred-first-cost (the default): centred-first with those costs in each set, so that among
 # the centred operators the planner prefers the steps the data says go as predicted (a domain
 # extracted with --reliability-depth knows e.g. that picking a covered block rarely does).
