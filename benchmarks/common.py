@@ -17,8 +17,6 @@ import subprocess
 import sys
 from pathlib import Path
 
-from planning.suite import median_p95  # noqa: F401 - the planning benchmarks' timing summary, defined with the suite
-
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 # what benchmarks write, not the code they measure: kept out of the "+dirty" flag
 RESULT_FOLDERS = ("benchmarks/results", "docs/results")

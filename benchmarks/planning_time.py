@@ -25,9 +25,10 @@ import time
 
 import numpy as np
 
-from benchmarks.common import (add_allow_dirty, check_out, load_learned, machine_text, median_p95, result_meta,
+from benchmarks.common import (add_allow_dirty, check_out, load_learned, machine_text, result_meta,
                                write_results)
 from common.cli import Parser, exit_code
+from planning.suite import median_p95
 
 PROG = "benchmarks.planning_time"
 
@@ -105,6 +106,8 @@ def main(argv=None) -> int:
 
 
 def _main(argv) -> int:
+    from planning.learned import ACTION_SETS, DEFAULT_ACTIONS
+
     p = Parser(prog=PROG, description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--run", help="trained model folder (default: the embedded default model)")
     p.add_argument("--domain", help="extracted domain folder (default: the embedded default domain)")
@@ -112,16 +115,14 @@ def _main(argv) -> int:
     p.add_argument("--scenes", type=int, default=5)
     p.add_argument("--planner", default="fast-downward", choices=("fast-downward", "pyperplan"))
     p.add_argument("--timeout", type=float, default=120.0)
-    p.add_argument("--actions", default="centred-first-cost",
-                   help="learned operators the planner may use (planning.learned.ACTION_SETS)")
+    p.add_argument("--actions", default=DEFAULT_ACTIONS,
+                   help="learned operators the planner may use (planning.learned)")
     p.add_argument("--out", default=str(RESULTS))
     add_allow_dirty(p)
     args = p.parse_args(argv)
     if args.scenes < 1 or any(not 2 <= n <= 20 for n in args.objects) or not args.timeout > 0:
         print("error: --scenes must be positive, --objects in 2..20, --timeout > 0", file=sys.stderr)
         return 2
-    from planning.learned import ACTION_SETS
-
     if args.actions not in ACTION_SETS:
         print(f"error: --actions must be one of {', '.join(ACTION_SETS)}", file=sys.stderr)
         return 2

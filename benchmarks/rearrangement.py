@@ -38,9 +38,10 @@ import sys
 
 import numpy as np
 
-from benchmarks.common import (add_allow_dirty, check_out, load_learned, machine_text, median_p95, result_meta,
+from benchmarks.common import (add_allow_dirty, check_out, load_learned, machine_text, result_meta,
                                write_results)
 from common.cli import Parser, exit_code
+from planning.suite import median_p95
 
 RESULTS = pathlib.Path(__file__).resolve().parent / "results"
 FAMILIES = ("flat-towers", "stacked-towers", "stacked-piles") + tuple(f"random-k{k}" for k in range(1, 6))
@@ -170,6 +171,7 @@ PROG = "benchmarks.rearrangement"
 
 def parse_args(argv=None):
     from planning.execute import MAX_REPLANS
+    from planning.learned import DEFAULT_ACTIONS
 
     p = Parser(prog=PROG, description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--run", help="trained model folder (default: the embedded default model)")
@@ -182,8 +184,8 @@ def parse_args(argv=None):
     p.add_argument("--first", type=int, default=0, help="index of the first problem (e.g. 500: a disjoint set)")
     p.add_argument("--planner", default="fast-downward", choices=("fast-downward", "pyperplan"))
     p.add_argument("--timeout", type=float, default=30.0)
-    p.add_argument("--actions", default="centred-first-cost",
-                   help="learned operators the planner may use (planning.learned.ACTION_SETS)")
+    p.add_argument("--actions", default=DEFAULT_ACTIONS,
+                   help="learned operators the planner may use (planning.learned)")
     p.add_argument("--obs-noise", type=float, default=0.0, metavar="MM",
                    help="Gaussian noise (mm) on the positions (and yaw) the domains observe")
     p.add_argument("--max-replans", type=int, default=MAX_REPLANS,

@@ -55,7 +55,6 @@ from symbolic.evaluation import domain_size, exact_match_by_objects  # noqa: F40
 from symbolic.grounding import heatmap
 from symbolic.grounding import ground_truth, grounding  # noqa: F401 - part of this benchmark's API (tests)
 from symbolic.scoring import ScoreConfig, fresh_folder, score_domain
-from symbolic.scoring import TARGETS, fresh_data, load_inputs  # noqa: F401 - moved to the library (symbolic.scoring)
 
 PROG = "benchmarks.symbolic"
 

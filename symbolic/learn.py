@@ -316,9 +316,8 @@ def learn_operators(ds: SymbolicDataset, config: LearnConfig = LearnConfig(),
     bar.close()
     names = [op.name for op in operators]
     assert len(set(names)) == len(names), "duplicate operator names"
-    operators = with_reliability(operators, ds)
-    if cfg.reliability_depth:
-        operators = split_by_reliability(operators, ds, F, specs, cfg)
+    operators = (split_by_reliability(operators, ds, F, specs, cfg) if cfg.reliability_depth
+                 else with_reliability(operators, ds))
     result = OperatorSet(B, H, tuple(operators), tuple(group_tuples), jsonable(asdict(cfg)), {})
     per_kind = {f"{g},{r}": float(exact_match(result, part[(g, r)])) for g, r in kinds}
     stats["train_exact_match"] = float(exact_match(result, ds))
@@ -351,8 +350,9 @@ def split_by_reliability(operators: Sequence[Operator], ds: SymbolicDataset, F: 
     """Each operator as copies over a partition of its preconditions (a CART tree of depth
     ``cfg.reliability_depth`` on the operator-tree features ``F``, grown on the transitions it
     fires on, class: whether its whole predicted post-state held), each with its own
-    ``reliability``. The effects stay, so every prediction stays as it was; what changes is
-    what a plan's cost knows (``symbolic.pddl.operator_cost``)."""
+    ``reliability``; an operator the tree does not split keeps its name and gets its
+    reliability as ``with_reliability`` gives it. The effects stay, so every prediction stays
+    as it was; what changes is what a plan's cost knows (``symbolic.pddl.operator_cost``)."""
     ok, fired = _exact_where_fired(operators, ds)
     out = []
     for k, op in enumerate(operators):
@@ -360,7 +360,7 @@ def split_by_reliability(operators: Sequence[Operator], ds: SymbolicDataset, F: 
         leaves = tree_leaves(F[rows], ok[rows].astype(np.int64), cfg.reliability_depth,
                              cfg.reliability_min_support, cfg.min_gain, merge=False) if len(rows) else []
         if len(leaves) < 2:
-            out.append(op)
+            out.append(replace(op, reliability=float(ok[rows].mean()) if len(rows) else None))
             continue
         pre = set(op.preconditions)
         for i, (path, members) in enumerate(leaves):

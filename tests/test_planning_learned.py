@@ -151,7 +151,7 @@ def test_a_banned_step_keeps_the_action_costs(default):
 def test_every_entry_point_plans_with_the_same_default_action_set():
     import inspect
 
-    from benchmarks import planning_time, rearrangement
+    from benchmarks import rearrangement
     from planning import episode, suite
     from planning.learned import DEFAULT_ACTIONS
     from planning.solve import SolveConfig
@@ -160,7 +160,6 @@ def test_every_entry_point_plans_with_the_same_default_action_set():
     for fn in (episode.run_problem, suite.run_one, LearnedAdapter.__init__):
         assert inspect.signature(fn).parameters["actions"].default == DEFAULT_ACTIONS
     assert rearrangement.parse_args([]).actions == DEFAULT_ACTIONS
-    assert f'"--actions", default="{DEFAULT_ACTIONS}"' in inspect.getsource(planning_time)
 
 
 def test_goal_scene_of_a_pile_leaves_out_pairs_two_levels_apart():
