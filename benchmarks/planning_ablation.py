@@ -9,7 +9,8 @@ and written as that benchmark writes it: the planning.json/.md that `benchmarks.
 with the variant's flags and --out there would write), and writes
 benchmarks/results/planning_ablation.json and .md: physical success per object count.
 Variants:
-    default          --actions centred-first-cost --goal-mode adjacent --monitor plan
+    default          --actions reliable-first --goal-mode adjacent --monitor plan
+    no_floor         --actions centred-first-cost: costs, without the reliable operators first
     centred_first    --actions centred-first: the hand-set preference without action costs
     actions_all      plan with every learned operator (offsets included) from the start
     goal_relations   goal literals over every pair of a tower, not only adjacent blocks
@@ -36,13 +37,15 @@ PROG = "benchmarks.planning_ablation"
 RESULTS = Path(__file__).resolve().parent / "results"
 VARIANTS = {  # variant -> the planning.suite.SuiteConfig fields it switches
     "default": {},
+    "no_floor": {"actions": "centred-first-cost"},
     "centred_first": {"actions": "centred-first"},
     "actions_all": {"actions": "all"},
     "goal_relations": {"goal_mode": "relations"},
     "monitor_state": {"monitor": "state"},
 }
 LABELS = {
-    "default": "default (centred-first-cost, adjacent goal, plan monitor)",
+    "default": "default (reliable-first, adjacent goal, plan monitor)",
+    "no_floor": "centred-first-cost, no reliability floor",
     "centred_first": "centred-first, no action costs",
     "actions_all": "all operators from the start",
     "goal_relations": "goal over every pair of a tower",

@@ -46,9 +46,12 @@ GOAL_MODES = ("adjacent", "relations", "relations+bits")
 # centred-first-cost (the default): centred-first with those costs in each set, so that among
 # the centred operators the planner prefers the steps the data says go as predicted (a domain
 # extracted with --reliability-depth knows e.g. that picking a covered block rarely does).
-ACTION_SETS = ("centred-first", "all", "centred", "cost", "centred-first-cost")
-COSTED = ("cost", "centred-first-cost")
-DEFAULT_ACTIONS = "centred-first-cost"
+# reliable-first: centred-first-cost, with the centred operators whose reliability is at least
+# RELIABILITY_FLOOR (`reliable_only`) tried before them.
+ACTION_SETS = ("centred-first", "all", "centred", "cost", "centred-first-cost", "reliable-first")
+COSTED = ("cost", "centred-first-cost", "reliable-first")
+RELIABILITY_FLOOR = 0.6
+DEFAULT_ACTIONS = "reliable-first"
 
 
 def centred_only(operators):
@@ -76,18 +79,49 @@ def centred_only(operators):
     return replace(operators, operators=keep)
 
 
-def chain_distant_pairs(rel: np.ndarray) -> np.ndarray:
-    """(N, N) pairs (a, b) that are two or more steps apart, in either direction, in some head
-    of `rel` (H, N, N) whose relation among distinct objects is a strict order in this scene
-    (transitive and antisymmetric, e.g. a learned "above"); heads that are not (e.g. "not on",
-    or one that holds for every pair) mark nothing."""
-    N = rel.shape[1]
-    distinct = ~np.eye(N, dtype=bool)
-    far = np.zeros((N, N), dtype=bool)
-    for R in rel.astype(bool) & distinct:
+def reliable_only(operators, floor: float = RELIABILITY_FLOOR):
+    """The operators whose measured reliability (`Operator.reliability`: the share of their
+    training transitions whose whole post-state they predict) is at least `floor`; None when
+    the domain carries no reliabilities or the floor removes nothing (the set would repeat).
+
+    A plan is a chain of bets: a step that held in 2% of the data fails in execution, and
+    the replan after it starts from a scene (a toppled tower) the data rarely shows. Costs
+    alone (1 + round(-10 ln p)) leave such a step in reach of the weighted search when the
+    reliable route is longer; planning first without it (a determinisation that drops the
+    unlikely outcomes) keeps it for when nothing else reaches the goal."""
+    from dataclasses import replace
+
+    ops = operators.operators
+    if any(op.reliability is None for op in ops):
+        return None
+    keep = tuple(op for op in ops if op.reliability >= floor)
+    if len(keep) == len(ops) or not keep:
+        return None
+    return replace(operators, operators=keep)
+
+
+def strict_order_heads(rel: np.ndarray) -> list[int]:
+    """The heads of `rel` (H, N, N) whose relation among distinct objects is, in this scene, a
+    strict order that holds somewhere: transitive and antisymmetric (e.g. a learned "above";
+    not "not on", nor a head that holds for every pair)."""
+    distinct = ~np.eye(rel.shape[1], dtype=bool)
+    heads = []
+    for h, R in enumerate(rel.astype(bool) & distinct):
         two_steps = (R.astype(np.int64) @ R.astype(np.int64)) > 0  # a -> c -> b
         if R.any() and not (two_steps & ~R & distinct).any() and not (R & R.T).any():
-            far |= R & two_steps
+            heads.append(h)
+    return heads
+
+
+def chain_distant_pairs(rel: np.ndarray) -> np.ndarray:
+    """(N, N) pairs (a, b) that are two or more steps apart, in either direction, in some head
+    of `rel` (H, N, N) that is a strict order in this scene (`strict_order_heads`); heads
+    that are not mark nothing."""
+    N = rel.shape[1]
+    far = np.zeros((N, N), dtype=bool)
+    for h in strict_order_heads(rel):
+        R = rel[h].astype(bool) & ~np.eye(N, dtype=bool)
+        far |= R & ((R.astype(np.int64) @ R.astype(np.int64)) > 0)
     return far | far.T
 
 
@@ -109,6 +143,8 @@ class LearnedAdapter:
             self.action_sets = [centred_only(operators), operators]
         else:  # centred-first without centred operators: all of them
             self.action_sets = [operators]
+        if actions == "reliable-first":  # the reliable ones of the preferred set first
+            self.action_sets = [s for s in (reliable_only(self.action_sets[0]), *self.action_sets) if s is not None]
         self.domains = [domain_problem(ops, costs=actions in COSTED) for ops in self.action_sets]
         from planning.goals import Goal
 
@@ -147,17 +183,22 @@ class LearnedAdapter:
                         for h in range(rel.shape[0]):
                             add(f"(r{h} o{a} o{b})", bool(rel[h, a, b]))
             return literals
+        # the pins and "nothing else above" in the heads that order the goal's towers (the
+        # learned "above"): the other heads between a tower block and a block elsewhere say
+        # where the towers stand and how high, which no tower goal asks for
+        every_head = list(range(rel.shape[0]))
+        order = (strict_order_heads(rel) or every_head) if goal_mode == "adjacent" else every_head
         for tower in towers:
             bottom = tower[0]
             for o in range(N):
                 if o != bottom and not (len(tower) > 1 and o == tower[1]):  # (bottom, next): below
-                    for h in range(rel.shape[0]):
+                    for h in order:
                         add(f"(r{h} o{bottom} o{o})", bool(rel[h, bottom, o]))
             if goal_mode == "adjacent":  # nothing else stands on (or above) a tower block
                 for t in tower:
                     for o in range(N):
                         if o not in tower:
-                            for h in range(rel.shape[0]):
+                            for h in order:
                                 add(f"(r{h} o{o} o{t})", bool(rel[h, o, t]))
             adjacent = {(a, b) for a, b in zip(tower[:-1], tower[1:])}
             adjacent |= {(b, a) for a, b in adjacent}

@@ -36,7 +36,7 @@ def make_problem(n_objects: int, index: int):
 
 
 def run_one(worlds, domain: str, n_objects: int, index: int, learned, planner: str, timeout: float,
-            goal_mode: str = "adjacent", actions: str = "centred-first-cost", monitor: str = "plan") -> dict:
+            goal_mode: str = "adjacent", actions: str = "reliable-first", monitor: str = "plan") -> dict:
     """One problem, run as `planning.solve --execute` runs it (planning.episode)."""
     from planning import goals
     from planning.episode import run_problem
@@ -56,7 +56,7 @@ class SuiteConfig:
     planner: str = "fast-downward"
     timeout: float = 30.0              # seconds per planner call
     goal_mode: str = "adjacent"        # planning.learned: which goal-scene literals form the goal
-    actions: str = "centred-first-cost"  # planning.learned.DEFAULT_ACTIONS: which learned operators the planner may use
+    actions: str = "reliable-first"  # planning.learned.DEFAULT_ACTIONS: which learned operators the planner may use
     monitor: str = "plan"              # planning.execute: when to replan
     fidelity: str = "fast"             # execution world (perception.world)
     run: str | None = None             # the learned model's run and domain folders, as given:

@@ -155,7 +155,7 @@ def test_allow_dirty_reaches_every_variant_envelope(repo, tmp_path, monkeypatch)
     argv = ["--run", str(tmp_path), "--domain", str(tmp_path), "--results", str(repo), "--objects", "2",
             "--variants", "default", "actions_all", "--allow-dirty"]
     assert planning_ablation.main(argv) == 0
-    assert [c.actions for c in calls] == ["centred-first-cost", "all"]
+    assert [c.actions for c in calls] == ["reliable-first", "all"]
     for name, flags in (("default", ""), ("actions_all", " --actions all")):
         inner = json.loads((repo / "ablation" / name / "planning.json").read_text())["meta"]
         assert inner["dirty"] is True and inner["actions"] == calls[name == "actions_all"].actions

@@ -9,7 +9,7 @@ from learning.checkpoint import load_model
 from learning.default import DEFAULT_DOMAIN, DEFAULT_RUN
 from perception.world import TabletopWorld
 from planning import goals
-from planning.learned import LearnedAdapter, centred_only
+from planning.learned import RELIABILITY_FLOOR, LearnedAdapter, centred_only, reliable_only, strict_order_heads
 from symbolic.operators import OperatorSet
 from symbolic.pddl import operator_cost
 
@@ -36,33 +36,51 @@ def flat_start(n_objects: int, seed: int):
         return world.observe()
 
 
+def order_heads(model, ops, goal_features, towers):
+    """The heads that order the encoded goal scene (the learned "above"), as the adapter finds them."""
+    _, rel = LearnedAdapter(model, ops, goal_features, towers).encode(goal_features)
+    return strict_order_heads(rel)
+
+
 def test_adjacent_goal_names_only_neighbouring_pairs(default):
     model, ops, goal_features, towers = default
     heads = ops.n_heads
+    order = order_heads(model, ops, goal_features, towers)
+    assert 0 < len(order) < heads  # the tower is ordered by some heads, not by all
     adjacent = LearnedAdapter(model, ops, goal_features, towers, "adjacent").goal_literals
     every_pair = LearnedAdapter(model, ops, goal_features, towers, "relations").goal_literals
-    # 3 neighbouring pairs, both directions, and the bottom o0 pinned to the table: its
-    # relations to o2 and o3 (to o1 it has them already), every head
-    assert len(adjacent) == 3 * 2 * heads + 2 * heads
+    # 3 neighbouring pairs, both directions, every head; and the bottom o0 pinned to the
+    # table: its relations to o2 and o3 (to o1 it has them already) in the heads that order
+    # the tower
+    assert len(adjacent) == 3 * 2 * heads + 2 * len(order)
     assert len(every_pair) == 4 * 3 * heads and set(adjacent) <= set(every_pair)
-    assert any(" o0 o3)" in l for l in adjacent)
+    assert {l for l in adjacent if " o0 o3)" in l} == {l for l in every_pair if " o0 o3)" in l and
+                                                      any(f"(r{h} " in l for h in order)}
     assert not any(" o2 o0)" in l or " o3 o0)" in l or " o1 o3)" in l for l in adjacent)
 
 
 def test_one_block_tower_pins_it_to_the_table(default):
     model, ops, goal_features, _ = default
+    order = order_heads(model, ops, goal_features, [(2,)])
     literals = LearnedAdapter(model, ops, goal_features, [(2,)]).goal_literals
-    # o2's relations to the three others (the pin), and theirs to o2 (nothing on it)
-    assert len(literals) == 2 * 3 * ops.n_heads and all(" o2 o" in l or l.rstrip(")").endswith(" o2") for l in literals)
+    # o2's relations to the three others (the pin), and theirs to o2 (nothing on it), in the
+    # heads that order the goal scene
+    assert len(literals) == 2 * 3 * len(order) and all(" o2 o" in l or l.rstrip(")").endswith(" o2") for l in literals)
+    heads_named = {int(l.removeprefix("(not ").removeprefix("(r").split()[0]) for l in literals}
+    assert heads_named == set(order)
 
 
 def test_tower_goal_says_nothing_else_stands_on_a_tower_block(default):
     model, ops, goal_features, _ = default
+    order = order_heads(model, ops, goal_features, [(0, 1)])
     literals = LearnedAdapter(model, ops, goal_features, [(0, 1)]).goal_literals
     for outside in ("o2", "o3"):
         for block in ("o0", "o1"):
-            assert sum(f" {outside} {block})" in l for l in literals) == ops.n_heads
+            assert sum(f" {outside} {block})" in l for l in literals) == len(order)
     assert not any(" o2 o3)" in l or " o3 o2)" in l for l in literals)  # the others' own relations are free
+    # goal modes other than adjacent keep every head
+    relations = LearnedAdapter(model, ops, goal_features, [(0, 1)], "relations").goal_literals
+    assert sum(" o0 o2)" in l for l in relations) == ops.n_heads
 
 
 def test_goal_scene_asks_for_every_pair_but_those_two_levels_apart(default):
@@ -93,7 +111,8 @@ def test_a_domain_without_centred_operators(default):
     with pytest.raises(ValueError, match="no operator for the centred action"):
         centred_only(off_centre)
     adapter = LearnedAdapter(model, off_centre, goal_features, towers)  # centred-first: all of them
-    assert adapter.action_sets == [off_centre]
+    assert adapter.action_sets == [reliable_only(off_centre), off_centre]  # the reliable ones first
+    assert LearnedAdapter(model, off_centre, goal_features, towers, actions="centred-first").action_sets == [off_centre]
 
 
 def test_cost_action_set_plans_with_costs_from_outcome_probabilities(default):
@@ -124,6 +143,26 @@ def test_centred_first_cost_keeps_the_preference_and_adds_costs(default):
     for domain, set_ in zip(adapter.domains, adapter.action_sets):
         (metric,) = domain.quality_metrics
         assert {a.name: int(str(c)) for a, c in metric.costs.items()} == {op.name: operator_cost(op) for op in set_}
+
+
+def test_reliable_first_plans_without_unreliable_operators_first(default):
+    from planning.execute import plan_preferred
+
+    model, ops, goal_features, towers = default
+    adapter = LearnedAdapter(model, ops, goal_features, towers, actions="reliable-first")
+    centred_reliable, centred, every = adapter.action_sets
+    assert every is ops and len(centred_reliable) < len(centred) < len(ops)
+    assert all(op.reliability >= RELIABILITY_FLOOR for op in centred_reliable)
+    assert {op.name for op in centred if op.reliability >= RELIABILITY_FLOOR} == {op.name for op in centred_reliable}
+    for domain, set_ in zip(adapter.domains, adapter.action_sets):  # each set keeps its costs
+        (metric,) = domain.quality_metrics
+        assert {a.name: int(str(c)) for a, c in metric.costs.items()} == {op.name: operator_cost(op) for op in set_}
+    _, result, _, fallback = plan_preferred(adapter, flat_start(4, 2))
+    assert result.status == "solved" and fallback == 0  # a 4-tower from a flat scene: reliable steps suffice
+    assert {name for name, _ in result.actions} <= {op.name for op in centred_reliable}
+    # a domain without reliabilities (or one the floor leaves whole) adds no set
+    assert reliable_only(replace(ops, operators=tuple(replace(op, reliability=None) for op in ops))) is None
+    assert reliable_only(ops, floor=0.0) is None
 
 
 def test_a_banned_step_keeps_the_action_costs(default):
