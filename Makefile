@@ -28,7 +28,7 @@ test-slow: venv
 ## the Ray backend's tests, slow ones included (installs ray, the `ray` extra, if it is missing)
 test-ray: venv
 	$(BIN)/python -c "import ray" 2>/dev/null || $(BIN)/pip install 'ray>=2.9'
-	$(BIN)/python -m pytest -q -m '' tests/test_collect_ray.py
+	$(BIN)/python -m pytest -q -m '' tests/test_collect_ray.py tests/test_parallel.py
 
 ## the main job: plan and execute a 4-block tower with the embedded default model and domain
 demo: venv

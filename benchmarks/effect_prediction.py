@@ -3,6 +3,7 @@
     python -m benchmarks.effect_prediction --data DIR            # one folder with 2, 3, 4 objects
     python -m benchmarks.effect_prediction --data-2 D2 --data-3 D3 --data-4 D4 [--data-2-4 D ...]
         [--seeds 0 1 2] [--models relational deepsym attentive] [--time-budget 600] [--quick]
+        [--workers 2] [--backend process|ray] [--ray-address ADDR]
 
 Datasets: "2", "3", "4" objects and "2-4" (their union, as in the paper). With --data, a
 perception folder holding several object counts, they are its 2-, 3- and 4-object scenes
@@ -24,6 +25,11 @@ time) and _sequence.png (position error vs number of actions).
 
 --no-train tabulates the finished runs only (e.g. while a long benchmark is still going).
 --quick: 3 seeds, 15 s per run (about 12 minutes in all on 2 cores): a rough table.
+
+--workers W trains W (dataset, model, seed) runs at once (processes, --threads each); --backend
+ray runs each as a Ray task, on a local Ray with W CPUs or the cluster at --ray-address ADDR
+(common.parallel; the data and RESULTS at the same paths on every node). With --epochs the
+rows are the same whichever runs them (seeded); a time budget depends on the machine anyway.
 """
 from __future__ import annotations
 
@@ -41,6 +47,7 @@ import numpy as np
 
 from benchmarks.common import add_allow_dirty, check_out, machine_text, result_meta, write_results
 from learning import evaluate as lev, sweep
+from common import parallel
 from common.cli import Parser, exit_code, exit_with, fail, note, write_json
 from common.exit_codes import BAD_INPUT
 
@@ -82,6 +89,9 @@ class Config:
     train_args: list = field(default_factory=list)  # extra learning.train flags
     no_train: bool = False              # only tabulate the runs already finished
     name: Optional[str] = None          # output name (default effect_prediction[_quick][_FRAME])
+    workers: int = 1                    # runs trained at once (processes, or Ray CPUs)
+    backend: str = "process"            # common.parallel: "process" (this machine) or "ray"
+    ray_address: Optional[str] = None   # with "ray": the cluster (None: a local Ray with `workers` CPUs)
 
 
 def parse(argv=None) -> Config:
@@ -102,6 +112,8 @@ def parse(argv=None) -> Config:
     p.add_argument("--no-train", action="store_true", help="tabulate finished runs only")
     p.add_argument("--name", help="output name: RESULTS/NAME.json/.md and RESULTS/raw/NAME/ "
                    "(default effect_prediction[_quick][_FRAME]); one name per data folder")
+    d = Config()
+    parallel.add_options(p, workers=d.workers, backend=d.backend)
     add_allow_dirty(p)
     a = vars(p.parse_args(argv))
     allow_dirty = a.pop("allow_dirty")
@@ -117,6 +129,8 @@ def parse(argv=None) -> Config:
             p.error(f"{flag} must be at least 1, got {value}")
     if any(s < 0 for s in cfg.seeds):
         p.error(f"--seeds must be >= 0, got {' '.join(map(str, cfg.seeds))}")
+    if (message := parallel.option_error(cfg.backend, cfg.workers, cfg.ray_address)) is not None:
+        p.error(message)
     for flag, folders in (("--data", [cfg.data] if cfg.data else []), ("--data-2", cfg.data_2),
                           ("--data-3", cfg.data_3), ("--data-4", cfg.data_4), ("--data-2-4", cfg.data_2_4)):
         for d in folders:
@@ -174,6 +188,17 @@ def one_run(cfg: Config, data_args: list, model: str, seed: int, run_dir: str, m
         out["by_objects"] = by_objects(res)
         write_json(done_path, out)
     return out
+
+
+def _point(point) -> dict:
+    """One (dataset, model, seed) run, wherever it runs -> its row; a failure is a SweepError
+    naming the point."""
+    position, cfg, data_args, ds, m, s, run_dir = point
+    note(f"{PROG}: {position} {ds} objects, {m}, seed {s}")
+    try:
+        return one_run(cfg, data_args, m, s, run_dir, mixed=ds == "2-4")
+    except (SystemExit, sweep.SweepError) as e:
+        raise sweep.SweepError(f"{ds} objects, {m}, seed {s}: {e}") from None
 
 
 def welch(a, b) -> Optional[float]:
@@ -330,8 +355,8 @@ def run_argv(argv=None) -> dict:
     length = f"e{cfg.epochs}" if cfg.epochs else f"t{cfg.time_budget:g}s"
     raw = os.path.join(cfg.results, "raw", name, length + "".join(f"_{a}" for a in cfg.train_args))
     os.makedirs(raw, exist_ok=True)
-    runs: dict = {}
     todo = [(ds, m, s) for ds in cfg.datasets for m in cfg.models for s in cfg.seeds]
+    order, points = [], {}  # every run's key in table order; one point (one run folder) per key
     for i, (ds, m, s) in enumerate(todo):
         data_args = dataset_args(cfg, ds)
         if data_args is None:
@@ -339,12 +364,17 @@ def run_argv(argv=None) -> dict:
         run_dir = os.path.join(raw, ds, m, f"seed{s}")
         if cfg.no_train and not os.path.isfile(os.path.join(run_dir, "done.json")):
             continue
-        note(f"{PROG}: [{i + 1}/{len(todo)}] {ds} objects, {m}, seed {s}")
-        try:
-            r = one_run(cfg, data_args, m, s, run_dir, mixed=ds == "2-4")
-        except (SystemExit, sweep.SweepError) as e:
-            raise fail(PROG, f"{ds} objects, {m}, seed {s}: {e}") from None
-        runs.setdefault(ds, {}).setdefault(m, []).append(r)
+        points.setdefault((ds, m, s), (f"[{i + 1}/{len(todo)}]", cfg, data_args, ds, m, s, run_dir))
+        order.append((ds, m, s))
+    try:
+        rows = parallel.map_dict(_point, points, backend=cfg.backend, workers=cfg.workers, address=cfg.ray_address)
+    except sweep.SweepError as e:
+        raise fail(PROG, e) from None
+    except parallel.ParallelError as e:
+        raise exit_with(PROG, e.code, e) from None
+    runs: dict = {}
+    for ds, m, s in order:  # whichever finished first
+        runs.setdefault(ds, {}).setdefault(m, []).append(rows[ds, m, s])
     if not runs:
         raise fail(PROG, "no dataset to run")
     table = summarise(runs)

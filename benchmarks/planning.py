@@ -2,6 +2,7 @@
 
     python -m benchmarks.planning --run runs/rel --domain domains/rel [--problems 100] [--objects 2 3 4 5 6]
     python -m benchmarks.planning --reference-only --problems 20 [--fidelity full]
+        [--workers 2] [--backend process|ray] [--ray-address ADDR]
 
 For each object count, `--problems` problems: a random scene (seeded) and a goal of one
 tower of random height (2..N objects, random order), or for N >= 4 in every other problem
@@ -20,6 +21,12 @@ Writes benchmarks/results/planning.json and planning.md; finished problems are k
 benchmarks/results/raw/planning.jsonl, so a rerun resumes (a row counts only for the
 fidelity it was made in). The suite itself is library code (planning.suite); this module
 checks the flags and writes the report.
+
+Parallel runs (common.parallel; the rows and the summary do not depend on them, every problem
+has fresh simulators): --workers W runs W problems at once in a pool of processes; --backend
+ray runs each problem as one Ray task, on a local Ray with W CPUs or, with --ray-address ADDR
+(auto, HOST:PORT, ray://HOST:10001), on that cluster (this package on every node; the
+learned pair is sent to the workers and the rows come back to --out).
 """
 
 from __future__ import annotations
@@ -31,7 +38,8 @@ import sys
 from dataclasses import dataclass, field
 
 from benchmarks.common import add_allow_dirty, check_out, load_learned, machine_text, result_meta, write_results
-from common.cli import Parser, exit_code
+from common import parallel
+from common.cli import Parser, exit_code, exit_with
 from planning.suite import SEED_BASE, SuiteConfig, make_problem, run_one, summarise  # noqa: F401 - this benchmark's API (tests)
 from planning.suite import markdown as suite_markdown, run_suite
 
@@ -45,6 +53,9 @@ class Config:
     suite: SuiteConfig = field(default_factory=SuiteConfig)  # which problems, how the learned domain is used
     reference_only: bool = False       # only the reference domain
     out: str = str(RESULTS)            # results folder
+    workers: int = 1                   # problems run at once (processes, or Ray CPUs)
+    backend: str = "process"           # common.parallel: "process" (this machine) or "ray"
+    ray_address: str | None = None     # with "ray": the cluster (None: a local Ray with `workers` CPUs)
 
 
 def markdown(summary: dict, meta: dict) -> str:
@@ -62,7 +73,7 @@ def parse(argv) -> tuple[Config, bool]:
     from planning.execute import MONITORS
     from planning.learned import ACTION_SETS, GOAL_MODES
 
-    d = SuiteConfig()
+    d, c = SuiteConfig(), Config()
     p = Parser(prog=PROG, description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--run", help="trained model folder (model.pt)")
     p.add_argument("--domain", help="extracted domain folder (operators.json)")
@@ -82,13 +93,14 @@ def parse(argv) -> tuple[Config, bool]:
                    help="learned operators the planner may use (planning.learned.centred_only)")
     p.add_argument("--fidelity", default=d.fidelity, choices=FIDELITIES,
                    help="execution world: fast (kinematic arm) or full (motor-controlled UR10)")
-    p.add_argument("--out", default=str(RESULTS), help="results folder")
+    p.add_argument("--out", default=c.out, help="results folder")
+    parallel.add_options(p, workers=c.workers, backend=c.backend)
     add_allow_dirty(p)
     a = p.parse_args(argv)
     suite = SuiteConfig(objects=a.objects, problems=a.problems, first=a.first, planner=a.planner, timeout=a.timeout,
                         goal_mode=a.goal_mode, actions=a.actions, monitor=a.monitor, fidelity=a.fidelity,
                         run=a.run, domain=a.domain)
-    return Config(suite, a.reference_only, a.out), a.allow_dirty
+    return Config(suite, a.reference_only, a.out, a.workers, a.backend, a.ray_address), a.allow_dirty
 
 
 def _main(argv) -> int:
@@ -105,6 +117,9 @@ def _main(argv) -> int:
     if not 0 <= s.first <= 1000 - s.problems:  # seeds 10000 + 1000 n + index stay apart per count
         print(f"error: --first must be in 0..{1000 - s.problems} (problems FIRST..FIRST+N-1 < 1000)", file=sys.stderr)
         return 2
+    if (message := parallel.option_error(cfg.backend, cfg.workers, cfg.ray_address)) is not None:
+        print(f"error: {message}", file=sys.stderr)
+        return 2
     learned = None
     if not cfg.reference_only:
         if not s.run or not s.domain:
@@ -116,7 +131,11 @@ def _main(argv) -> int:
     check_out(PROG, cfg.out, allow_dirty)
 
     out = pathlib.Path(cfg.out)
-    rows = run_suite(s, out / "raw" / "planning.jsonl", learned)
+    try:
+        rows = run_suite(s, out / "raw" / "planning.jsonl", learned, workers=cfg.workers, backend=cfg.backend,
+                         address=cfg.ray_address)
+    except parallel.ParallelError as e:
+        raise exit_with(PROG, e.code, e) from None
     summary = summarise(rows)
     meta = result_meta(PROG, argv, **s.meta())
     write_results(PROG, out, "planning", {"meta": meta, "summary": summary}, markdown(summary, meta))

@@ -1,7 +1,8 @@
 """Rearrangement benchmark: stacked starts, any goal configuration, 2-10 objects.
 
     python -m benchmarks.rearrangement [--run R --domain D] [--objects 2 .. 10] [--problems 20]
-        [--families flat-towers stacked-towers stacked-piles random-k1 .. random-k5] [--workers 2]
+        [--families flat-towers stacked-towers stacked-piles random-k1 .. random-k5]
+        [--workers 2] [--backend process|ray] [--ray-address ADDR]
     python -m benchmarks.rearrangement --quick --out /tmp/rb     # a few problems, seconds
 
 Problem families (start -> goal):
@@ -26,13 +27,18 @@ Problem seeds: 50_000 + 10_000 * family + 1000 * N + index, disjoint from the co
 (100-300) and benchmarks.planning's (10_000-18_999). Finished problems are appended to
 <out>/raw/<name>.jsonl, so an interrupted run resumes; a row counts only for the model,
 domain and options it was made with.
+
+Parallel runs (common.parallel; the rows do not depend on them, every problem has fresh
+simulators): --workers W runs W problems at once in a pool of processes; --backend ray runs
+each problem as one Ray task, on a local Ray with W CPUs or, with --ray-address ADDR (auto,
+HOST:PORT, ray://HOST:10001), on that cluster (this package, and --run / --domain at the same
+paths, on every node; the rows come back to --out).
 """
 
 from __future__ import annotations
 
 import argparse
 import json
-import multiprocessing as mp
 import pathlib
 import sys
 
@@ -40,7 +46,8 @@ import numpy as np
 
 from benchmarks.common import (add_allow_dirty, check_out, load_learned, machine_text, result_meta,
                                write_results)
-from common.cli import Parser, exit_code
+from common import parallel
+from common.cli import Parser, exit_code, exit_with
 from planning.suite import median_p95
 
 RESULTS = pathlib.Path(__file__).resolve().parent / "results"
@@ -77,11 +84,12 @@ _WORKER = {}
 
 
 def _init_worker(learned_paths, options, learned=None):
-    """A problem runner's state: the learned pair (loaded here in a pool worker; given by
-    the main process when it runs the problems itself) and the run options."""
+    """A problem runner's state: the learned pair (loaded here in a worker, unless these
+    paths' pair is given or already loaded in this process) and the run options."""
     if learned is None and learned_paths is not None:
-        learned = load_learned(*learned_paths)
-    _WORKER.update(learned=learned, options=options)
+        same = _WORKER.get("learned_paths") == learned_paths
+        learned = _WORKER["learned"] if same else load_learned(*learned_paths)
+    _WORKER.update(learned=learned, learned_paths=learned_paths, options=options)
 
 
 def _run(task):
@@ -192,7 +200,7 @@ def parse_args(argv=None):
                    help=f"replanning rounds per problem (planning.solve's default: {MAX_REPLANS})")
     p.add_argument("--failure-memory", default="context", choices=("context", "state", "none"),
                    help="what a step whose outcome broke the plan is banned by (planning.execute.run)")
-    p.add_argument("--workers", type=int, default=1)
+    parallel.add_options(p)
     p.add_argument("--quick", action="store_true", help="a few 3-object problems (the default test run)")
     p.add_argument("--name", default=None, help="results name (default rearrangement, or rearrangement_quick)")
     p.add_argument("--out", default=str(RESULTS), help="results folder")
@@ -220,8 +228,11 @@ def _main(argv) -> int:
     if any(not 2 <= n <= MAX_OBJECTS for n in args.objects):
         print(f"error: --objects must be in 2..{MAX_OBJECTS}", file=sys.stderr)
         return 2
-    if args.workers < 1 or not (args.timeout > 0 and np.isfinite(args.timeout)):
-        print("error: --workers must be at least 1 and --timeout positive", file=sys.stderr)
+    if not (args.timeout > 0 and np.isfinite(args.timeout)):
+        print("error: --timeout must be positive", file=sys.stderr)
+        return 2
+    if (message := parallel.option_error(args.backend, args.workers, args.ray_address)) is not None:
+        print(f"error: {message}", file=sys.stderr)
         return 2
     if (args.run is None) != (args.domain is None):
         print("error: give both --run and --domain, or neither for the embedded default", file=sys.stderr)
@@ -278,14 +289,14 @@ def _main(argv) -> int:
             log.flush()
             done[(row["family"], row["objects"], row["index"], row["domain"], row["model"])] = row
 
-        if args.workers == 1 or len(pending) <= 1:
-            _init_worker(learned_paths, options, learned)
-            for task in tqdm(pending, desc="problems", disable=args.quick):
-                keep(_run(task))
-        else:
-            with mp.get_context("spawn").Pool(args.workers, _init_worker, (learned_paths, options)) as pool:
-                for row in tqdm(pool.imap_unordered(_run, pending), total=len(pending), desc="problems"):
-                    keep(row)
+        _init_worker(learned_paths, options, learned)  # what a run in this process needs loads no more
+        rows = parallel.map_unordered(_run, pending, backend=args.backend, workers=args.workers,
+                                      address=args.ray_address, init=_init_worker, init_args=(learned_paths, options))
+        try:
+            for row in tqdm(rows, total=len(pending), desc="problems", disable=args.quick):
+                keep(row)
+        except parallel.ParallelError as e:
+            raise exit_with(PROG, e.code, e) from None
     rows = [done[(*t, tag(t[3]))] for t in todo]
     summary = summarise(rows)
     meta = result_meta(PROG, argv, planner=args.planner, run=args.run, domain=args.domain, actions=args.actions,

@@ -3,6 +3,7 @@
     python -m benchmarks.symbol_training --data data/main [--variant NAME=FLAGS ...]
         [--seeds 0] [--variant-seeds NAME=S,S ...] [--epochs 65] [--threads 1] [--fresh-objects 5 6] [--fresh-dir DIR]
         [--name symbol_training] [--out benchmarks/results]
+        [--workers 2] [--backend process|ray] [--ray-address ADDR]
 
 benchmarks.symbolic measures how often the learned operators predict the whole next symbolic
 state; benchmarks.symbolic_ceiling shows that with the paper's loss the operators already sit
@@ -21,6 +22,12 @@ and tabulates effect error, exact match per object count and the domain's size.
 Every stage of every run is kept under OUT/raw/NAME/VARIANT/seedS/ and skipped when done
 (learning.sweep), so an interrupted benchmark resumes. Writes OUT/NAME.json and OUT/NAME.md.
 Bad input: one line, exit 2.
+
+Parallel runs (common.parallel; the same rows, training is seeded): --workers W runs W
+(variant, seed) points at once in a pool of processes, each with --threads torch threads;
+--backend ray runs each as one Ray task, on a local Ray with W CPUs or, with --ray-address
+ADDR (auto, HOST:PORT, ray://HOST:10001), on that cluster (this package, --data, --fresh-dir
+and OUT at the same paths on every node: a shared folder keeps the stages for resuming).
 """
 from __future__ import annotations
 
@@ -33,6 +40,7 @@ from pathlib import Path
 import numpy as np
 
 from benchmarks.common import add_allow_dirty, check_out, git_head, machine, machine_text, write_results
+from common import parallel
 from common.cli import Parser, exit_code, write_json
 from learning import sweep
 
@@ -55,6 +63,9 @@ class Config:
     fresh_dir: str = DEFAULT_FRESH        # cached fresh transitions (benchmarks.symbolic)
     name: str = "symbol_training"         # output name: OUT/NAME.json/.md, OUT/raw/NAME/
     out: str = "benchmarks/results"       # results folder
+    workers: int = 1                      # points run at once (processes, or Ray CPUs)
+    backend: str = "process"              # common.parallel: "process" (this machine) or "ray"
+    ray_address: str | None = None        # with "ray": the cluster (None: a local Ray with `workers` CPUs)
 
 
 class BenchError(Exception):
@@ -76,6 +87,8 @@ def parse(argv=None) -> Config:
     p.add_argument("--fresh-dir", default=DEFAULT_FRESH)
     p.add_argument("--name", default="symbol_training")
     p.add_argument("--out", default="benchmarks/results")
+    d = Config()
+    parallel.add_options(p, workers=d.workers, backend=d.backend)
     add_allow_dirty(p)
     a = vars(p.parse_args(argv))
     allow_dirty = a.pop("allow_dirty")
@@ -84,6 +97,8 @@ def parse(argv=None) -> Config:
         p.error("--epochs and --threads must be at least 1")
     if any(n < 2 for n in cfg.fresh_objects):  # checked here, not by the first run's scoring
         p.error("--fresh-objects must be >= 2")
+    if (message := parallel.option_error(cfg.backend, cfg.workers, cfg.ray_address)) is not None:
+        p.error(message)
     variant_seeds(cfg, variant_flags(cfg.variants, p.error), p.error)
     check_out(PROG, cfg.out, allow_dirty)
     return cfg
@@ -165,6 +180,13 @@ def one_run(cfg: Config, flags: list, seed: int, folder: Path) -> dict:
     return sweep.once(folder / "done.json", row)
 
 
+def _point(point) -> dict:
+    """One (variant, seed) point, wherever it runs -> its row."""
+    cfg, name, flags, seed, folder = point
+    print(f"benchmarks.symbol_training: {name}, seed {seed}", file=sys.stderr)
+    return one_run(cfg, flags, seed, folder)
+
+
 def constant_symbols(best: dict) -> tuple:
     """(object bits, relation heads between distinct objects) that never change over the
     grounding states: what a collapsed symbol looks like (benchmarks.symbolic's grounding)."""
@@ -238,12 +260,13 @@ def run(cfg: Config, argv=None) -> dict:
     env = machine()
     raw = Path(cfg.out) / "raw" / cfg.name
     flags = variant_flags(cfg.variants, _raise)
-    runs = {}
     seeds = variant_seeds(cfg, flags, _raise)
-    for name, fl in flags.items():
-        for seed in seeds[name]:
-            print(f"benchmarks.symbol_training: {name}, seed {seed}", file=sys.stderr)
-            runs.setdefault(name, []).append(one_run(cfg, fl, seed, raw / name / f"seed{seed}"))
+    order = [(name, seed) for name in flags for seed in seeds[name]]
+    points = {(name, seed): (cfg, name, flags[name], seed, raw / name / f"seed{seed}") for name, seed in order}
+    rows = parallel.map_dict(_point, points, backend=cfg.backend, workers=cfg.workers, address=cfg.ray_address)
+    runs = {}
+    for name, seed in order:  # whichever finished first
+        runs.setdefault(name, []).append(rows[name, seed])
     table = summarise(runs)
     result = {"benchmark": "symbol_training", "config": asdict(cfg), "machine": env,
               "git_head": git_head("learning", "symbolic", "benchmarks"), "table": table, "runs": runs,
@@ -265,6 +288,9 @@ def _main(argv) -> int:
     except (BenchError, sweep.SweepError) as e:
         print(f"error: {e}", file=sys.stderr)
         return 2
+    except parallel.ParallelError as e:
+        print(f"error: {e}", file=sys.stderr)
+        return e.code
     for name, row in r["table"].items():
         print(f"{name}: effect {row['effect_cm']:.2f} cm, exact "
               + " / ".join(f"{100 * v:.1f}%" for v in row["exact"].values()))

@@ -7,6 +7,8 @@ or dies is a CollectError(FAILED). `run_ray` runs each shard as one Ray task on 
 with W CPUs or on the cluster at `--ray-address`; a task writes its shard in a temporary
 folder of its node and sends the bytes back, and the driver checks their sha256 and writes
 them into --out, so the cluster needs no shared file system, only this package on every node.
+Starting or reaching Ray, and the line that says ray is missing, are common.parallel's (the
+benchmark sweeps' --backend ray uses them too).
 """
 
 from __future__ import annotations
@@ -21,8 +23,9 @@ import signal
 import time
 from typing import TYPE_CHECKING
 
+from common import parallel
 from common.cli import first_line
-from common.exit_codes import BAD_INPUT, FAILED
+from common.exit_codes import FAILED
 from perception import dataset as ds
 from perception.shards import CollectError, ShardTask, collect_shard
 
@@ -130,16 +133,12 @@ def _drain_finished(results, on_done) -> None:
 
 
 # --- the Ray backend ------------------------------------------------------------------------------
-RAY_MISSING = "ray is not installed: pip install '.[ray]'"
-
-
 def import_ray():
     """-> the ray module; CollectError(BAD_INPUT) in one line when it is not installed."""
     try:
-        import ray
-    except ImportError:
-        raise CollectError(RAY_MISSING, BAD_INPUT) from None
-    return ray
+        return parallel.import_ray()
+    except parallel.ParallelError as e:
+        raise CollectError(str(e), e.code) from None
 
 
 class _ProgressCounter:
@@ -181,62 +180,17 @@ def _ray_task_error(ray, error, file: str) -> str:
     return f"Ray worker died while collecting {file} ({type(error).__name__}: {first_line(error)})"
 
 
-def _check_reachable(address: str, timeout: float = 5.0) -> None:
-    """Fail fast on a cluster address where nothing listens: ray.init would retry for minutes,
-    deaf to Ctrl-C. Ray client addresses (ray://) and what ray cannot resolve are left to it."""
-    import socket
-
-    resolved = address
-    if "://" in address:
-        return
-    if address == "auto":  # RAY_ADDRESS, or the cluster `ray start` last started on this machine
-        try:
-            from ray._private.services import canonicalize_bootstrap_address
-        except ImportError:
-            return
-        try:
-            resolved = canonicalize_bootstrap_address(address)
-        except Exception:  # noqa: BLE001 - ray.init reports it
-            return
-        if not resolved:
-            return
-    host, sep, port = resolved.rpartition(":")
-    if not sep or not port.isdigit():
-        return
-    try:
-        socket.create_connection((host.strip("[]"), int(port)), timeout=timeout).close()
-    except OSError as e:
-        raise CollectError(f"cannot reach Ray at --ray-address {address}: nothing answers at {resolved} "
-                           f"({e.strerror or type(e).__name__})", FAILED) from None
-
-
 def run_ray(pending: list[ShardTask], config: CollectConfig, on_progress, on_done, show_progress: bool,
              run: dict) -> None:
     """Run each task as one Ray task (local Ray with `workers` CPUs, or the cluster at
     --ray-address); write the shards into --out as they finish and call on_done; the seconds
     taken to start or reach Ray go to run["ray_start_seconds"]. Raises CollectError if a task
     fails or the cluster cannot be reached."""
-    ray = import_ray()
-    started_here = not ray.is_initialized()
     start = time.perf_counter()
-    if started_here:
-        import logging
-
-        options = dict(include_dashboard=False, log_to_driver=False, logging_level=logging.ERROR)
-        if config.ray_address is not None:
-            _check_reachable(config.ray_address)
-        try:
-            if config.ray_address is None:  # a new local Ray, whatever RAY_ADDRESS says
-                ray.init(address="local", num_cpus=config.workers, **options)
-            elif "://" in config.ray_address:  # Ray client (ray://HEAD:10001): no driver options
-                ray.init(address=config.ray_address)
-            else:  # auto, HOST:PORT: this machine joins the cluster as its driver
-                ray.init(address=config.ray_address, log_to_driver=False, logging_level=logging.ERROR)
-        except Exception as e:  # noqa: BLE001 - ConnectionError, ValueError, RuntimeError, ...
-            where = f"at --ray-address {config.ray_address}" if config.ray_address else "locally"
-            raise CollectError(f"cannot start or reach Ray {where}: {type(e).__name__}: {first_line(e)}", FAILED) from None
-        if in_main_thread():  # ray.init takes SIGTERM over: give it back to the collection
-            signal.signal(signal.SIGTERM, raise_interrupt)
+    try:
+        ray, started_here = parallel.start_ray(config.workers, config.ray_address)
+    except parallel.ParallelError as e:
+        raise CollectError(str(e), e.code) from None
     run["ray_start_seconds"] = round(time.perf_counter() - start, 3)
     refs: dict = {}
     try:
@@ -284,9 +238,4 @@ def run_ray(pending: list[ShardTask], config: CollectConfig, on_progress, on_don
                         finish(ref)
             raise
     finally:
-        for ref in refs:
-            with contextlib.suppress(Exception):
-                ray.cancel(ref, force=True)
-        if started_here:
-            with contextlib.suppress(Exception):
-                ray.shutdown()
+        parallel.stop_ray(ray, list(refs), started_here)

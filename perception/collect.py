@@ -231,7 +231,7 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--stacked-share", type=float, default=None,
                    help=f"share of episodes that start from random piles (default {d.stacked_share}: flat starts)")
     p.add_argument("--backend", choices=("process", "ray"), default=d.backend,
-                   help="process: a pool of --workers processes here; ray: one Ray task per shard (pip install '.[ray]')")
+                   help="process: a pool of --workers processes here; ray: one Ray task per shard (pip install -e '.[ray]')")
     p.add_argument("--ray-address", default=None, metavar="ADDR",
                    help="with --backend ray: the cluster to connect to (auto, HOST:PORT, ray://HOST:10001); "
                         "default: start a local Ray with --workers CPUs")

@@ -4,9 +4,13 @@ benchmarks.planning_ablation runs once per variant.
 
 - ``make_problem(n, index)``: the seeded start scene and goal towers of one problem;
 - ``SuiteConfig``: which problems (object counts, indices) and how the learned domain is used;
-- ``run_suite(cfg, raw, learned)``: every problem in the learned (when given) and the
-  reference domain, appending each finished row to the JSON-lines file `raw` and reusing the
-  rows already there that were made with the same model and options;
+- ``run_suite(cfg, raw, learned, workers=, backend=, address=)``: every problem in the
+  learned (when given) and the reference domain, appending each finished row to the
+  JSON-lines file `raw` and reusing the rows already there that were made with the same model
+  and options; the problems run one after another here, in a pool of `workers` processes or
+  as Ray tasks (common.parallel), and give the same rows whichever: every problem is run in
+  fresh simulators (the physics engine keeps state across resets, so reused worlds made a
+  row depend on the problems run before it in the same process);
 - ``summarise(rows)`` and ``markdown(summary, meta)``: the per-domain, per-count table.
 
 Problem seeds are 10_000 + 1000 n + index (index < 1000), away from the collection seeds.
@@ -17,6 +21,8 @@ from __future__ import annotations
 import json
 from dataclasses import dataclass, field
 from pathlib import Path
+
+from common import parallel
 
 SEED_BASE = 10_000
 
@@ -83,14 +89,36 @@ def _key(row: dict) -> tuple:
     return row["domain"], row["objects"], row["index"], row.get("model", "")
 
 
-def run_suite(cfg: SuiteConfig, raw: str | Path, learned=None, progress: bool = True) -> list[dict]:
+_WORKER: dict = {}  # what a process running problems needs: the suite and the learned pair
+
+
+def _init_worker(cfg: SuiteConfig, learned) -> None:
+    _WORKER.update(cfg=cfg, learned=learned)
+
+
+def _run_problem(task) -> dict:
+    """One problem (domain, object count, index, row id) in fresh simulators -> its row."""
+    from perception.world import TabletopWorld, WorldConfig
+
+    d, n, i, model = task
+    cfg = _WORKER["cfg"]
+    with TabletopWorld() as goal_world, TabletopWorld(WorldConfig(fidelity=cfg.fidelity)) as world:
+        row = run_one((goal_world, world), d, n, i, _WORKER["learned"], cfg.planner, cfg.timeout, cfg.goal_mode,
+                      cfg.actions, cfg.monitor)
+    row["model"] = model
+    row["fidelity"] = cfg.fidelity
+    return row
+
+
+def run_suite(cfg: SuiteConfig, raw: str | Path, learned=None, progress: bool = True, *, workers: int = 1,
+              backend: str = "process", address: str | None = None) -> list[dict]:
     """Every problem of `cfg` in the learned domain (`learned` = (model, operators); None:
     the reference domain only) and the reference domain -> the rows, in problem order.
     Finished rows are appended to `raw` (JSON lines) as they come, so an interrupted suite
-    resumes; rows already there with the same key are reused."""
+    resumes; rows already there with the same key are reused. `workers`, `backend`,
+    `address`: where the problems run (common.parallel.map_unordered; the learned pair is
+    sent to each worker); a Ray that cannot be started is a common.parallel.ParallelError."""
     from tqdm import tqdm
-
-    from perception.world import TabletopWorld, WorldConfig
 
     raw = Path(raw)
     raw.parent.mkdir(parents=True, exist_ok=True)
@@ -101,20 +129,17 @@ def run_suite(cfg: SuiteConfig, raw: str | Path, learned=None, progress: bool = 
         for line in raw.read_text().splitlines():
             row = json.loads(line)
             done[_key(row)] = row
-    todo = [(d, n, i) for n in cfg.objects for i in range(cfg.first, cfg.first + cfg.problems) for d in domains]
-    with raw.open("a") as log, TabletopWorld() as goal_world, TabletopWorld(WorldConfig(fidelity=cfg.fidelity)) as world:
-        for d, n, i in tqdm(todo, desc="problems", disable=not progress):
-            k = (d, n, i, model_id if d == "learned" else ref_id)
-            if k in done:
-                continue
-            row = run_one((goal_world, world), d, n, i, learned, cfg.planner, cfg.timeout, cfg.goal_mode,
-                          cfg.actions, cfg.monitor)
-            row["model"] = k[3]
-            row["fidelity"] = cfg.fidelity
+    todo = [(d, n, i, model_id if d == "learned" else ref_id)
+            for n in cfg.objects for i in range(cfg.first, cfg.first + cfg.problems) for d in domains]
+    pending = [k for k in todo if k not in done]
+    rows = parallel.map_unordered(_run_problem, pending, backend=backend, workers=workers, address=address,
+                                  init=_init_worker, init_args=(cfg, learned))
+    with raw.open("a") as log:
+        for row in tqdm(rows, total=len(pending), desc="problems", disable=not progress):
             log.write(json.dumps(row) + "\n")
             log.flush()
-            done[k] = row
-    return [done[(d, n, i, model_id if d == "learned" else ref_id)] for d, n, i in todo]
+            done[_key(row)] = row
+    return [done[k] for k in todo]
 
 
 def median_p95(values) -> tuple[float | None, float | None]:

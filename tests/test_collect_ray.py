@@ -63,7 +63,7 @@ def reference(tmp_path_factory):
 def test_missing_ray_is_one_line_and_exit_2(tmp_path, monkeypatch):
     monkeypatch.setitem(sys.modules, "ray", None)  # `import ray` raises ImportError
     msg = error_of([*ARGS, "--out", str(tmp_path / "d"), "--backend", "ray"], code=2)
-    assert msg == "perception.collect: error: ray is not installed: pip install '.[ray]'"
+    assert msg == "perception.collect: error: ray is not installed: pip install -e '.[ray]'"
     assert not (tmp_path / "d").exists()  # nothing written
 
 
