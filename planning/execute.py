@@ -188,6 +188,8 @@ def run(world: TabletopWorld, adapter, goal, goal_features: np.ndarray | None = 
                                            sorted(predicted), sorted(observed), match, still_valid))
             if on_step is not None:
                 on_step(world)
+            if adapter.goal_holds(observed):  # reached before the plan's end (an outcome it did not
+                break                         # count on): the rest would only move blocks again
             if not still_valid:
                 key = (step[0], tuple(step[1]))
                 if failure_memory == "state":

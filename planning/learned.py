@@ -15,7 +15,11 @@ Tower goals (`goal.towers`):
   table (a one-block tower is that pin alone); and for each tower block t and every object o
   outside the tower, the atoms r_h(o, t) as in the goal scene: nothing else stands on or above
   t (a block that rode along when t was moved would otherwise sit between two tower blocks
-  while their own atoms, "above", still held). A tower is a chain of such pairs, and the
+  while their own atoms, "above", still held). The pins and the "nothing else above" atoms
+  are those of the heads that order the encoded goal scene (`strict_order_heads`: the
+  learned "above"; every head where none does): the other heads between blocks of different
+  towers depend on where the towers stand and how high, which a tower goal does not ask,
+  and asking for them made plans fail on relations the operators do not predict. A tower is a chain of such pairs, and the
   atoms do not depend on where on the table it stands. Pairs two or more levels apart are
   left out: the operators were fit on 2-4 object scenes where such pairs are rare, and
   asking for them made every 4-high tower unsolvable in the default domain.
@@ -28,7 +32,8 @@ objects, not the configuration); with `adjacent` (the default) pairs two or more
 in a head that the encoded goal scene shows as a strict order (transitive and antisymmetric:
 "above") are left out, as in a tower goal (`chain_distant_pairs`): a pile is then a chain of
 adjacent pairs, and the planner is not asked for patterns between far-apart blocks that the
-operators, fit on 2-4 object scenes, rarely produce.
+operators, fit on 2-4 object scenes, rarely produce; and pairs that no order head relates
+(blocks of different piles) keep the order heads' atoms only, as a tower goal's pins do.
 """
 
 from __future__ import annotations
@@ -175,19 +180,22 @@ class LearnedAdapter:
             literals.append(atom if value else f"(not {atom})")
 
         N = bits.shape[0]
+        every_head = list(range(rel.shape[0]))
+        order = (strict_order_heads(rel) or every_head) if goal_mode == "adjacent" else every_head
         if not towers:  # a goal scene: the whole relational configuration
             far = chain_distant_pairs(rel) if goal_mode == "adjacent" else np.zeros((N, N), dtype=bool)
+            ordered = rel[order].astype(bool).any(axis=0)  # (N, N) one above the other, in some order head
             for a in range(N):
                 for b in range(N):
                     if a != b and not far[a, b]:
-                        for h in range(rel.shape[0]):
+                        # a pile's adjacent pairs in every head; pairs of different piles in the
+                        # order heads only (the others say where the piles stand, as for towers)
+                        for h in (every_head if ordered[a, b] or ordered[b, a] else order):
                             add(f"(r{h} o{a} o{b})", bool(rel[h, a, b]))
             return literals
         # the pins and "nothing else above" in the heads that order the goal's towers (the
         # learned "above"): the other heads between a tower block and a block elsewhere say
         # where the towers stand and how high, which no tower goal asks for
-        every_head = list(range(rel.shape[0]))
-        order = (strict_order_heads(rel) or every_head) if goal_mode == "adjacent" else every_head
         for tower in towers:
             bottom = tower[0]
             for o in range(N):

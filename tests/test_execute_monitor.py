@@ -1,0 +1,54 @@
+"""planning.execute.run's monitor: a run stops as soon as the observed symbols meet the goal,
+even where a step's outcome differed from the plan's prediction and steps are left."""
+
+from types import SimpleNamespace
+
+import numpy as np
+
+from perception.world import Action
+from planning import execute
+from planning.goals import Goal
+from planning.planner import PlanResult
+
+
+class CountingWorld:
+    """A world whose observation counts the actions executed in it (feature 0 of object 0)."""
+
+    def __init__(self):
+        self.executed = []
+
+    def observe(self):
+        return np.array([[float(len(self.executed))] + [0.0] * 8])
+
+    def execute(self, action):
+        self.executed.append(action)
+        return SimpleNamespace(grasp_ok=True)
+
+
+class StepAdapter:
+    """Symbols: 'start', then 'surprise' after the first action (the plan predicted 'step-1')
+    and the goal holds there already; the plan has a second step that would undo it."""
+
+    def atoms(self, features):
+        return {"start"} if features[0, 0] == 0 else {"surprise", "goal"}
+
+    def goal_holds(self, atoms):
+        return "goal" in atoms
+
+    def problem(self, features, fallback=0):
+        return None
+
+    def to_action(self, step, features):
+        return Action.put_down(0, 0)
+
+
+def test_run_stops_once_the_goal_holds_before_the_plan_ends(monkeypatch):
+    plan = PlanResult("solved", actions=[("first", ("o0",)), ("second", ("o0",))])
+    monkeypatch.setattr(execute, "plan_preferred", lambda *a, **k: (None, plan, 0.1, 0))
+    monkeypatch.setattr(execute, "predicted_trajectory", lambda problem, actions: [{"step-1"}, {"goal"}])
+    monkeypatch.setattr(execute, "plan_reaches_goal", lambda problem, steps: True)  # the rest "still works"
+    monkeypatch.setattr(Goal, "reached", lambda self, features, goal_features=None: True)
+    world = CountingWorld()
+    report = execute.run(world, StepAdapter(), Goal(towers=((0,),)))
+    assert len(world.executed) == 1 and [s.step for s in report.steps] == ["first(o0)"]
+    assert report.success and report.symbolic_success and report.replans == 0
