@@ -94,6 +94,23 @@ def test_goal_scene_asks_for_every_pair_but_those_two_levels_apart(default):
     assert not any(" o2 o0)" in l or " o0 o3)" in l or " o3 o1)" in l for l in literals)
 
 
+def test_goal_scene_of_two_piles_relates_them_by_the_order_heads_only(default):
+    model, ops, _, _ = default
+    scene = goals.random_scene(4, 2)
+    with TabletopWorld() as world:  # two piles: o1 on o0, o3 on o2
+        two_piles = goals.build_goal_scene(world, scene, [(0, 1), (2, 3)], seed=2)
+    goal = goals.Goal(scene=goals.Scene(scene.types, tuple(map(tuple, two_piles[:, 2:5]))))
+    adapter = LearnedAdapter(model, ops, two_piles, goal)
+    _, rel = adapter.encode(two_piles)
+    order = strict_order_heads(rel)
+    assert 0 < len(order) < ops.n_heads
+    literals = adapter.goal_literals
+    for a, b in (("o0", "o1"), ("o1", "o0"), ("o2", "o3")):  # within a pile: every head
+        assert sum(f" {a} {b})" in l for l in literals) == ops.n_heads
+    for a, b in (("o0", "o2"), ("o3", "o1"), ("o1", "o2")):  # across piles: the order heads only
+        assert sum(f" {a} {b})" in l for l in literals) == len(order)
+
+
 def test_centred_first_plans_with_centred_operators_then_all(default):
     model, ops, goal_features, towers = default
     adapter = LearnedAdapter(model, ops, goal_features, towers, actions="centred-first")
