@@ -30,7 +30,8 @@ Goal scenes (`goal.scene`, a whole configuration): every relation atom between e
 pair of objects, as it is in the encoded goal scene (bits are left out: they describe the
 objects, not the configuration); with `adjacent` (the default) pairs two or more steps apart
 in a head that the encoded goal scene shows as a strict order (transitive and antisymmetric:
-"above") are left out, as in a tower goal (`chain_distant_pairs`): a pile is then a chain of
+"above"; or, as the learned "above" of a tall pile, antisymmetric and acyclic with some far
+pairs missing) are left out, as in a tower goal (`chain_distant_pairs`): a pile is then a chain of
 adjacent pairs, and the planner is not asked for patterns between far-apart blocks that the
 operators, fit on 2-4 object scenes, rarely produce; and pairs that no order head relates
 (blocks of different piles) keep the order heads' atoms only, as a tower goal's pins do.
@@ -118,15 +119,33 @@ def strict_order_heads(rel: np.ndarray) -> list[int]:
     return heads
 
 
+def acyclic_order_heads(rel: np.ndarray) -> list[int]:
+    """The heads of `rel` (H, N, N) whose relation among distinct objects holds somewhere and
+    is, in this scene, antisymmetric and acyclic: a strict order, or one with pairs missing
+    (the learned "above" of a tall pile misses some far pairs: it was fit on 2-4 objects)."""
+    N = rel.shape[1]
+    distinct = ~np.eye(N, dtype=bool)
+    return [h for h, R in enumerate(rel.astype(bool) & distinct)
+            if R.any() and not (R & R.T).any() and not (reachable(R) & ~distinct).any()]
+
+
+def reachable(R: np.ndarray) -> np.ndarray:
+    """(N, N) pairs joined by a path of one or more steps of R (N, N): its transitive closure."""
+    C = R.astype(bool).copy()
+    for _ in range(max(1, int(np.ceil(np.log2(max(len(R), 2)))))):
+        C |= (C.astype(np.int64) @ C.astype(np.int64)) > 0
+    return C
+
+
 def chain_distant_pairs(rel: np.ndarray) -> np.ndarray:
-    """(N, N) pairs (a, b) that are two or more steps apart, in either direction, in some head
-    of `rel` (H, N, N) that is a strict order in this scene (`strict_order_heads`); heads
-    that are not mark nothing."""
+    """(N, N) pairs (a, b) joined by a path of two or more steps, in either direction, in some
+    head of `rel` (H, N, N) that orders this scene (`acyclic_order_heads`); heads that do not
+    mark nothing."""
     N = rel.shape[1]
     far = np.zeros((N, N), dtype=bool)
-    for h in strict_order_heads(rel):
+    for h in acyclic_order_heads(rel):
         R = rel[h].astype(bool) & ~np.eye(N, dtype=bool)
-        far |= R & ((R.astype(np.int64) @ R.astype(np.int64)) > 0)
+        far |= (R.astype(np.int64) @ reachable(R).astype(np.int64)) > 0  # a -> c -> ... -> b
     return far | far.T
 
 
@@ -184,6 +203,7 @@ class LearnedAdapter:
         order = (strict_order_heads(rel) or every_head) if goal_mode == "adjacent" else every_head
         if not towers:  # a goal scene: the whole relational configuration
             far = chain_distant_pairs(rel) if goal_mode == "adjacent" else np.zeros((N, N), dtype=bool)
+            order = (acyclic_order_heads(rel) or every_head) if goal_mode == "adjacent" else every_head
             ordered = rel[order].astype(bool).any(axis=0)  # (N, N) one above the other, in some order head
             for a in range(N):
                 for b in range(N):

@@ -229,6 +229,8 @@ def test_goal_scene_of_a_pile_leaves_out_pairs_two_levels_apart():
     far = chain_distant_pairs(np.stack([above, not_on, everything]))
     assert {(int(a), int(b)) for a, b in np.argwhere(far)} == {(3, 1), (1, 3), (3, 0), (0, 3), (2, 0), (0, 2)}
     assert not chain_distant_pairs(np.stack([not_on, everything])).any()  # no order, nothing left out
-    noisy = above.copy()
-    noisy[3, 0] = False  # not transitive: the head is not read as an order
-    assert not chain_distant_pairs(noisy[None]).any()
+    gappy = above.copy()
+    gappy[3, 0] = False  # the learned "above" of a tall pile misses a far pair: still an order
+    assert np.array_equal(chain_distant_pairs(gappy[None]), far)
+    cyclic = above | above.T  # a head that holds both ways is no order
+    assert not chain_distant_pairs(cyclic[None]).any()
