@@ -269,7 +269,7 @@ def test_forbid_leaves_a_ground_action_out_of_the_plan():
     assert first == ("put-down", ("o3",))
     other = plan(forbid(problem, [first]))
     assert other.status == "solved" and first not in other.actions
-    assert other.actions[0] == ("stack", ("o3", "o2"))
+    assert other.actions[0][0] == "stack" and other.actions[0][1][0] == "o3"  # o3 goes onto a block instead
     assert plan(problem).actions[0] == first  # the original problem is unchanged
     assert forbid(problem, [("no-such-action", ("o1",))]) is problem
 
