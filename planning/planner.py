@@ -112,7 +112,7 @@ COST_SEARCH = "let(hff,ff(),lazy_wastar([hff],preferred=[hff],w=3))"
 # multiplied every put-down, with its quantified effects, by the number of objects); and no
 # variable reordering: it serves heuristics that the FF searches here do not use, and took a
 # fifth of the translator's time on 16-object learned problems (ties in the search may then
-# break otherwise: another plan of the same quality).
+# break otherwise: another plan).
 TRANSLATE_OPTIONS = ["--condition-normalization-strategy", "axiomatize_disjunctions_existentials",
                      "--skip-variable-reordering"]
 
