@@ -108,13 +108,13 @@ def reliable_only(operators, floor: float = RELIABILITY_FLOOR):
 
 def strict_order_heads(rel: np.ndarray) -> list[int]:
     """The heads of `rel` (H, N, N) whose relation among distinct objects is, in this scene, a
-    strict order that holds somewhere: transitive and antisymmetric (e.g. a learned "above";
-    not "not on", nor a head that holds for every pair)."""
+    strict order that holds somewhere: the acyclic orders (`acyclic_order_heads`) that are
+    also transitive (e.g. a learned "above"; not "not on", nor a head that holds for every pair)."""
     distinct = ~np.eye(rel.shape[1], dtype=bool)
     heads = []
-    for h, R in enumerate(rel.astype(bool) & distinct):
-        two_steps = (R.astype(np.int64) @ R.astype(np.int64)) > 0  # a -> c -> b
-        if R.any() and not (two_steps & ~R & distinct).any() and not (R & R.T).any():
+    for h in acyclic_order_heads(rel):
+        R = rel[h].astype(bool) & distinct
+        if not (((R.astype(np.int64) @ R.astype(np.int64)) > 0) & ~R & distinct).any():  # a -> c -> b: a -> b
             heads.append(h)
     return heads
 
@@ -200,7 +200,6 @@ class LearnedAdapter:
 
         N = bits.shape[0]
         every_head = list(range(rel.shape[0]))
-        order = (strict_order_heads(rel) or every_head) if goal_mode == "adjacent" else every_head
         if not towers:  # a goal scene: the whole relational configuration
             far = chain_distant_pairs(rel) if goal_mode == "adjacent" else np.zeros((N, N), dtype=bool)
             order = (acyclic_order_heads(rel) or every_head) if goal_mode == "adjacent" else every_head
@@ -216,6 +215,7 @@ class LearnedAdapter:
         # the pins and "nothing else above" in the heads that order the goal's towers (the
         # learned "above"): the other heads between a tower block and a block elsewhere say
         # where the towers stand and how high, which no tower goal asks for
+        order = (strict_order_heads(rel) or every_head) if goal_mode == "adjacent" else every_head
         for tower in towers:
             bottom = tower[0]
             for o in range(N):
