@@ -13,6 +13,8 @@ import pybullet as pb
 TABLE_TOP_Z = 0.70
 TABLE_CENTER_XY = (0.70, 0.0)
 TABLE_HALF_XY = (0.55, 0.75)
+# the table box's centre: it reaches 0.25 m further under the robot than TABLE_CENTER_XY
+TABLE_BODY_XY = (TABLE_CENTER_XY[0] - 0.25, TABLE_CENTER_XY[1])
 # Where random scenes place blocks (x range, y range), in front of the robot; scenes that do
 # not fit there (e.g. 10 long blocks) and table placements may use the wider area.
 WORKSPACE = ((0.50, 0.95), (-0.45, 0.45))
@@ -36,14 +38,17 @@ def free_table_spot(client: int, bodies, index: int, exclude=(), origin=None,
     table: of the spots on a TABLE_GRID grid over WIDE_WORKSPACE where its footprint (as it
     is oriented now) keeps `margin` clear of every other block's bounding box (blocks in
     `exclude` aside), the one nearest to `origin` (default: where the block is now); ties go
-    to the lower x, then y. Deterministic; TableFullError when no spot is free."""
+    to the lower x, then y. The footprint also keeps `margin` inside the table's far edge
+    (WIDE_WORKSPACE reaches it: a block centred there hung half off the table and fell at the
+    next touch). Deterministic; TableFullError when no spot is free."""
     cid = dict(physicsClientId=client)
     body = bodies[index]
     amin, amax = pb.getAABB(body, **cid)
     half = 0.5 * (np.array(amax[:2]) - np.array(amin[:2]))
     here = 0.5 * (np.array(amin[:2]) + np.array(amax[:2])) if origin is None else np.asarray(origin, float)[:2]
     (x0, x1), (y0, y1) = WIDE_WORKSPACE
-    xs = np.arange(x0, x1 + 1e-9, TABLE_GRID)
+    far_edge = TABLE_BODY_XY[0] + TABLE_HALF_XY[0]
+    xs = np.arange(x0, min(x1, far_edge - half[0] - margin) + 1e-9, TABLE_GRID)
     ys = np.arange(y0 + half[1], y1 - half[1] + 1e-9, TABLE_GRID)
     gx, gy = np.meshgrid(xs, ys, indexing="ij")
     spots = np.stack([gx.ravel(), gy.ravel()], axis=1)  # (G, 2)

@@ -82,7 +82,7 @@ import pybullet as pb
 from perception import freespace, grasp, layouts
 from perception.action import OFFSET, Action  # noqa: F401 - also imported from here
 from perception.freespace import carry_path, path_clear, top_under
-from perception.layouts import (BLOCK_HALF, LONG, SHORT, TABLE_CENTER_XY, TABLE_GRID,  # noqa: F401
+from perception.layouts import (BLOCK_HALF, LONG, SHORT, TABLE_BODY_XY, TABLE_CENTER_XY, TABLE_GRID,  # noqa: F401
                                 TABLE_HALF_XY, TABLE_MARGIN, TABLE_TOP_Z, TYPE_NAMES, WIDE_WORKSPACE,
                                 WORKSPACE, TableFullError, sample_layout, sample_piles)
 from perception.motion import Motion
@@ -165,7 +165,7 @@ class TabletopWorld:
             0,
             pb.createCollisionShape(pb.GEOM_BOX, halfExtents=table_half, **cid),
             pb.createVisualShape(pb.GEOM_BOX, halfExtents=table_half, rgbaColor=(0.75, 0.6, 0.45, 1), **cid),
-            basePosition=(TABLE_CENTER_XY[0] - 0.25, TABLE_CENTER_XY[1], TABLE_TOP_Z / 2),
+            basePosition=(*TABLE_BODY_XY, TABLE_TOP_Z / 2),
             useMaximalCoordinates=config.fidelity == "fast" and config.rigid_blocks, **cid,
         )
         pb.changeDynamics(self.table, -1, lateralFriction=config.friction, **cid)
@@ -230,7 +230,7 @@ class TabletopWorld:
     def over_table(self) -> np.ndarray:
         """(N,) each block's centre above the table top and inside its outline."""
         pos = self.positions()
-        inside = np.all(np.abs(pos[:, :2] - np.array(TABLE_CENTER_XY) + (0.25, 0)) < np.array(TABLE_HALF_XY), axis=1)
+        inside = np.all(np.abs(pos[:, :2] - np.array(TABLE_BODY_XY)) < np.array(TABLE_HALF_XY), axis=1)
         return inside & (pos[:, 2] > TABLE_TOP_Z)
 
     def all_on_table(self) -> bool:

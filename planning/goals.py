@@ -27,7 +27,7 @@ from perception import predicates
 from perception.world import (
     BLOCK_HALF,
     MAX_OBJECTS,
-    TABLE_CENTER_XY,
+    TABLE_BODY_XY,
     TABLE_HALF_XY,
     TABLE_TOP_Z,
     TYPE_NAMES,
@@ -262,8 +262,7 @@ def place_resting(world: TabletopWorld, scene: Scene, what: str = "scene") -> np
 
 
 def _over_table(row) -> bool:
-    centre = np.array(TABLE_CENTER_XY) - (0.25, 0.0)
-    return bool(np.all(np.abs(row[2:4] - centre) < np.array(TABLE_HALF_XY)))
+    return bool(np.all(np.abs(row[2:4] - np.array(TABLE_BODY_XY)) < np.array(TABLE_HALF_XY)))
 
 
 def towers_stand(features: np.ndarray, towers, tol: float = ALIGN_TOL) -> bool:

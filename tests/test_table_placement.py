@@ -4,8 +4,8 @@ import numpy as np
 import pytest
 
 from perception import predicates
-from perception.world import (SHORT, LONG, TABLE_TOP_Z, Action, TableFullError, TabletopWorld,
-                              sample_piles)
+from perception.world import (SHORT, LONG, TABLE_BODY_XY, TABLE_HALF_XY, TABLE_MARGIN, TABLE_TOP_Z, Action,
+                              TableFullError, TabletopWorld, sample_piles)
 
 pytestmark = pytest.mark.sim
 Z = TABLE_TOP_Z
@@ -55,6 +55,17 @@ def test_full_table_is_a_clear_error(world):
     tower(world, [SHORT, SHORT])
     with pytest.raises(TableFullError, match="no free spot"):
         world.free_table_spot(1, margin=1.0)
+
+
+def test_table_spot_keeps_the_block_on_the_table(world):
+    # the nearest spot to a point past the table's far edge: the whole footprint, and the
+    # margin, stay on the table (a spot on the edge left half the block hanging, and it fell)
+    far_edge = TABLE_BODY_XY[0] + TABLE_HALF_XY[0]
+    for types in ([SHORT, SHORT], [SHORT, LONG]):
+        tower(world, types)
+        x, _ = world.free_table_spot(1, origin=(far_edge + 0.2, 0.3))
+        lo, hi = predicates.aabbs(world.observe())
+        assert x + 0.5 * (hi[1, 0] - lo[1, 0]) + TABLE_MARGIN <= far_edge + 1e-9
 
 
 def test_random_piles_stand(world):
