@@ -105,9 +105,12 @@ def _private_cwd():
 # Search: lazy greedy best-first on FF with preferred operators, i.e. lama-first without its
 # landmark heuristic, whose reasonable orderings took seconds on the learned domains'
 # conditional effects at 12+ objects while the search itself took milliseconds. With action
-# costs: weighted A* (w = 3) on the cost-sensitive FF (lama-first treats every cost as 1).
+# costs: lazy A* (w = 1) on the cost-sensitive FF (lama-first treats every cost as 1). The
+# search is a small share of the planning time (the translator takes most), and w = 1 gave
+# plans a quarter shorter than w = 3 at 7-9 objects, in the same time: every step saved is
+# one fewer chance for the physics to go otherwise (docs/results/rearrangement.md).
 SEARCH = "let(hff,ff(),lazy_greedy([hff],preferred=[hff]))"
-COST_SEARCH = "let(hff,ff(),lazy_wastar([hff],preferred=[hff],w=3))"
+COST_SEARCH = "let(hff,ff(),lazy_wastar([hff],preferred=[hff],w=1))"
 # Translator: existential preconditions become axioms, not extra action parameters (which
 # multiplied every put-down, with its quantified effects, by the number of objects); and no
 # variable reordering: it serves heuristics that the FF searches here do not use, and took a
