@@ -81,15 +81,17 @@ class ExecutionReport:
         return asdict(self)
 
 
-def plan_preferred(adapter, features, planner: str = "fast-downward", timeout: float = 30.0, banned=()):
+def plan_preferred(adapter, features, planner: str = "fast-downward", timeout: float = 30.0, banned=(),
+                   search: str | None = None):
     """Plan with the adapter's preferred actions, then, while that finds no plan (none exists,
     or none within `timeout`: a goal the preferred actions cannot reach may take the search
     longer to prove so than a wider set takes to reach it), with its less preferred ones (e.g.
     the learned domain's centred operators first), each with its own `timeout`; the ground
-    actions in `banned` ((name, args), or (name, args, context)) are left out (`planner.forbid`).
+    actions in `banned` ((name, args), or (name, args, context)) are left out (`planner.forbid`);
+    `search`: Fast Downward's search configuration (`planner.solve`'s default when None).
     -> (problem, PlanResult, planning seconds in all, index of the action set)."""
     problem = forbid(adapter.problem(features), banned)
-    result = plan(problem, planner, timeout)
+    result = plan(problem, planner, timeout, search)
     seconds, fallback = result.time_s, 0
     while result.status in ("unsolvable", "timeout"):
         wider = adapter.problem(features, fallback + 1)
@@ -97,7 +99,7 @@ def plan_preferred(adapter, features, planner: str = "fast-downward", timeout: f
             break
         fallback += 1
         wider = forbid(wider, banned)
-        problem, result = wider, plan(wider, planner, timeout)
+        problem, result = wider, plan(wider, planner, timeout, search)
         seconds += result.time_s
     return problem, result, seconds, fallback
 

@@ -124,17 +124,21 @@ _STATUS = {"SOLVED_SATISFICING": "solved", "SOLVED_OPTIMALLY": "solved",
            "TIMEOUT": "timeout"}
 
 
-def solve(problem, planner: str = "fast-downward", timeout: float | None = None) -> PlanResult:
+def solve(problem, planner: str = "fast-downward", timeout: float | None = None, search: str | None = None) -> PlanResult:
     """Solve with a unified-planning one-shot planner ("fast-downward" or "pyperplan", or any
     installed engine name). Problems the engine cannot take (pyperplan: no quantifiers or
     conditional effects) are grounded and compiled first; the plan is mapped back to the
-    lifted actions. Never raises for planner trouble: see ``PlanResult.status``."""
+    lifted actions. `search`: Fast Downward's search configuration (default: SEARCH, or
+    COST_SEARCH for a problem with action costs). Never raises for planner trouble: see
+    ``PlanResult.status``."""
     problem.environment.credits_stream = None
     t0 = time.perf_counter()
     try:
         params = {}
         if planner == "fast-downward":
-            params = {"fast_downward_search_config": COST_SEARCH if problem.quality_metrics else SEARCH,
+            if search is None:
+                search = COST_SEARCH if problem.quality_metrics else SEARCH
+            params = {"fast_downward_search_config": search,
                       "fast_downward_translate_options": list(TRANSLATE_OPTIONS)}
             if timeout is not None:
                 # unified-planning's timeout ends Fast Downward's driver, not the search process
@@ -180,11 +184,13 @@ def plan_to_actions(ops: OperatorSet, plan: PlanResult, objects: Sequence[str]) 
     return out
 
 
-def plan(problem: up.Problem, planner: str = "fast-downward", timeout: float = 30.0) -> PlanResult:
-    """Solve `problem`; the result's status is solved, unsolvable, timeout or error."""
+def plan(problem: up.Problem, planner: str = "fast-downward", timeout: float = 30.0,
+         search: str | None = None) -> PlanResult:
+    """Solve `problem` (`search`: as in `solve`); the result's status is solved, unsolvable,
+    timeout or error."""
     if planner not in PLANNERS:
         raise ValueError(f"unknown planner {planner!r}; expected one of {PLANNERS}")
-    return solve(problem, planner, timeout)
+    return solve(problem, planner, timeout, search)
 
 
 def pretty(result: PlanResult) -> list[str]:

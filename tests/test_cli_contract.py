@@ -40,6 +40,7 @@ ENTRY_POINTS = {
     "benchmarks.fidelity_agreement": (["--out", OUT], None),
     "benchmarks.planning": (["--run", MISSING, "--domain", MISSING, "--out", OUT], MISSING),
     "benchmarks.planning_ablation": (["--run", MISSING, "--domain", MISSING, "--results", OUT], MISSING),
+    "benchmarks.planner_search": (["--run", MISSING, "--domain", MISSING, "--out", OUT], MISSING),
     "benchmarks.planning_time": (["--run", MISSING, "--domain", MISSING, "--out", OUT], MISSING),
     "benchmarks.rearrangement": (["--run", MISSING, "--domain", MISSING, "--out", OUT], MISSING),
     "benchmarks.replay": (["--data", MISSING, "--out", OUT], MISSING),

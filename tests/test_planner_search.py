@@ -1,0 +1,49 @@
+"""The planner's search configuration is the caller's to choose, and benchmarks.planner_search
+compares configurations on the same problems."""
+
+import json
+
+import pytest
+
+from benchmarks import planner_search
+from planning import planner
+
+pytestmark = pytest.mark.sim
+
+
+def test_a_given_search_configuration_reaches_fast_downward():
+    import unified_planning.shortcuts as up
+
+    block = up.UserType("block")
+    held = up.Fluent("held", up.BoolType(), b=block)
+    problem = up.Problem("one-pick")
+    problem.add_fluent(held, default_initial_value=False)
+    b = up.Object("b", block)
+    problem.add_object(b)
+    pick = up.InstantaneousAction("pick", x=block)
+    pick.add_effect(held(pick.parameter("x")), True)
+    problem.add_action(pick)
+    problem.add_goal(held(b))
+    assert planner.plan(problem).status == "solved"
+    # a configuration Fast Downward cannot parse: the call fails, so the argument was used
+    assert planner.plan(problem, search="no_such_search()").status == "error"
+
+
+def test_searches_are_compared_on_the_same_problems(tmp_path):
+    argv = ["--objects", "3", "--problems", "2", "--families", "stacked-towers",
+            "--searches", "lazy-w3", "lazy-w1", "--out", str(tmp_path)]
+    assert planner_search.main(argv) == 0
+    result = json.loads((tmp_path / "planner_search.json").read_text())
+    rows = result["rows"]
+    assert len(rows) == 4 and {r["search"] for r in rows} == {"lazy-w3", "lazy-w1"}
+    by_search = {s: [r["seed"] for r in rows if r["search"] == s] for s in ("lazy-w3", "lazy-w1")}
+    assert by_search["lazy-w3"] == by_search["lazy-w1"]  # the same problems for every search
+    first, second = result["summary"]
+    assert first["search"] == "lazy-w3" and first["length_ratio_median"] == 1.0  # the baseline against itself
+    assert first["solved"] == second["solved"] == 1.0
+    assert "| stacked-towers | 3 | lazy-w1 | 2 | 100% |" in (tmp_path / "planner_search.md").read_text()
+
+
+def test_bad_input_is_one_line_and_exit_2(capsys):
+    assert planner_search.main(["--objects", "11"]) == 2
+    assert capsys.readouterr().err.count("\n") == 1
