@@ -107,8 +107,8 @@ def _private_cwd():
 # conditional effects at 12+ objects while the search itself took milliseconds. With action
 # costs: lazy A* (w = 1) on the cost-sensitive FF (lama-first treats every cost as 1). The
 # search is a small share of the planning time (the translator takes most), and w = 1 gave
-# plans a quarter shorter than w = 3 at 7-9 objects, in the same time: every step saved is
-# one fewer chance for the physics to go otherwise (docs/results/rearrangement.md).
+# plans 0.68-1.0 times as long as w = 3's at 7-9 objects (medians, benchmarks.planner_search),
+# in the same time: every step saved is one fewer chance for the physics to go otherwise.
 SEARCH = "let(hff,ff(),lazy_greedy([hff],preferred=[hff]))"
 COST_SEARCH = "let(hff,ff(),lazy_wastar([hff],preferred=[hff],w=1))"
 # Translator: existential preconditions become axioms, not extra action parameters (which
