@@ -112,6 +112,7 @@ BENCHMARKS = {
     "fidelity_agreement": ["--out", "{out}"],
     "planning": ["--reference-only", "--out", "{out}"],
     "planning_ablation": ["--run", "{tmp}", "--domain", "{tmp}", "--results", "{out}"],
+    "planner_search": ["--out", "{out}"],
     "planning_time": ["--out", "{out}"],
     "rearrangement": ["--reference-only", "--out", "{out}"],
     "replay": ["--data", "{tmp}", "--out", "{out}"],
