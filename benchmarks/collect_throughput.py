@@ -1,13 +1,15 @@
 """Throughput of data collection (perception.collect) on this machine.
 
-    python -m benchmarks.collect_throughput [--quick] [--repeats R] [--shard-size M]
+    python -m benchmarks.collect_throughput [--quick] [--repeats R] [--shard-size M] [--ray]
 
 Runs the real collection (`perception.collect.collect`: a fresh world per shard, shards
 written to a temporary folder) in the fast mode with 1 and 2 workers for 2, 3 and 4
 objects, on production shards (`CollectConfig().shard_size` samples, so that world
 building weighs what it weighs in a real collection; --quick: 100-sample shards), and the
 full mode with 1 worker (small shards: it is about ten times slower). Each configuration is
-repeated and the median is reported. The paper's mix (120K : 180K : 240K samples with
+repeated and the median is reported. With --ray the 2-worker fast runs are repeated on
+`--backend ray` (a local Ray with 2 CPUs, started and stopped by each collection, as
+`perception.collect --backend ray` does it), against the process pool. The paper's mix (120K : 180K : 240K samples with
 2 : 3 : 4 objects) is derived from the per-count rates: total samples / the time each
 count's share takes at its own rate.
 
@@ -66,14 +68,14 @@ AUTHORS_TEXT = ("0.43 interactions/s per process and 0.30 kept samples/s with 4 
                 "v1.0-reldeepsym (12 random actions)")
 PRODUCTION_SHARD = CollectConfig().shard_size
 QUICK_SHARD = 100
-TARGETS = {"cpu_kept_samples_per_s": 150, "scaling_2w": 1.8, "speedup_vs_authors": 300}
+TARGETS = {"cpu_kept_samples_per_s": 150, "scaling_2w": 1.8, "speedup_vs_authors": 300, "ray_vs_process": 0.9}
 
 
-def one_run(objects, samples, workers, fidelity, shard_size, seed) -> dict:
+def one_run(objects, samples, workers, fidelity, shard_size, seed, backend: str = "process") -> dict:
     with tempfile.TemporaryDirectory(prefix="collect-bench-") as tmp:
         cfg = CollectConfig(objects=tuple(objects), samples=samples, workers=workers, seed=seed,
                             out=os.path.join(tmp, "data"), fidelity=fidelity, shard_size=shard_size,
-                            progress=False)
+                            progress=False, backend=backend)
         t0 = time.perf_counter()
         meta = collect(cfg)
         wall = time.perf_counter() - t0
@@ -139,6 +141,7 @@ def _main(argv) -> int:
                    help=f"samples per shard in the fast-mode runs (default {PRODUCTION_SHARD}, the production size; "
                         f"quick {QUICK_SHARD})")
     p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--ray", action="store_true", help="also the 2-worker fast runs on --backend ray (needs ray)")
     p.add_argument("--out", default=RESULTS, help="results folder")
     add_allow_dirty(p)
     args = p.parse_args(argv)
@@ -149,6 +152,14 @@ def _main(argv) -> int:
     if args.seed < 0:
         p.error(f"--seed must be >= 0, got {args.seed}")
     check_out(PROG, args.out, args.allow_dirty)
+    if args.ray:  # no ray installed: one line and its exit code now, not after the process runs
+        from common import parallel
+
+        try:
+            parallel.import_ray()
+        except parallel.ParallelError as e:
+            print(f"error: {e}", file=sys.stderr)
+            return e.code
     repeats = args.repeats or (1 if args.quick else 3)
     shard = args.shard_size or (QUICK_SHARD if args.quick else PRODUCTION_SHARD)
     per_worker_shards = 1
@@ -168,6 +179,14 @@ def _main(argv) -> int:
                       f"samples per CPU-second, {r['samples_per_s']:.1f} samples/s wall, CPU share {r['cpu_share']:.0%}",
                       file=sys.stderr)
             fast[f"{n}/{workers}"] = median_of(runs)
+    ray = {}  # objects -> the 2-worker fast runs on Ray, with the process runs' seeds (the same shards)
+    for n in (2, 3, 4) if args.ray else ():
+        runs = []
+        for rep in range(repeats):
+            r = one_run([n], shard * per_worker_shards * 2, 2, "fast", shard, args.seed + rep, backend="ray")
+            runs.append(r)
+            print(f"ray {n} objects, 2 workers, repeat {rep + 1}: {r['samples_per_s']:.1f} samples/s wall", file=sys.stderr)
+        ray[str(n)] = median_of(runs)
     full = {}
     for n in (2, 3, 4):
         runs = []
@@ -203,9 +222,14 @@ def _main(argv) -> int:
         "speedup_vs_authors_4_objects_wall": four_wall / AUTHORS["kept_samples_per_s"],
         "targets": TARGETS,
     }
+    if ray:
+        summary["ray_vs_process_2w"] = {n: v["samples_per_s"] / fast[f"{n}/2"]["samples_per_s"] for n, v in ray.items()}
+        summary["ray_vs_process_2w"]["mix"] = paper_mix({int(n): v["samples_per_s"] for n, v in ray.items()}) / wall2
+        summary["ray_vs_process_2w_steady"] = {
+            n: v["steady_samples_per_s_per_worker"] / fast[f"{n}/2"]["steady_samples_per_s_per_worker"] for n, v in ray.items()}
     command = ("python -m benchmarks.collect_throughput" + (" --quick" if args.quick else "")
                + (f" --repeats {args.repeats}" if args.repeats else "") + (f" --shard-size {args.shard_size}" if args.shard_size else "")
-               + (f" --seed {args.seed}" if args.seed else ""))
+               + (f" --seed {args.seed}" if args.seed else "") + (" --ray" if args.ray else ""))
     result = {
         "benchmark": "collect_throughput", "command": command, "machine": env,
         "machine_after": machine()["loadavg_1_5_15"], "seconds": time.perf_counter() - t_start,
@@ -214,7 +238,7 @@ def _main(argv) -> int:
                      "production_shard_size": PRODUCTION_SHARD},
         "authors": AUTHORS, "paper_counts": PAPER_COUNTS,
         "world_config": dataclasses.asdict(WorldConfig()), "git_head": git_head("perception"),
-        "fast": fast, "full": full, "summary": summary,
+        "fast": fast, "full": full, "ray": ray, "summary": summary,
     }
     print(write(result, args.out))
     return 0
@@ -301,6 +325,22 @@ def markdown(r: dict) -> str:
         f"(loading the UR10) costs {s['world_build_cpu_s']:.2f} CPU-s ({s['world_build_s']:.2f} s wall) per shard.",
         "",
     ]
+    if r.get("ray"):
+        lines += [
+            "## Ray against the process pool (2 workers, fast mode)",
+            "",
+            "The same shards (the process runs' seeds) collected as Ray tasks on a local Ray with 2 CPUs that each "
+            "collection starts and stops, as `perception.collect --backend ray` does: accepted samples/s include "
+            "Ray's start-up; steady = samples per second per worker inside the shards.",
+            "",
+            "| objects | process, accepted samples/s | Ray, accepted samples/s | Ray / process | Ray / process, steady |",
+            "|---|---|---|---|---|",
+        ]
+        for n, v in r["ray"].items():
+            lines.append(f"| {n} | {r['fast'][f'{n}/2']['samples_per_s']:.1f} | {v['samples_per_s']:.1f} | "
+                         f"{s['ray_vs_process_2w'][n]:.2f} | {s['ray_vs_process_2w_steady'][n]:.2f} |")
+        lines += ["", f"The paper's mix: Ray gives {s['ray_vs_process_2w']['mix']:.2f} of the process pool's accepted "
+                      f"samples/s (target >= {s['targets']['ray_vs_process']}, within 10%).", ""]
     return "\n".join(lines)
 
 
