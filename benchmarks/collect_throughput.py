@@ -9,9 +9,9 @@ building weighs what it weighs in a real collection; --quick: 100-sample shards)
 full mode with 1 worker (small shards: it is about ten times slower). Each configuration is
 repeated and the median is reported. With --ray the 2-worker fast runs are repeated on
 `--backend ray` (a local Ray with 2 CPUs, started and stopped by each collection, as
-`perception.collect --backend ray` does it), against the process pool. The paper's mix (120K : 180K : 240K samples with
-2 : 3 : 4 objects) is derived from the per-count rates: total samples / the time each
-count's share takes at its own rate.
+`perception.collect --backend ray` does it), against the process pool. The paper's mix
+(120K : 180K : 240K samples with 2 : 3 : 4 objects) is derived from the per-count rates:
+total samples / the time each count's share takes at its own rate.
 
 Two kinds of figures, kept apart:
 - CPU time (what a core gives the collection, start-up aside): kept samples and
