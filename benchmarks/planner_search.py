@@ -144,9 +144,6 @@ def _main(argv) -> int:
     if args.problems < 1 or any(not 2 <= n <= 10 for n in args.objects) or not args.timeout > 0:
         print("error: --problems must be positive, --objects in 2..10, --timeout > 0", file=sys.stderr)
         return 2
-    if (args.run is None) != (args.domain is None):
-        print("error: give both --run and --domain, or neither for the embedded default", file=sys.stderr)
-        return 2
     from perception.world import TabletopWorld
 
     learned = load_learned(args.run, args.domain)

@@ -126,9 +126,6 @@ def _main(argv) -> int:
     if args.actions not in ACTION_SETS:
         print(f"error: --actions must be one of {', '.join(ACTION_SETS)}", file=sys.stderr)
         return 2
-    if (args.run is None) != (args.domain is None):
-        print("error: give both --run and --domain, or neither for the embedded default", file=sys.stderr)
-        return 2
     from perception.world import TabletopWorld
 
     learned = load_learned(args.run, args.domain)

@@ -20,9 +20,10 @@ Tower goals (`goal.towers`):
   learned "above"; every head where none does): the other heads between blocks of different
   towers depend on where the towers stand and how high, which a tower goal does not ask,
   and asking for them made plans fail on relations the operators do not predict. A tower is
-  a chain of such pairs, and the atoms do not depend on where on the table it stands. Pairs two or more levels apart are
-  left out: the operators were fit on 2-4 object scenes where such pairs are rare, and
-  asking for them made every 4-high tower unsolvable in the default domain.
+  a chain of such pairs, and the atoms do not depend on where on the table it stands. Pairs
+  two or more levels apart are left out: the operators were fit on 2-4 object scenes where
+  such pairs are rare, and asking for them made every 4-high tower unsolvable in the default
+  domain.
 - `relations`: every ordered pair of objects in the same goal tower, every head (and the pins).
 - `relations+bits`: those and every bit of every tower object, positive or negated.
 
