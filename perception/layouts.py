@@ -26,6 +26,10 @@ BLOCK_HALF = {SHORT: (0.025, 0.025, 0.025), LONG: (0.025, 0.125, 0.025)}
 
 TABLE_MARGIN = 0.03  # m: a table placement keeps at least this clear of every other block
 TABLE_GRID = 0.01  # m: spacing of the candidate spots of a table placement
+# m: how far a long block put on a short one reaches past it on each side, along y (the long
+# blocks' axis). A table placement next to a short block, or of a short block, keeps this much
+# more clear along y, so that a long block stacked there later does not land on a neighbour.
+LONG_REACH = BLOCK_HALF[LONG][1] - BLOCK_HALF[SHORT][1]
 
 
 class TableFullError(ValueError):
@@ -38,7 +42,10 @@ def free_table_spot(client: int, bodies, index: int, exclude=(), origin=None,
     table: of the spots on a TABLE_GRID grid over WIDE_WORKSPACE where its footprint (as it
     is oriented now) keeps `margin` clear of every other block's bounding box (blocks in
     `exclude` aside), the one nearest to `origin` (default: where the block is now); ties go
-    to the lower x, then y. The footprint also keeps `margin` inside the table's far edge
+    to the lower x, then y. Where the block or the other one is short, the clearance along y
+    grows by LONG_REACH: a long block later put on the short one reaches that far past it,
+    and at `margin` alone it landed on the neighbour too and tilted (piles of 7+ blocks).
+    The footprint also keeps `margin` inside the table's far edge
     (WIDE_WORKSPACE reaches it: a block centred there hung half off the table and fell at the
     next touch). Deterministic; TableFullError when no spot is free."""
     cid = dict(physicsClientId=client)
@@ -54,11 +61,15 @@ def free_table_spot(client: int, bodies, index: int, exclude=(), origin=None,
     spots = np.stack([gx.ravel(), gy.ravel()], axis=1)  # (G, 2)
     free = np.ones(len(spots), bool)
     skip = set(exclude) | {body}
+    placed_short = half.max() < BLOCK_HALF[LONG][1] - 1e-3
     for other in bodies:
         if other in skip:
             continue
         omin, omax = pb.getAABB(other, **cid)
         lo, hi = np.array(omin[:2]) - half - margin, np.array(omax[:2]) + half + margin
+        other_short = 0.5 * (np.array(omax[:2]) - np.array(omin[:2])).max() < BLOCK_HALF[LONG][1] - 1e-3
+        if placed_short or other_short:  # a long block may later go on the short one
+            lo[1], hi[1] = lo[1] - LONG_REACH, hi[1] + LONG_REACH
         free &= ~np.all((spots > lo) & (spots < hi), axis=1)
     if not free.any():
         raise TableFullError(f"no free spot on the table for o{index} (every spot is within {margin * 100:.0f} cm of a block)")
