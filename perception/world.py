@@ -108,6 +108,13 @@ class WorldConfig:
     gui: bool = False
     time_step: float = 1.0 / 120.0
     solver_iterations: int = 50  # fewer lets tall towers sag and topple within seconds
+    # ...and a scene of more than `tall_scene_blocks` blocks this many more per extra block:
+    # the solver passes a contact's impulse about one block per iteration, and at 50 a tower
+    # of 8 short blocks toppled (8 needed about 60, 9 about 80, 10 about 100-120;
+    # docs/results/rearrangement.md). Scenes of up to 6 blocks, all the data and the figures
+    # at 2-6 objects, are unchanged.
+    tall_scene_blocks: int = 6
+    solver_iterations_per_extra_block: int = 20
     lift_height: float = 0.15  # palm rise during the lift phase (m)
     hover_gap: float = 0.01  # held block's bottom above the surface below it at release (m)
     speed: float = 0.6  # palm speed on the guarded approach (m/s)
@@ -191,6 +198,7 @@ class TabletopWorld:
             pb.removeBody(body, **self._cid)
         self.bodies, self.types = [], [int(t) for t in types]
         self.sleepers.forget()
+        pb.setPhysicsEngineParameter(numSolverIterations=self.solver_iterations(len(self.types)), **self._cid)
         rigid = self.config.fidelity == "fast" and self.config.rigid_blocks
         for i, kind in enumerate(self.types):
             if kind not in BLOCK_HALF:
@@ -203,6 +211,11 @@ class TabletopWorld:
             self.sleepers.allow(body)
             self.bodies.append(body)
         self.motion.home()
+
+    def solver_iterations(self, n_blocks: int) -> int:
+        """The solver iterations per step for a scene of `n_blocks` blocks (WorldConfig)."""
+        extra = max(0, n_blocks - self.config.tall_scene_blocks)
+        return self.config.solver_iterations + self.config.solver_iterations_per_extra_block * extra
 
     def reset(self, n_objects: int, rng: np.random.Generator, types=None, stacked: bool = False) -> None:
         """A random scene: random types (unless given) and non-overlapping poses, all on the

@@ -56,6 +56,26 @@ def test_short_off_centre_on_long_rests_on_its_end(world):
     assert predicates.on(r.post)[0, 1]
 
 
+@pytest.mark.parametrize("n", [8, 10])
+def test_a_tall_tower_stands(world, n):
+    # ten blocks, short and long, one on another: they stand (with 50 solver iterations for
+    # every scene, a tower of 8 toppled; the world gives bigger scenes more)
+    types = [SHORT, LONG] * (n // 2)
+    world.place(types, [(0.7, 0.0, Z + 0.025 + 0.0505 * i) for i in range(n)])
+    world.settle(max_steps=2400)
+    world.step(600)
+    f = world.observe()
+    assert predicates.stack_heights(f) == [n]
+    assert np.abs(f[:, 2:4] - (0.7, 0.0)).max() < 0.01  # upright, not leaning
+
+
+def test_scenes_of_up_to_six_blocks_keep_the_base_solver_iterations():
+    config = WorldConfig()
+    with TabletopWorld(config) as w:
+        assert [w.solver_iterations(n) for n in range(1, 7)] == [config.solver_iterations] * 6
+        assert w.solver_iterations(10) > w.solver_iterations(8) > config.solver_iterations
+
+
 def test_lone_lift_effect_is_lift_height(world):
     r = run(world, [SHORT, SHORT], [(0.6, -0.2, Z + 0.025), (0.75, 0.2, Z + 0.025)], Action(0, 0, 1, 0))
     lift_height = world.config.lift_height
