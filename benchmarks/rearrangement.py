@@ -1,7 +1,7 @@
 """Rearrangement benchmark: stacked starts, any goal configuration, 2-10 objects.
 
     python -m benchmarks.rearrangement [--run R --domain D] [--objects 2 .. 10] [--problems 20]
-        [--families flat-towers stacked-towers stacked-piles random-k1 .. random-k5]
+        [--families flat-towers stacked-towers stacked-piles random-k1 .. random-k5 tower-reversal]
         [--workers 2] [--backend process|ray] [--ray-address ADDR]
     python -m benchmarks.rearrangement --quick --out /tmp/rb     # a few problems, seconds
 
@@ -13,6 +13,8 @@ Problem families (start -> goal):
     random-k<k>     random flat scene -> the scene that k random actions of the rearrangement
                     data's action set (pick-and-place, table placements with p = 0.25) make
                     from it, as a goal scene (the authors' later protocol, k = 1..5)
+    tower-reversal  one tower of all N blocks (random types) -> the same tower upside down
+                    (N moves at the least: the top block to the table, then each onto the last)
 
 Every problem is planned and executed by `planning.episode.run_problem` (what
 `planning.solve --execute` does) in the learned domain (default: the embedded default
@@ -51,7 +53,8 @@ from common.cli import Parser, exit_code, exit_with
 from planning.suite import median_p95
 
 RESULTS = pathlib.Path(__file__).resolve().parent / "results"
-FAMILIES = ("flat-towers", "stacked-towers", "stacked-piles") + tuple(f"random-k{k}" for k in range(1, 6))
+FAMILIES = (("flat-towers", "stacked-towers", "stacked-piles") + tuple(f"random-k{k}" for k in range(1, 6))
+            + ("tower-reversal",))
 SEED_BASE = 50_000
 QUICK = dict(objects=[3], problems=1, families=["flat-towers", "stacked-towers", "stacked-piles", "random-k2"])
 
@@ -62,9 +65,11 @@ def problem(family: str, n: int, index: int, attempt: int = 0):
     from planning import goals
 
     seed = SEED_BASE + 10_000 * FAMILIES.index(family) + 1000 * n + index
-    start = "stacked" if family.startswith("stacked") else "flat"
+    start = "stacked" if family.startswith("stacked") else "tower" if family == "tower-reversal" else "flat"
     scene = goals.random_scene(n, seed, start=start)
     rng = np.random.default_rng(seed if attempt == 0 else [seed, attempt])
+    if family == "tower-reversal":  # o0 at the bottom -> o0 on top
+        return seed, scene, goals.Goal(towers=[tuple(range(n - 1, -1, -1))]), None
     if family.endswith("towers"):
         from planning.episode import random_towers
 
@@ -118,6 +123,10 @@ def _run(task):
     return row
 
 
+def median_max(values) -> tuple[float | None, float | None]:
+    return (float(np.median(values)), float(np.max(values))) if values else (None, None)
+
+
 def summarise(rows: list[dict]) -> dict:
     out = {}
     by = {(r["family"], r["objects"], r["index"], r["domain"]): r for r in rows}
@@ -142,6 +151,9 @@ def summarise(rows: list[dict]) -> dict:
                     "plan_found_rate": float(np.mean([r["plan_found"] for r in sel])),
                     "steps_over_reference": float(np.mean(ratios)) if ratios else None,
                     "mean_replans": float(np.mean([r["replans"] for r in sel])),
+                    # executed actions of the problems reached (how long the plans that worked were)
+                    **dict(zip(("steps_median", "steps_max"), median_max([r["executed_steps"] for r in sel
+                                                                          if r["success"]]))),
                     **dict(zip(("planning_s_median", "planning_s_p95"), median_p95(times))),
                 }
     return out
@@ -159,10 +171,12 @@ def markdown(summary: dict, meta: dict) -> str:
         "",
         "Success is physical (towers stand / resting relations equal the goal scene's); within 5 cm "
         "(goal scenes only): mean share of objects within 5 cm of their goal position; steps / reference: executed "
-        "actions over the reference domain's on problems both reached.",
+        "actions over the reference domain's on problems both reached; steps median / max: executed actions of the "
+        "problems reached.",
         "",
-        "| family | objects | domain | problems | success | within 5 cm | plan found | steps / reference | replans | planning s median | p95 |",
-        "|---|---|---|---|---|---|---|---|---|---|---|",
+        "| family | objects | domain | problems | success | within 5 cm | plan found | steps / reference | "
+        "steps median / max | replans | planning s median | p95 |",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     fmt = lambda v, f="{:.2f}": "-" if v is None or v != v else f.format(v)  # noqa: E731
     for row in summary.values():
@@ -170,6 +184,7 @@ def markdown(summary: dict, meta: dict) -> str:
             f"| {row['family']} | {row['objects']} | {row['domain']} | {row['problems']} | "
             f"{fmt(row['success_rate'], '{:.0%}')} | {fmt(row['within_5cm'], '{:.0%}')} | "
             f"{fmt(row['plan_found_rate'], '{:.0%}')} | {fmt(row['steps_over_reference'])} | "
+            f"{fmt(row.get('steps_median'), '{:g}')} / {fmt(row.get('steps_max'), '{:g}')} | "
             f"{fmt(row['mean_replans'])} | {fmt(row['planning_s_median'])} | {fmt(row['planning_s_p95'])} |")
     return "\n".join(lines) + "\n"
 

@@ -39,7 +39,8 @@ from perception.world import (
 )
 
 ALIGN_TOL = 0.02  # m: a tower's blocks are centred on one another within this (x and y)
-STARTS = ("flat", "stacked")  # random start scenes: every block on the table, or random piles
+# random start scenes: every block on the table, random piles, or every block in one tower
+STARTS = ("flat", "stacked", "tower")
 REST_TOL = 0.005  # m: a goal scene's blocks move less than this while settling
 NEAR = 0.05  # m: a block this close to its goal position counts as placed (the authors' criterion)
 LIFTED_Z = 0.01  # m: a block whose centre is this far above a block resting on the table is not on the table
@@ -102,8 +103,9 @@ class Scene:
 
 def random_scene(n_objects: int, seed: int, start: str = "flat") -> Scene:
     """A random scene of `n_objects` blocks of random types: `start="flat"`, every block on
-    the table (`sample_layout`); `"stacked"`, random piles (`perception.world.sample_piles`).
-    The same seed gives the same types either way."""
+    the table (`sample_layout`); `"stacked"`, random piles (`perception.world.sample_piles`);
+    `"tower"`, one tower of them all, o0 at the bottom. The same seed gives the same types
+    every way."""
     if not 2 <= n_objects <= MAX_OBJECTS:
         raise GoalError(f"--objects must be in 2..{MAX_OBJECTS}, got {n_objects}")
     if start not in STARTS:
@@ -111,7 +113,12 @@ def random_scene(n_objects: int, seed: int, start: str = "flat") -> Scene:
     rng = np.random.default_rng(seed)
     types = rng.integers(0, 2, size=n_objects)
     try:
-        positions = sample_layout(types, rng) if start == "flat" else sample_piles(types, rng)
+        if start == "flat":
+            positions = sample_layout(types, rng)
+        elif start == "stacked":
+            positions = sample_piles(types, rng)
+        else:
+            positions = sample_piles(types, rng, p_new=0.0)  # one pile
     except ValueError as err:
         raise GoalError(str(err)) from None
     return Scene(tuple(int(t) for t in types), tuple(tuple(map(float, p)) for p in positions))

@@ -8,7 +8,7 @@
 
 Without --run and --domain, the embedded default model and domain (default_model/) are used.
 The start is --scene FILE, or a random scene of --objects blocks (--start flat: all on the
-table; stacked: random piles). The goal is towers (--goal, bottom first, repeatable; a
+table; stacked: random piles; tower: one tower, o0 at the bottom). The goal is towers (--goal, bottom first, repeatable; a
 one-block tower puts that block on the table) or --goal-scene FILE (the JSON of --scene,
 the same blocks: reached when every block rests on what it rests on there).
 --fidelity is the execution world's (perception.world: fast, or full with the motor-controlled
@@ -51,7 +51,7 @@ class SolveConfig:
     domain: str | None = None  # extracted domain folder (holds operators.json); default: default_model/domain
     reference: bool = False  # plan with the hand-written domain over true predicates instead
     objects: int = 4  # blocks in a random scene (ignored with --scene)
-    start: str = "flat"  # random scene: all blocks on the table ("flat") or random piles ("stacked")
+    start: str = "flat"  # random scene: all blocks on the table ("flat"), random piles ("stacked"), one tower ("tower")
     scene: str | None = None  # JSON scene file: {"types": [...], "positions": [[x, y, z], ...]}
     goal: list = field(default_factory=list)  # towers, bottom first, e.g. "o2 o0 o3"; repeatable
     goal_scene: str | None = None  # JSON goal scene (the format of --scene) instead of --goal towers
@@ -85,7 +85,8 @@ def parse_args(argv=None) -> SolveConfig:
     p.add_argument("--reference", action="store_true", help="use the reference domain over true predicates")
     p.add_argument("--objects", type=int, default=d.objects)
     p.add_argument("--start", choices=STARTS, default=d.start,
-                   help="random scene: every block on the table (flat) or random piles (stacked); ignored with --scene")
+                   help="random scene: every block on the table (flat), random piles (stacked) or one tower of "
+                        "them all, o0 at the bottom (tower); ignored with --scene")
     p.add_argument("--scene", default=d.scene, help="JSON scene file instead of a random scene")
     p.add_argument("--goal", action="append", default=[], help='a tower, bottom first: "o2 o0 o3" (repeatable)')
     p.add_argument("--goal-scene", default=d.goal_scene,

@@ -48,6 +48,21 @@ def test_problems_are_deterministic_and_start_as_named():
     assert stacked >= 3
 
 
+def test_tower_reversal_starts_from_one_standing_tower_and_asks_for_it_upside_down():
+    from perception import predicates
+    from perception.world import TabletopWorld
+    from planning import goals
+
+    _, scene, goal, goal_seed = rearrangement.problem("tower-reversal", 8, 0)
+    assert goal_seed is None and goal.towers == ((7, 6, 5, 4, 3, 2, 1, 0),)
+    with TabletopWorld() as world:
+        world.place(scene.types, scene.positions)
+        world.settle()
+        f = world.observe()
+        assert predicates.stack_heights(f) == [8]
+        assert goals.towers_stand(f, [tuple(range(8))])  # o0 at the bottom, as the goal assumes
+
+
 @pytest.mark.parametrize("argv", [["--objects", "11"], ["--problems", "0"], ["--run", "x"], ["--obs-noise", "-2"],
                                   ["--actions", "nope"]])
 def test_bad_input_is_one_line_and_exit_2(tmp_path, capsys, argv):

@@ -96,6 +96,8 @@ def test_goal_positions_put_lifted_bystanders_on_the_table():
     assert stacked == goals.random_scene(5, 3, start="stacked") and goals.lifted(stacked)
     assert goals.random_scene(5, 3).types == stacked.types
     assert goals.random_scene(5, 3, start="flat") == goals.random_scene(5, 3) and not goals.lifted(goals.random_scene(5, 3))
+    tower = goals.random_scene(5, 3, start="tower")
+    assert tower.types == stacked.types and goals.lifted(tower) == [1, 2, 3, 4]  # o0 at the bottom
     with pytest.raises(goals.GoalError, match="unknown start"):
         goals.random_scene(5, 3, start="piles")
 
