@@ -52,6 +52,11 @@ FAILURE_MEMORIES = ("context", "state", "none")
 # replanning rounds after a step broke the plan: with the failure memory each round rules out
 # what failed, so a few more rounds than a planner without one would need
 MAX_REPLANS = 8
+# executed actions per problem before the run stops (against plans that loop): 40, or 6 per
+# block in bigger scenes; at 40 for every size, 10-block problems whose plans and replans
+# were still going (a reference plan there has up to 19 moves) were cut off
+MAX_STEPS = 40
+MAX_STEPS_PER_BLOCK = 6
 
 
 @dataclass
@@ -105,8 +110,8 @@ def plan_preferred(adapter, features, planner: str = "fast-downward", timeout: f
 
 
 def run(world: TabletopWorld, adapter, goal, goal_features: np.ndarray | None = None,
-        planner: str = "fast-downward", timeout: float = 30.0, max_replans: int = MAX_REPLANS, max_steps: int = 40,
-        on_step=None, monitor: str = "plan", obs_noise: float = 0.0, noise_seed: int = 0,
+        planner: str = "fast-downward", timeout: float = 30.0, max_replans: int = MAX_REPLANS,
+        max_steps: int | None = None, on_step=None, monitor: str = "plan", obs_noise: float = 0.0, noise_seed: int = 0,
         failure_memory: str = "context") -> ExecutionReport:
     """Plan from the world's current scene to the goal, execute, monitor and replan.
 
@@ -114,7 +119,8 @@ def run(world: TabletopWorld, adapter, goal, goal_features: np.ndarray | None = 
     settled goal configuration, needed to judge a goal scene (unused for towers).
     `obs_noise` (m): what the domain sees (encoder and monitor) is the scene with Gaussian
     noise on every position (and on the yaw, `noisy_observation`); the skills act and
-    success is judged on the true poses."""
+    success is judged on the true poses. `max_steps`: executed actions before the run stops
+    (default: MAX_STEPS, or MAX_STEPS_PER_BLOCK per block in bigger scenes)."""
     rng = np.random.default_rng(noise_seed)
 
     def observe():
@@ -133,6 +139,8 @@ def run(world: TabletopWorld, adapter, goal, goal_features: np.ndarray | None = 
         raise ValueError("a goal scene needs its features (goal_features) to judge success")
     report = ExecutionReport(status="not-reached", success=False, symbolic_success=False)
     features = observe()
+    if max_steps is None:
+        max_steps = max(MAX_STEPS, MAX_STEPS_PER_BLOCK * len(features))
     executed = 0
     exec_start = None
     failed: dict[frozenset, set] = {}  # observed atoms -> ground actions whose outcome broke the plan there

@@ -52,3 +52,42 @@ def test_run_stops_once_the_goal_holds_before_the_plan_ends(monkeypatch):
     report = execute.run(world, StepAdapter(), Goal(towers=((0,),)))
     assert len(world.executed) == 1 and [s.step for s in report.steps] == ["first(o0)"]
     assert report.success and report.symbolic_success and report.replans == 0
+
+
+class BlocksWorld(CountingWorld):
+    """A CountingWorld of `n` blocks whose observation never changes."""
+
+    def __init__(self, n):
+        super().__init__()
+        self.n = n
+
+    def observe(self):
+        return np.zeros((self.n, 9))
+
+
+class SameAdapter(StepAdapter):
+    """Symbols that never change and never meet the goal: every step goes as planned."""
+
+    def atoms(self, features):
+        return {"start"}
+
+    def goal_holds(self, atoms):
+        return False
+
+
+def test_a_plan_that_never_ends_stops_at_the_step_budget_which_grows_with_the_scene(monkeypatch):
+    plan = PlanResult("solved", actions=[("step", ("o0",))] * 100)
+    monkeypatch.setattr(execute, "plan_preferred", lambda *a, **k: (None, plan, 0.1, 0))
+    monkeypatch.setattr(execute, "predicted_trajectory", lambda problem, actions: [{"start"}] * len(actions))
+    monkeypatch.setattr(Goal, "reached", lambda self, features, goal_features=None: False)
+    executed = {}
+    for n in (2, 6, 10):
+        world = BlocksWorld(n)
+        report = execute.run(world, SameAdapter(), Goal(towers=((0,),)))
+        executed[n] = len(world.executed)
+        assert not report.success and report.message == f"stopped after {executed[n]} executed actions"
+    assert executed[2] == executed[6] == execute.MAX_STEPS
+    assert executed[10] == execute.MAX_STEPS_PER_BLOCK * 10 > execute.MAX_STEPS
+    world = BlocksWorld(10)
+    execute.run(world, SameAdapter(), Goal(towers=((0,),)), max_steps=3)  # or what the caller says
+    assert len(world.executed) == 3
