@@ -72,7 +72,8 @@ def free_table_spot(client: int, bodies, index: int, exclude=(), origin=None,
             lo[1], hi[1] = lo[1] - LONG_REACH, hi[1] + LONG_REACH
         free &= ~np.all((spots > lo) & (spots < hi), axis=1)
     if not free.any():
-        raise TableFullError(f"no free spot on the table for o{index} (every spot is within {margin * 100:.0f} cm of a block)")
+        raise TableFullError(f"no free spot on the table for o{index} (every spot is within {margin * 100:.0f} cm "
+                             "of a block, or of a short block's long-block reach)")
     spots = spots[free]
     d = np.round(np.linalg.norm(spots - here, axis=1), 6)
     best = np.lexsort((spots[:, 1], spots[:, 0], d))[0]

@@ -8,9 +8,10 @@
 
 Without --run and --domain, the embedded default model and domain (default_model/) are used.
 The start is --scene FILE, or a random scene of --objects blocks (--start flat: all on the
-table; stacked: random piles; tower: one tower, o0 at the bottom). The goal is towers (--goal, bottom first, repeatable; a
-one-block tower puts that block on the table) or --goal-scene FILE (the JSON of --scene,
-the same blocks: reached when every block rests on what it rests on there).
+table; stacked: random piles; tower: one tower, o0 at the bottom). The goal is towers
+(--goal, bottom first, repeatable; a one-block tower puts that block on the table) or
+--goal-scene FILE (the JSON of --scene, the same blocks: reached when every block rests on
+what it rests on there).
 --fidelity is the execution world's (perception.world: fast, or full with the motor-controlled
 UR10); the goal scene is settled in a fast world either way. With --gui (and --execute) the
 execution world opens in pybullet's GUI, paced to real time, to watch the plan run (the fast
