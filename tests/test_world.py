@@ -58,8 +58,8 @@ def test_short_off_centre_on_long_rests_on_its_end(world):
 
 @pytest.mark.parametrize("n", [8, 10])
 def test_a_tall_tower_stands(world, n):
-    # ten blocks, short and long, one on another: they stand (with 50 solver iterations for
-    # every scene, a tower of 8 toppled; the world gives bigger scenes more)
+    # 8 or 10 blocks, short and long, one on another, stand (with 50 solver iterations for
+    # every scene these 10 toppled, and so did 8 short blocks; bigger scenes now get more)
     types = [SHORT, LONG] * (n // 2)
     world.place(types, [(0.7, 0.0, Z + 0.025 + 0.0505 * i) for i in range(n)])
     world.settle(max_steps=2400)
