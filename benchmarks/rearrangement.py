@@ -184,7 +184,7 @@ def markdown(summary: dict, meta: dict) -> str:
             f"| {row['family']} | {row['objects']} | {row['domain']} | {row['problems']} | "
             f"{fmt(row['success_rate'], '{:.0%}')} | {fmt(row['within_5cm'], '{:.0%}')} | "
             f"{fmt(row['plan_found_rate'], '{:.0%}')} | {fmt(row['steps_over_reference'])} | "
-            f"{fmt(row.get('steps_median'), '{:g}')} / {fmt(row.get('steps_max'), '{:g}')} | "
+            f"{fmt(row['steps_median'], '{:g}')} / {fmt(row['steps_max'], '{:g}')} | "
             f"{fmt(row['mean_replans'])} | {fmt(row['planning_s_median'])} | {fmt(row['planning_s_p95'])} |")
     return "\n".join(lines) + "\n"
 

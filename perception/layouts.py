@@ -36,6 +36,11 @@ class TableFullError(ValueError):
     """No spot on the table is free for a table placement."""
 
 
+def _short(half_xy) -> bool:
+    """A footprint (half extents in x, y) shorter than a long block's, however it is turned."""
+    return half_xy.max() < BLOCK_HALF[LONG][1] - 1e-3
+
+
 def free_table_spot(client: int, bodies, index: int, exclude=(), origin=None,
                     margin: float = TABLE_MARGIN) -> np.ndarray:
     """(x, y) for the centre of block `bodies[index]` of pybullet client `client` on the
@@ -61,14 +66,13 @@ def free_table_spot(client: int, bodies, index: int, exclude=(), origin=None,
     spots = np.stack([gx.ravel(), gy.ravel()], axis=1)  # (G, 2)
     free = np.ones(len(spots), bool)
     skip = set(exclude) | {body}
-    placed_short = half.max() < BLOCK_HALF[LONG][1] - 1e-3
     for other in bodies:
         if other in skip:
             continue
         omin, omax = pb.getAABB(other, **cid)
         lo, hi = np.array(omin[:2]) - half - margin, np.array(omax[:2]) + half + margin
-        other_short = 0.5 * (np.array(omax[:2]) - np.array(omin[:2])).max() < BLOCK_HALF[LONG][1] - 1e-3
-        if placed_short or other_short:  # a long block may later go on the short one
+        if _short(half) or _short(0.5 * (np.array(omax[:2]) - np.array(omin[:2]))):
+            # a long block may later go on the short one
             lo[1], hi[1] = lo[1] - LONG_REACH, hi[1] + LONG_REACH
         free &= ~np.all((spots > lo) & (spots < hi), axis=1)
     if not free.any():
