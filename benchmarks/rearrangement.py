@@ -167,7 +167,7 @@ def markdown(summary: dict, meta: dict) -> str:
         f"Machine: {machine_text(meta['machine'])}; code {meta['git_head']}; planner {meta['planner']}; "
         f"learned model {meta['run'] or 'default_model'}, domain {meta['domain'] or 'default_model/domain'}, "
         f"--actions {meta['actions']}, observation noise {meta['obs_noise_mm']:g} mm, "
-        f"at most {meta['max_replans']} replans.",
+        f"at most {meta['max_replans']} replans, monitor {meta.get('monitor', 'plan')}.",
         "",
         "Success is physical (towers stand / resting relations equal the goal scene's); within 5 cm "
         "(goal scenes only): mean share of objects within 5 cm of their goal position; steps / reference: executed "
@@ -193,7 +193,7 @@ PROG = "benchmarks.rearrangement"
 
 
 def parse_args(argv=None):
-    from planning.execute import MAX_REPLANS
+    from planning.execute import MAX_REPLANS, MONITORS
     from planning.learned import DEFAULT_ACTIONS
 
     p = Parser(prog=PROG, description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -213,6 +213,8 @@ def parse_args(argv=None):
                    help="Gaussian noise (mm) on the positions (and yaw) the domains observe")
     p.add_argument("--max-replans", type=int, default=MAX_REPLANS,
                    help=f"replanning rounds per problem (planning.solve's default: {MAX_REPLANS})")
+    p.add_argument("--monitor", default="plan", choices=MONITORS,
+                   help="when a mismatch makes the loop replan (planning.execute.run)")
     p.add_argument("--failure-memory", default="context", choices=("context", "state", "none"),
                    help="what a step whose outcome broke the plan is banned by (planning.execute.run)")
     parallel.add_options(p)
@@ -282,6 +284,7 @@ def _main(argv) -> int:
     # the options a finished row was made with: it counts only for the same ones
     options_tag = f"|noise={args.obs_noise:g}mm" if args.obs_noise else ""
     options_tag += f"|replans={args.max_replans}|memory={args.failure_memory}"
+    options_tag += "" if args.monitor == "plan" else f"|monitor={args.monitor}"
     model_id = "|".join(learned_paths + (args.actions,)) + options_tag if learned_paths else ""
     tag = lambda d: model_id if d == "learned" else "reference" + options_tag  # noqa: E731
     done = {}
@@ -294,7 +297,7 @@ def _main(argv) -> int:
             for i in range(args.first, args.first + args.problems) for d in domains]
     pending = [t for t in todo if (*t, tag(t[3])) not in done]
     options = dict(planner=args.planner, timeout=args.timeout, actions=args.actions, obs_noise=args.obs_noise / 1000,
-                   max_replans=args.max_replans, failure_memory=args.failure_memory)
+                   max_replans=args.max_replans, failure_memory=args.failure_memory, monitor=args.monitor)
     from tqdm import tqdm
 
     with raw.open("a") as log:
@@ -316,7 +319,7 @@ def _main(argv) -> int:
     summary = summarise(rows)
     meta = result_meta(PROG, argv, planner=args.planner, run=args.run, domain=args.domain, actions=args.actions,
                        obs_noise_mm=args.obs_noise, max_replans=args.max_replans, failure_memory=args.failure_memory,
-                       families=args.families, objects=args.objects,
+                       monitor=args.monitor, families=args.families, objects=args.objects,
                        problem_indices=[args.first, args.first + args.problems - 1])
     write_results(PROG, out, args.name, {"meta": meta, "summary": summary, "rows": rows}, markdown(summary, meta))
     print(markdown(summary, meta))

@@ -16,7 +16,14 @@ that step (unified-planning's SequentialSimulator applied to the plan). On a mis
 reaches the goal from the observed state (in the same domain): if so execution goes on, as
 an atom that changed and that no later step or goal needs is no reason to stop. Otherwise
 (always, with `monitor="state"`) the loop replans from the observed scene, at most
-`max_replans` times. Success is physical: `planning.goals.Goal.reached` on the final poses
+`max_replans` times. `monitor="steps"` asks less of the domain's predictions: after a mismatch
+execution goes on while the rest of the plan still applies from the observed state, whatever
+the domain predicts of the goal, and when the plan ends the goal is read from the observed
+scene (not reached: replan, with nothing banned). The operators' predictions of atoms beyond
+the moved pair (their quantified effects: how the moved block now stands to every other one)
+are their least reliable part, and in scenes taller than the data they come out wrong where
+the model's reading of the scene is right; a plan then "no longer reaches the goal" only in
+the domain's prediction, and replanning around a step that did what it should loops. Success is physical: `planning.goals.Goal.reached` on the final poses
 (the towers stand, or every block rests as in the goal scene). A table placement that finds
 no free spot (`perception.world.TableFullError`) ends the run, not reached.
 
@@ -42,9 +49,10 @@ import numpy as np
 
 from perception.world import Action, TableFullError, TabletopWorld
 from planning.goals import Goal
-from planning.planner import forbid, local_context, plan, plan_reaches_goal, predicted_trajectory, pretty
+from planning.planner import (forbid, local_context, plan, plan_applies, plan_reaches_goal, predicted_trajectory,
+                              pretty)
 
-MONITORS = ("plan", "state")
+MONITORS = ("plan", "state", "steps")
 # what a step whose outcome broke the plan is banned by: "context" (default) in every state in
 # which the atoms naming its objects are as they were, anywhere in later plans; "state": only
 # as the first step from the same observed state; "none": nothing is remembered
@@ -194,6 +202,9 @@ def run(world: TabletopWorld, adapter, goal, goal_features: np.ndarray | None = 
             if not match and monitor == "plan":  # after the last step: does the goal hold?
                 here = adapter.problem(features, fallback)
                 still_valid = plan_reaches_goal(here, result.actions[k + 1:])
+            elif not match and monitor == "steps":  # the goal is judged on what is observed at the end
+                here = adapter.problem(features, fallback)
+                still_valid = plan_applies(here, result.actions[k + 1:])
             report.steps.append(StepRecord(steps_text[k], asdict(action), outcome.grasp_ok,
                                            sorted(predicted), sorted(observed), match, still_valid))
             if on_step is not None:
@@ -210,6 +221,8 @@ def run(world: TabletopWorld, adapter, goal, goal_features: np.ndarray | None = 
                     in_context[key] = ctx if seen is None else {a: v for a, v in seen.items() if ctx.get(a) == v}
                 mismatch = True
                 break
+        else:  # every step ran: with "steps" the plan may end short of the goal it was trusted with
+            mismatch = monitor == "steps" and not adapter.goal_holds(observed)
         if table_full or not mismatch or executed >= max_steps or attempt == max_replans:
             break
         report.replans += 1

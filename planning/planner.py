@@ -263,6 +263,13 @@ def plan_reaches_goal(problem: up.Problem, steps) -> bool:
         return state is not None and bool(sim.is_goal(state))
 
 
+def plan_applies(problem: up.Problem, steps) -> bool:
+    """Whether `steps` ((name, args)) apply one after another from the problem's initial
+    state (whatever the domain predicts of the goal)."""
+    with up.SequentialSimulator(problem) as sim:
+        return _apply_steps(sim, problem, steps)[0] is not None
+
+
 def predicted_trajectory(problem: up.Problem, steps) -> list[set[str]]:
     """The atoms the domain predicts after each of `steps` ((name, args)) applied one after
     another from the initial state (one simulator pass: the same as `predicted_atoms` of every

@@ -64,7 +64,9 @@ class SolveConfig:
     execute: bool = False  # run the plan in the simulator, monitor and replan
     max_replans: int = 8  # planning.execute.MAX_REPLANS (tests check they agree)
     obs_noise: float = 0.0  # mm: Gaussian noise on the observed positions (and yaw) the domain sees
-    monitor: str = "plan"  # replan when the rest of the plan no longer reaches the goal ("plan") or on any mismatch ("state")
+    # replan when the rest of the plan no longer reaches the goal ("plan"), on any mismatch
+    # ("state"), or when it no longer applies or ends short of the observed goal ("steps")
+    monitor: str = "plan"
     failure_memory: str = "context"  # how a failed step is banned on replanning (planning.execute.FAILURE_MEMORIES)
     fidelity: str = "fast"  # the execution world's fidelity (perception.world.FIDELITIES)
     render: bool = False  # write PNGs of the initial, goal and final scenes and a GIF
@@ -105,7 +107,8 @@ def parse_args(argv=None) -> SolveConfig:
                    help="std of Gaussian noise (mm) on the positions (and yaw) the encoder and monitor see; "
                         "skills act and success is judged on the true poses")
     p.add_argument("--monitor", choices=MONITORS, default=d.monitor,
-                   help="replan when the rest of the plan fails from the observed state (plan) or on any mismatch (state)")
+                   help="replan when the rest of the plan fails from the observed state (plan), on any mismatch "
+                        "(state), or when it no longer applies or ends short of the observed goal (steps)")
     p.add_argument("--failure-memory", choices=FAILURE_MEMORIES, default=d.failure_memory,
                    help="a step whose outcome broke the plan is banned wherever the atoms naming its objects are "
                         "as they were (context), only as the first step from the same observed state (state), "

@@ -1,5 +1,7 @@
 """planning.execute.run's monitor: a run stops as soon as the observed symbols meet the goal,
-even where a step's outcome differed from the plan's prediction and steps are left."""
+even where a step's outcome differed from the plan's prediction and steps are left; the
+"steps" monitor goes on while the rest of the plan applies and judges the goal on what it
+observes."""
 
 from types import SimpleNamespace
 
@@ -91,3 +93,50 @@ def test_a_plan_that_never_ends_stops_at_the_step_budget_which_grows_with_the_sc
     world = BlocksWorld(10)
     execute.run(world, SameAdapter(), Goal(towers=((0,),)), max_steps=3)  # or what the caller says
     assert len(world.executed) == 3
+
+
+class SideAtomAdapter(StepAdapter):
+    """After action k the scene reads {'seen-k'} (the plan predicted {'predicted-k'}: an atom
+    beyond the moved pair came out otherwise); the goal holds once `goal_after` actions ran."""
+
+    def __init__(self, goal_after):
+        self.goal_after = goal_after
+
+    def atoms(self, features):
+        k = int(features[0, 0])
+        return {f"seen-{k}"} | ({"goal"} if k >= self.goal_after else set())
+
+
+def _two_step_run(monkeypatch, monitor, goal_after, plans_seen):
+    plan = PlanResult("solved", actions=[("first", ("o0",)), ("second", ("o0",))])
+
+    def plan_preferred(*args, **kwargs):
+        plans_seen.append(kwargs.get("banned", args[4] if len(args) > 4 else ()))
+        return None, plan, 0.1, 0
+
+    monkeypatch.setattr(execute, "plan_preferred", plan_preferred)
+    monkeypatch.setattr(execute, "predicted_trajectory", lambda problem, actions: [{"predicted-1"}, {"goal"}])
+    # the domain's prediction from the observed state: the rest applies, but misses the goal
+    monkeypatch.setattr(execute, "plan_reaches_goal", lambda problem, steps: False)
+    monkeypatch.setattr(execute, "plan_applies", lambda problem, steps: True)
+    monkeypatch.setattr(execute, "local_context", lambda problem, atoms, args: ())
+    monkeypatch.setattr(Goal, "reached", lambda self, features, goal_features=None: features[0, 0] >= goal_after)
+    world = CountingWorld()
+    return world, execute.run(world, SideAtomAdapter(goal_after), Goal(towers=((0,),)), monitor=monitor,
+                              max_replans=1)
+
+
+def test_steps_monitor_trusts_the_observed_goal_over_the_predicted_side_atoms(monkeypatch):
+    world, report = _two_step_run(monkeypatch, "steps", goal_after=2, plans_seen=[])
+    assert [s.step for s in report.steps] == ["first(o0)", "second(o0)"]  # went on after the mismatch
+    assert report.steps[0].plan_still_valid and report.success and report.replans == 0
+    world, report = _two_step_run(monkeypatch, "plan", goal_after=2, plans_seen=[])
+    assert not report.steps[0].plan_still_valid and report.replans == 1  # "plan" stopped and replanned
+
+
+def test_steps_monitor_replans_without_a_ban_when_the_plan_ends_short_of_the_goal(monkeypatch):
+    plans_seen = []
+    world, report = _two_step_run(monkeypatch, "steps", goal_after=3, plans_seen=plans_seen)
+    assert report.replans == 1 and len(world.executed) == 3  # replanned; the new plan's first step reached it
+    assert report.success
+    assert plans_seen == [[], []]  # no step was banned: none was shown to have failed
