@@ -12,7 +12,8 @@ so its bytes depend only on (seed, n, shard index, fidelity, episode length, sha
 not on the worker count nor on which worker ran it. Inside a shard, episodes of up to K
 random actions follow `world.reset(n, rng)`; every valid transition is kept (failed grasps
 too, flagged by grasp_ok); an invalid one (an object left the table) is dropped and a new
-episode starts.
+episode starts, as it does when a table placement finds no free spot (the world refuses it
+before anything moves; the shard's meta entry counts these as `table_full`).
 
 Each finished shard is written atomically by its worker, and meta.json is rewritten after
 every finished shard, so Ctrl-C or a killed worker loses no finished shard; `--resume`

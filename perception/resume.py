@@ -173,6 +173,6 @@ def resumable_entries(config: CollectConfig, stored: dict, tasks: list[ShardTask
             data = ds.shard_bytes(arrays)
             entry = {"file": t.file, "objects": t.objects, "index": t.index, "samples": t.samples,
                      "sha256": hashlib.sha256(data).hexdigest(), "done": True, "seconds": None, "cpu_seconds": None,
-                     "build_seconds": None, "sim_steps": None, "stats": shard_stats(arrays, lift)}
+                     "build_seconds": None, "sim_steps": None, "table_full": None, "stats": shard_stats(arrays, lift)}
         finished[t.file] = entry
     return finished

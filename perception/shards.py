@@ -19,7 +19,7 @@ import numpy as np
 
 from common.exit_codes import BAD_INPUT
 from perception import dataset as ds
-from perception.world import FEATURES, Action, TabletopWorld, WorldConfig
+from perception.world import FEATURES, Action, TableFullError, TabletopWorld, WorldConfig
 
 PROGRESS_EVERY = 20  # samples between a worker's progress messages
 
@@ -86,7 +86,7 @@ def collect_shard(task: ShardTask, progress=None) -> dict:
     build_seconds, build_cpu = time.perf_counter() - start, time.thread_time() - cpu_start
     n, K = task.objects, task.episode_length
     cols = {k: [] for k in ("obj_pre", "obj_post", "action", "effect", "carry", "grasp_ok", "episode", "step")}
-    interactions = dropped = local_episode = kept = reported = sim_steps = 0
+    interactions = dropped = table_full = local_episode = kept = reported = sim_steps = 0
     max_dropped = 10 * task.samples + 1000
     try:
         while kept < task.samples:
@@ -103,7 +103,11 @@ def collect_shard(task: ShardTask, progress=None) -> dict:
             episode = ds.episode_id(n, task.index, local_episode)
             for step in range(K):
                 action = Action.random(n, rng, task.table_share)
-                result = world.execute(action)
+                try:
+                    result = world.execute(action)
+                except TableFullError:  # refused before anything moved (a crowded table with 6+
+                    table_full += 1     # blocks): no interaction; the episode restarts, as on a drop
+                    break
                 interactions += 1
                 sim_steps += result.sim_steps
                 if not result.valid:
@@ -148,5 +152,5 @@ def collect_shard(task: ShardTask, progress=None) -> dict:
         "file": task.file, "objects": n, "index": task.index, "samples": kept, "sha256": sha,
         "done": True, "seconds": round(seconds, 4), "cpu_seconds": round(cpu_seconds, 4),
         "build_seconds": round(build_seconds, 4), "build_cpu_seconds": round(build_cpu, 4),
-        "sim_steps": int(sim_steps), "stats": shard_stats(arrays, config.lift_height),
+        "sim_steps": int(sim_steps), "table_full": int(table_full), "stats": shard_stats(arrays, config.lift_height),
     }

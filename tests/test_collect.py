@@ -315,3 +315,28 @@ def test_table_placements_and_stacked_starts_are_collected(tmp_path):
     assert meta["config"]["table_share"] == 0.5 and meta["config"]["stacked_share"] == 1.0
     msg = error_of([*argv[:-2], "--table-share", "0.2", "--out", str(out), "--resume"])
     assert "--table-share is 0.2" in msg
+
+
+@pytest.mark.sim
+def test_a_table_placement_refused_on_a_full_table_restarts_the_episode(tmp_path, monkeypatch):
+    """With 6+ blocks a random table placement can find no free spot; the world refuses it
+    before anything moves. The shard goes on with a new episode instead of failing."""
+    from perception import shards
+    from perception.world import TableFullError, TabletopWorld
+
+    real, refused = TabletopWorld.execute, []
+
+    def full_once(self, action):
+        if action.to_table and not refused:
+            refused.append(action)
+            raise TableFullError("no free spot on the table (test)")
+        return real(self, action)
+
+    monkeypatch.setattr(TabletopWorld, "execute", full_once)
+    (tmp_path / "n2").mkdir()
+    task = shards.ShardTask(str(tmp_path), objects=2, index=0, samples=6, seed=5, fidelity="fast",
+                            episode_length=4, table_share=0.5)
+    entry = shards.collect_shard(task)
+    assert refused and entry["table_full"] == 1 and entry["samples"] == 6
+    data = np.load(tmp_path / "n2" / "shard_00000.npz")
+    assert len(data["action"]) == 6 and int(data["interactions"]) == 6 + int(data["dropped"])
