@@ -193,7 +193,7 @@ PROG = "benchmarks.rearrangement"
 
 
 def parse_args(argv=None):
-    from planning.execute import MAX_REPLANS, MONITORS
+    from planning.execute import DEFAULT_MONITOR, MAX_REPLANS, MONITORS
     from planning.learned import DEFAULT_ACTIONS
 
     p = Parser(prog=PROG, description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -213,7 +213,7 @@ def parse_args(argv=None):
                    help="Gaussian noise (mm) on the positions (and yaw) the domains observe")
     p.add_argument("--max-replans", type=int, default=MAX_REPLANS,
                    help=f"replanning rounds per problem (planning.solve's default: {MAX_REPLANS})")
-    p.add_argument("--monitor", default="plan", choices=MONITORS,
+    p.add_argument("--monitor", default=DEFAULT_MONITOR, choices=MONITORS,
                    help="when a mismatch makes the loop replan (planning.execute.run)")
     p.add_argument("--failure-memory", default="context", choices=("context", "state", "none"),
                    help="what a step whose outcome broke the plan is banned by (planning.execute.run)")

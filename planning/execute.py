@@ -12,19 +12,20 @@ A *domain adapter* tells this loop how to talk about a scene in a domain's vocab
 
 After each step the observed atoms are compared with the atoms the domain predicted for
 that step (unified-planning's SequentialSimulator applied to the plan). On a mismatch,
-`monitor="plan"` (default) first checks whether the rest of the plan still applies and
+`monitor="plan"` first checks whether the rest of the plan still applies and
 reaches the goal from the observed state (in the same domain): if so execution goes on, as
 an atom that changed and that no later step or goal needs is no reason to stop. Otherwise
 (always, with `monitor="state"`) the loop replans from the observed scene, at most
-`max_replans` times. `monitor="steps"` asks less of the domain's predictions: after a mismatch
+`max_replans` times. `monitor="steps"` (the default) asks less of the domain's predictions: after a mismatch
 execution goes on while the rest of the plan still applies from the observed state, whatever
 the domain predicts of the goal, and when the plan ends the goal is read from the observed
 scene (not reached: replan, with nothing banned). The operators' predictions of atoms beyond
 the moved pair (their quantified effects: how the moved block now stands to every other one)
 are their least reliable part, and in scenes taller than the data they come out wrong where
 the model's reading of the scene is right; a plan then "no longer reaches the goal" only in
-the domain's prediction, and replanning around a step that did what it should loops. Success is physical: `planning.goals.Goal.reached` on the final poses
-(the towers stand, or every block rests as in the goal scene). A table placement that finds
+the domain's prediction, and replanning around a step that did what it should loops.
+Success is physical: `planning.goals.Goal.reached` on the final poses (the towers stand, or
+every block rests as in the goal scene). A table placement that finds
 no free spot (`perception.world.TableFullError`) ends the run, not reached.
 
 Failure memory (`failure_memory="context"`, the default): a step whose outcome broke the plan
@@ -53,6 +54,7 @@ from planning.planner import (forbid, local_context, plan, plan_applies, plan_re
                               pretty)
 
 MONITORS = ("plan", "state", "steps")
+DEFAULT_MONITOR = "steps"
 # what a step whose outcome broke the plan is banned by: "context" (default) in every state in
 # which the atoms naming its objects are as they were, anywhere in later plans; "state": only
 # as the first step from the same observed state; "none": nothing is remembered
@@ -119,7 +121,7 @@ def plan_preferred(adapter, features, planner: str = "fast-downward", timeout: f
 
 def run(world: TabletopWorld, adapter, goal, goal_features: np.ndarray | None = None,
         planner: str = "fast-downward", timeout: float = 30.0, max_replans: int = MAX_REPLANS,
-        max_steps: int | None = None, on_step=None, monitor: str = "plan", obs_noise: float = 0.0, noise_seed: int = 0,
+        max_steps: int | None = None, on_step=None, monitor: str = DEFAULT_MONITOR, obs_noise: float = 0.0, noise_seed: int = 0,
         failure_memory: str = "context") -> ExecutionReport:
     """Plan from the world's current scene to the goal, execute, monitor and replan.
 

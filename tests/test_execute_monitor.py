@@ -49,6 +49,7 @@ def test_run_stops_once_the_goal_holds_before_the_plan_ends(monkeypatch):
     monkeypatch.setattr(execute, "plan_preferred", lambda *a, **k: (None, plan, 0.1, 0))
     monkeypatch.setattr(execute, "predicted_trajectory", lambda problem, actions: [{"step-1"}, {"goal"}])
     monkeypatch.setattr(execute, "plan_reaches_goal", lambda problem, steps: True)  # the rest "still works"
+    monkeypatch.setattr(execute, "plan_applies", lambda problem, steps: True)
     monkeypatch.setattr(Goal, "reached", lambda self, features, goal_features=None: True)
     world = CountingWorld()
     report = execute.run(world, StepAdapter(), Goal(towers=((0,),)))

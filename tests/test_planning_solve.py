@@ -145,7 +145,7 @@ class StackBystanders(PerturbOnce):
         self.move(3, (x, y, Z + 0.076))
 
 
-@pytest.mark.parametrize("monitor, replans", [("plan", 0), ("state", 1)])
+@pytest.mark.parametrize("monitor, replans", [("plan", 0), ("steps", 0), ("state", 1)])
 def test_plan_monitor_goes_on_when_the_rest_of_the_plan_still_works(monitor, replans):
     positions = ((0.6, -0.3, Z + 0.025), (0.75, 0.0, Z + 0.025), (0.6, 0.3, Z + 0.025),
                  (0.9, -0.35, Z + 0.025), (0.9, 0.35, Z + 0.025))
@@ -156,7 +156,7 @@ def test_plan_monitor_goes_on_when_the_rest_of_the_plan_still_works(monitor, rep
         world.settle()
         report = execute.run(StackBystanders(world), execute.ReferenceAdapter(towers), towers, monitor=monitor)
     assert not report.steps[0].match and "on(o3, o4)" in report.steps[0].observed
-    assert report.steps[0].plan_still_valid is (monitor == "plan")
+    assert report.steps[0].plan_still_valid is (monitor != "state")
     assert report.success and report.replans == replans
 
 
@@ -211,10 +211,13 @@ def test_ctrl_c_exits_130_and_leaves_no_partial_outputs(tmp_path, capsys, monkey
     assert not out.exists()  # the run made the folder: it goes with its partial outputs
 
 
-def test_solve_replans_as_often_as_execute_by_default():
-    from planning.execute import MAX_REPLANS
+def test_solve_replans_as_often_and_monitors_as_execute_by_default():
+    from planning.execute import DEFAULT_MONITOR, MAX_REPLANS
+    from planning.suite import SuiteConfig
 
     assert solve.SolveConfig.__dataclass_fields__["max_replans"].default == MAX_REPLANS
+    assert solve.SolveConfig.__dataclass_fields__["monitor"].default == DEFAULT_MONITOR
+    assert SuiteConfig.__dataclass_fields__["monitor"].default == DEFAULT_MONITOR
 
 
 @pytest.mark.parametrize("display", [None, ":99"])  # no DISPLAY; one with no X server behind it
