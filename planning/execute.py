@@ -39,6 +39,9 @@ operators are deterministic and so, nearly, is the physics: without a memory, re
 would repeat the same plan and the same failure; banning a step only from the very state it
 failed in (`"state"`) still let the planner walk back into it from a neighbouring state (e.g.
 a release onto a block that something still stands on, tried again after a put-down).
+`"own"` bans as `"context"` does, but only a step whose outcome on its own objects (the atoms
+that name nothing else) differed from the prediction: a step that did what it should and broke
+the plan only through how the moved block now stands to the others is not to blame.
 """
 
 from __future__ import annotations
@@ -58,7 +61,10 @@ DEFAULT_MONITOR = "steps"
 # what a step whose outcome broke the plan is banned by: "context" (default) in every state in
 # which the atoms naming its objects are as they were, anywhere in later plans; "state": only
 # as the first step from the same observed state; "none": nothing is remembered
-FAILURE_MEMORIES = ("context", "state", "none")
+# "own": as "context", but only a step whose outcome on its own objects (the atoms naming
+# nothing else) differed from the prediction; one that did what it should, and broke the plan
+# only through how the moved block now stands to the others, is not banned
+FAILURE_MEMORIES = ("context", "state", "none", "own")
 # replanning rounds after a step broke the plan: with the failure memory each round rules out
 # what failed, so a few more rounds than a planner without one would need
 MAX_REPLANS = 8
@@ -158,7 +164,7 @@ def run(world: TabletopWorld, adapter, goal, goal_features: np.ndarray | None = 
     # were the same every time it did (the first failure's local context, narrowed by each next one)
     in_context: dict[tuple, dict] = {}
     for attempt in range(max_replans + 1):
-        if failure_memory == "context":
+        if failure_memory in ("context", "own"):
             banned = sorted((name, args, tuple(sorted(ctx.items()))) for (name, args), ctx in in_context.items())
         else:
             banned = sorted(failed.get(frozenset(adapter.atoms(features)), ()))
@@ -217,7 +223,8 @@ def run(world: TabletopWorld, adapter, goal, goal_features: np.ndarray | None = 
                 key = (step[0], tuple(step[1]))
                 if failure_memory == "state":
                     failed.setdefault(before, set()).add(key)
-                elif failure_memory == "context":
+                elif failure_memory == "context" or (failure_memory == "own" and own_outcome_differed(step, observed,
+                                                                                                     predicted)):
                     ctx = dict(local_context(problem, set(before), step[1]))
                     seen = in_context.get(key)
                     in_context[key] = ctx if seen is None else {a: v for a, v in seen.items() if ctx.get(a) == v}
@@ -235,6 +242,18 @@ def run(world: TabletopWorld, adapter, goal, goal_features: np.ndarray | None = 
     if report.success:  # physics is the judge, whatever the symbols or a last replan said
         report.status = "reached"
     return report
+
+
+def atom_args(atom: str) -> tuple[str, ...]:
+    """The objects an atom string names: 'r0(o1, o2)' -> ('o1', 'o2'); none without brackets."""
+    inner = atom[atom.index("(") + 1:-1] if "(" in atom else ""
+    return tuple(a.strip() for a in inner.split(",") if a.strip())
+
+
+def own_outcome_differed(step, observed: set, predicted: set) -> bool:
+    """Whether an atom naming only the step's objects came out other than predicted."""
+    own = set(step[1])
+    return any(set(atom_args(a)) <= own for a in observed ^ predicted)
 
 
 def noisy_observation(features: np.ndarray, sigma: float, rng: np.random.Generator) -> np.ndarray:

@@ -6,6 +6,7 @@ observes."""
 from types import SimpleNamespace
 
 import numpy as np
+import pytest
 
 from perception.world import Action
 from planning import execute
@@ -141,3 +142,36 @@ def test_steps_monitor_replans_without_a_ban_when_the_plan_ends_short_of_the_goa
     assert report.replans == 1 and len(world.executed) == 3  # replanned; the new plan's first step reached it
     assert report.success
     assert plans_seen == [[], []]  # no step was banned: none was shown to have failed
+
+
+class NamedAtomAdapter(StepAdapter):
+    """After the first action the scene reads `after` (the plan predicted nothing there);
+    the goal holds once two actions ran."""
+
+    def __init__(self, after):
+        self.after = after
+
+    def atoms(self, features):
+        k = int(features[0, 0])
+        return (set(self.after) if k == 1 else set()) | ({"goal"} if k >= 2 else set())
+
+
+@pytest.mark.parametrize("after, banned", [({"r0(o1, o2)"}, False), ({"b0(o0)"}, True)])
+def test_own_failure_memory_bans_only_a_step_whose_own_outcome_differed(monkeypatch, after, banned):
+    plan = PlanResult("solved", actions=[("first", ("o0",)), ("second", ("o0",))])
+    seen = []
+
+    def plan_preferred(adapter, features, planner, timeout, banned=()):
+        seen.append(banned)
+        return None, plan, 0.1, 0
+
+    monkeypatch.setattr(execute, "plan_preferred", plan_preferred)
+    monkeypatch.setattr(execute, "predicted_trajectory", lambda problem, actions: [set(), {"goal"}])
+    monkeypatch.setattr(execute, "plan_applies", lambda problem, steps: False)  # the rest no longer applies
+    monkeypatch.setattr(execute, "local_context", lambda problem, atoms, args: (("b0(o0)", False),))
+    monkeypatch.setattr(Goal, "reached", lambda self, features, goal_features=None: True)
+    report = execute.run(CountingWorld(), NamedAtomAdapter(after), Goal(towers=((0,),)), monitor="steps",
+                         failure_memory="own", max_replans=1)
+    assert report.replans == 1 and seen[0] == []
+    # a side atom (o1 and o2 are not the step's objects) bans nothing; its own atom bans the step
+    assert seen[1] == ([("first", ("o0",), (("b0(o0)", False),))] if banned else [])
