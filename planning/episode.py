@@ -94,8 +94,9 @@ def goal_features(goal_world: TabletopWorld, scene: goals.Scene, goal: goals.Goa
 
 def run_problem(worlds, domain: str, scene: goals.Scene, goal: goals.Goal, seed: int, learned=None,
                 planner: str = "fast-downward", timeout: float = 30.0, goal_mode: str = "adjacent",
-                actions: str = "reliable-first", monitor: str = execute.DEFAULT_MONITOR, max_replans: int = execute.MAX_REPLANS,
-                obs_noise: float = 0.0, failure_memory: str = "context") -> dict:
+                actions: str = "reliable-first", monitor: str = execute.DEFAULT_MONITOR,
+                max_replans: int = execute.MAX_REPLANS, obs_noise: float = 0.0,
+                failure_memory: str = "context") -> dict:
     """Plan and execute one problem in `domain` ("learned": `learned` = (model, operators),
     or "reference"); `worlds` = (goal world, execution world), reused across problems;
     `obs_noise` (m): noise on what the domain observes (planning.execute.run)."""

@@ -12,11 +12,11 @@ A *domain adapter* tells this loop how to talk about a scene in a domain's vocab
 
 After each step the observed atoms are compared with the atoms the domain predicted for
 that step (unified-planning's SequentialSimulator applied to the plan). On a mismatch,
-`monitor="plan"` first checks whether the rest of the plan still applies and
-reaches the goal from the observed state (in the same domain): if so execution goes on, as
-an atom that changed and that no later step or goal needs is no reason to stop. Otherwise
-(always, with `monitor="state"`) the loop replans from the observed scene, at most
-`max_replans` times. `monitor="steps"` (the default) asks less of the domain's predictions: after a mismatch
+`monitor="plan"` first checks whether the rest of the plan still applies and reaches the goal
+from the observed state (in the same domain): if so execution goes on, as an atom that
+changed and that no later step or goal needs is no reason to stop. Otherwise (always, with
+`monitor="state"`) the loop replans from the observed scene, at most `max_replans` times.
+`monitor="steps"` (the default) asks less of the domain's predictions: after a mismatch
 execution goes on while the rest of the plan still applies from the observed state, whatever
 the domain predicts of the goal, and when the plan ends the goal is read from the observed
 scene (not reached: replan, with nothing banned). The operators' predictions of atoms beyond
@@ -25,8 +25,8 @@ are their least reliable part, and in scenes taller than the data they come out 
 the model's reading of the scene is right; a plan then "no longer reaches the goal" only in
 the domain's prediction, and replanning around a step that did what it should loops.
 Success is physical: `planning.goals.Goal.reached` on the final poses (the towers stand, or
-every block rests as in the goal scene). A table placement that finds
-no free spot (`perception.world.TableFullError`) ends the run, not reached.
+every block rests as in the goal scene). A table placement that finds no free spot
+(`perception.world.TableFullError`) ends the run, not reached.
 
 Failure memory (`failure_memory="context"`, the default): a step whose outcome broke the plan
 (the rest of it no longer reaches the goal from what was observed) is banned from every later
@@ -127,8 +127,8 @@ def plan_preferred(adapter, features, planner: str = "fast-downward", timeout: f
 
 def run(world: TabletopWorld, adapter, goal, goal_features: np.ndarray | None = None,
         planner: str = "fast-downward", timeout: float = 30.0, max_replans: int = MAX_REPLANS,
-        max_steps: int | None = None, on_step=None, monitor: str = DEFAULT_MONITOR, obs_noise: float = 0.0, noise_seed: int = 0,
-        failure_memory: str = "context") -> ExecutionReport:
+        max_steps: int | None = None, on_step=None, monitor: str = DEFAULT_MONITOR, obs_noise: float = 0.0,
+        noise_seed: int = 0, failure_memory: str = "context") -> ExecutionReport:
     """Plan from the world's current scene to the goal, execute, monitor and replan.
 
     `goal`: a `planning.goals.Goal` (or towers, as index tuples); `goal_features`: the
