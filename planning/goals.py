@@ -199,6 +199,10 @@ def goal_positions(scene: Scene, towers, seed: int = 0) -> np.ndarray:
 # (a 10-block goal of a 7- and a 3-block tower 11 cm apart: no plan in 30 s; 25 cm apart: a
 # plan in 1 s). The narrower margin is what is left where the table holds no wider gaps.
 GOAL_TOWER_MARGINS = (0.25, 0.05)
+# m a goal tower's footprint keeps inside the table's far edge: WIDE_WORKSPACE reaches the edge,
+# and a tower centred there hung half off and fell (WORKSPACE keeps 2.5 cm, and its draws are
+# unchanged by this bound)
+GOAL_EDGE_CLEARANCE = 0.02
 
 
 def _free_spots(fixed_pos, fixed_types, tower_widths, rng, tries: int = 5000):
@@ -221,8 +225,10 @@ def _free_spots(fixed_pos, fixed_types, tower_widths, rng, tries: int = 5000):
 
 
 def _free_spot(placed, half, margin, area, rng, tries):
+    inner = TABLE_BODY_XY[0] + TABLE_HALF_XY[0] - GOAL_EDGE_CLEARANCE  # the footprint's farthest x
+    x_hi = area[0][1] if area[0][1] + half[0] <= inner else inner - half[0]
     for _ in range(tries):
-        xy = np.array((rng.uniform(*area[0]), rng.uniform(area[1][0] + half[1], area[1][1] - half[1])))
+        xy = np.array((rng.uniform(area[0][0], x_hi), rng.uniform(area[1][0] + half[1], area[1][1] - half[1])))
         if all(np.any(np.abs(xy - q) > half + h + margin) for q, h in placed):
             return xy
     return None

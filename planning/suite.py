@@ -27,9 +27,10 @@ from common import parallel
 SEED_BASE = 10_000
 
 
-def make_problem(n_objects: int, index: int):
+def make_problem(n_objects: int, index: int, attempt: int = 0):
     """-> (seed, start Scene, towers) of problem `index` with `n_objects` blocks; a random
-    flat scene and one tower of random height, or for N >= 4 in every odd problem two."""
+    flat scene and one tower of random height, or for N >= 4 in every odd problem two.
+    `attempt` > 0 draws other towers for the same start (when the first cannot stand)."""
     import numpy as np
 
     from planning import goals
@@ -37,7 +38,8 @@ def make_problem(n_objects: int, index: int):
 
     seed = SEED_BASE + 1000 * n_objects + index
     scene = goals.random_scene(n_objects, seed)
-    towers = random_towers(n_objects, np.random.default_rng(seed), two_towers=index % 2 == 1)
+    rng = np.random.default_rng(seed if attempt == 0 else [seed, attempt])
+    towers = random_towers(n_objects, rng, two_towers=index % 2 == 1)
     return seed, scene, towers
 
 
@@ -47,10 +49,16 @@ def run_one(worlds, domain: str, n_objects: int, index: int, learned, planner: s
     from planning import goals
     from planning.episode import run_problem
 
-    seed, scene, towers = make_problem(n_objects, index)
-    row = run_problem(worlds, domain, scene, goals.Goal(towers=towers), seed, learned, planner, timeout,
-                      goal_mode, actions, monitor)
-    row.update(index=index, towers=[list(t) for t in towers])
+    for attempt in range(20):  # goal towers that cannot stand when built are drawn again
+        seed, scene, towers = make_problem(n_objects, index, attempt)
+        try:
+            row = run_problem(worlds, domain, scene, goals.Goal(towers=towers), seed, learned, planner, timeout,
+                              goal_mode, actions, monitor)
+            break
+        except goals.GoalError:
+            if attempt == 19:
+                raise
+    row.update(index=index, towers=[list(t) for t in towers], attempt=attempt)
     return row
 
 

@@ -26,3 +26,22 @@ def test_first_moves_the_problems(tmp_path):
     assert row["index"] == 100 and row["seed"] == bench.make_problem(2, 100)[0] == 10_000 + 2000 + 100
     meta = json.loads((tmp_path / "planning.json").read_text())["meta"]
     assert meta["problem_indices"] == [100, 100]
+
+
+def test_a_goal_that_cannot_stand_is_drawn_again(monkeypatch):
+    """A problem whose goal towers do not stand when built gets other towers for the same
+    start (as in benchmarks.rearrangement) instead of stopping the benchmark."""
+    from planning import episode, goals
+
+    tried = []
+
+    def run_problem(worlds, domain, scene, goal, seed, *args):
+        tried.append(goal.towers)
+        if len(tried) == 1:
+            raise goals.GoalError("the goal is physically impossible: its towers do not stand when built")
+        return {"domain": domain, "objects": len(scene.types), "seed": seed}
+
+    monkeypatch.setattr(episode, "run_problem", run_problem)
+    row = bench.run_one((None, None), "reference", 5, 3, None, "fast-downward", 1.0)
+    assert row["attempt"] == 1 and row["towers"] == [list(t) for t in tried[1]]
+    assert bench.make_problem(5, 3)[1] == bench.make_problem(5, 3, attempt=1)[1]  # the same start

@@ -248,6 +248,25 @@ def test_goal_towers_stand_apart_in_the_goal_scene():
     assert gap.max() >= goals.GOAL_TOWER_MARGINS[0] - 1e-9
 
 
+def test_goal_towers_keep_inside_the_tables_far_edge():
+    """Where the workspace holds no wide gap a goal tower goes to the wider area, which reaches
+    the table's far edge; a tower centred there hung half off and fell (benchmarks.planning,
+    5 blocks, problem 63, stopped on it)."""
+    from perception.layouts import BLOCK_HALF, TABLE_BODY_XY, TABLE_HALF_XY
+    from planning.suite import make_problem
+
+    far_edge = TABLE_BODY_XY[0] + TABLE_HALF_XY[0]
+    reach = []
+    for n, index in [(5, 63)] + [(n, i) for n in (4, 5, 6) for i in range(30)]:
+        seed, scene, towers = make_problem(n, index)
+        positions = goals.goal_positions(scene, towers, seed)
+        reach += [positions[i, 0] + BLOCK_HALF[scene.types[i]][0] for t in towers for i in t]
+    assert max(reach) <= far_edge - goals.GOAL_EDGE_CLEARANCE + 1e-9
+    with TabletopWorld() as world:  # and that problem's towers now stand
+        seed, scene, towers = make_problem(5, 63)
+        goals.build_goal_scene(world, scene, towers, seed)
+
+
 def test_a_tall_two_tower_goal_is_reachable_in_the_learned_domain(default):
     """A 10-block stacked start with goal towers of 7 and 3 (a benchmark problem): the goal
     scene encoded with the towers side by side asked for relations no plan reaches (Fast
