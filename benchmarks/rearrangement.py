@@ -100,7 +100,7 @@ def _init_worker(learned_paths, options, learned=None):
 def _run(task):
     from perception.world import TabletopWorld
     from planning import goals
-    from planning.episode import run_problem
+    from planning.episode import run_drawn
 
     family, n, index, domain = task
     w = _WORKER
@@ -108,18 +108,15 @@ def _run(task):
     # state across resets (contact caches, solver warm starts), so reused worlds made a row
     # depend on which problems its worker had run before it
     with TabletopWorld() as goal_world, TabletopWorld() as world:
-        for attempt in range(20):  # goal towers that cannot stand (e.g. on a short block's edge) are drawn again
+        def draw(attempt):
             seed, scene, goal, goal_seed = problem(family, n, index, attempt)
             if goal is None:
                 goal = goals.Goal(scene=_goal_scene(goal_world, family, scene, goal_seed))
-            try:
-                row = run_problem((goal_world, world), domain, scene, goal, seed,
-                                  w["learned"] if domain == "learned" else None, **w["options"])
-                break
-            except goals.GoalError:
-                if attempt == 19:
-                    raise
-    row.update(family=family, index=index, attempt=attempt)
+            return scene, goal, seed
+
+        row = run_drawn(draw, (goal_world, world), domain, w["learned"] if domain == "learned" else None,
+                        **w["options"])
+    row.update(family=family, index=index)
     return row
 
 

@@ -92,6 +92,25 @@ def goal_features(goal_world: TabletopWorld, scene: goals.Scene, goal: goals.Goa
     return goal_world.observe()
 
 
+# draws of a problem whose goal cannot stand when built (towers on a short block's edge)
+GOAL_DRAWS = 20
+
+
+def run_drawn(draw, worlds, domain: str, learned=None, **options) -> dict:
+    """`run_problem` on the problem `draw(attempt)` -> (scene, goal, seed), drawn again with
+    attempt 1, 2, ... while its goal cannot stand (goals.GoalError); the row records `attempt`."""
+    for attempt in range(GOAL_DRAWS):
+        scene, goal, seed = draw(attempt)
+        try:
+            row = run_problem(worlds, domain, scene, goal, seed, learned, **options)
+        except goals.GoalError:
+            if attempt == GOAL_DRAWS - 1:
+                raise
+            continue
+        row["attempt"] = attempt
+        return row
+
+
 def run_problem(worlds, domain: str, scene: goals.Scene, goal: goals.Goal, seed: int, learned=None,
                 planner: str = "fast-downward", timeout: float = 30.0, goal_mode: str = "adjacent",
                 actions: str = "reliable-first", monitor: str = execute.DEFAULT_MONITOR,

@@ -230,8 +230,8 @@ def run(world: TabletopWorld, adapter, goal, goal_features: np.ndarray | None = 
                     in_context[key] = ctx if seen is None else {a: v for a, v in seen.items() if ctx.get(a) == v}
                 mismatch = True
                 break
-        else:  # every step ran: with "steps" the plan may end short of the goal it was trusted with
-            mismatch = monitor == "steps" and not adapter.goal_holds(observed)
+        else:  # every step ran and the goal does not hold (it would have stopped there): with
+            mismatch = monitor == "steps"  # "steps" the plan may end short of the goal it was trusted with
         if table_full or not mismatch or executed >= max_steps or attempt == max_replans:
             break
         report.replans += 1

@@ -47,18 +47,15 @@ def run_one(worlds, domain: str, n_objects: int, index: int, learned, planner: s
             goal_mode: str = "adjacent", actions: str = "reliable-first", monitor: str = "steps") -> dict:
     """One problem, run as `planning.solve --execute` runs it (planning.episode)."""
     from planning import goals
-    from planning.episode import run_problem
+    from planning.episode import run_drawn
 
-    for attempt in range(20):  # goal towers that cannot stand when built are drawn again
+    def draw(attempt):  # goal towers that cannot stand when built are drawn again
         seed, scene, towers = make_problem(n_objects, index, attempt)
-        try:
-            row = run_problem(worlds, domain, scene, goals.Goal(towers=towers), seed, learned, planner, timeout,
-                              goal_mode, actions, monitor)
-            break
-        except goals.GoalError:
-            if attempt == 19:
-                raise
-    row.update(index=index, towers=[list(t) for t in towers], attempt=attempt)
+        return scene, goals.Goal(towers=towers), seed
+
+    row = run_drawn(draw, worlds, domain, learned, planner=planner, timeout=timeout, goal_mode=goal_mode,
+                    actions=actions, monitor=monitor)
+    row.update(index=index, towers=row["goal"])
     return row
 
 

@@ -35,11 +35,11 @@ def test_a_goal_that_cannot_stand_is_drawn_again(monkeypatch):
 
     tried = []
 
-    def run_problem(worlds, domain, scene, goal, seed, *args):
+    def run_problem(worlds, domain, scene, goal, seed, *args, **options):
         tried.append(goal.towers)
         if len(tried) == 1:
             raise goals.GoalError("the goal is physically impossible: its towers do not stand when built")
-        return {"domain": domain, "objects": len(scene.types), "seed": seed}
+        return {"domain": domain, "objects": len(scene.types), "seed": seed, "goal": [list(t) for t in goal.towers]}
 
     monkeypatch.setattr(episode, "run_problem", run_problem)
     row = bench.run_one((None, None), "reference", 5, 3, None, "fast-downward", 1.0)
