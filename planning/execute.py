@@ -24,6 +24,11 @@ the moved pair (their quantified effects: how the moved block now stands to ever
 are their least reliable part, and in scenes taller than the data they come out wrong where
 the model's reading of the scene is right; a plan then "no longer reaches the goal" only in
 the domain's prediction, and replanning around a step that did what it should loops.
+`monitor="next"` asks still less: after a mismatch only the next step must apply in the
+observed state, checked again from what is observed after each step; the rest of the plan is
+not simulated through the domain's quantified effects at all (a 10-block pile traced: the
+block moved five levels up stood as planned, but the effects predicted its relations to a
+table block otherwise, so that in the domain a step three later no longer applied).
 Success is physical: `planning.goals.Goal.reached` on the final poses (the towers stand, or
 every block rests as in the goal scene). A table placement that finds no free spot
 (`perception.world.TableFullError`) ends the run, not reached.
@@ -56,7 +61,7 @@ from planning.goals import Goal
 from planning.planner import (forbid, local_context, plan, plan_applies, plan_reaches_goal, predicted_trajectory,
                               pretty)
 
-MONITORS = ("plan", "state", "steps")
+MONITORS = ("plan", "state", "steps", "next")
 DEFAULT_MONITOR = "steps"
 # what a step whose outcome broke the plan is banned by: "context" (default) in every state in
 # which the atoms naming its objects are as they were, anywhere in later plans; "state": only
@@ -210,9 +215,11 @@ def run(world: TabletopWorld, adapter, goal, goal_features: np.ndarray | None = 
             if not match and monitor == "plan":  # after the last step: does the goal hold?
                 here = adapter.problem(features, fallback)
                 still_valid = plan_reaches_goal(here, result.actions[k + 1:])
-            elif not match and monitor == "steps":  # the goal is judged on what is observed at the end
-                here = adapter.problem(features, fallback)
-                still_valid = plan_applies(here, result.actions[k + 1:])
+            elif not match and monitor in ("steps", "next"):
+                # the goal is judged on what is observed at the end; "next" asks only whether the
+                # next step applies, each time on what is observed then
+                rest = result.actions[k + 1:] if monitor == "steps" else result.actions[k + 1:k + 2]
+                still_valid = not rest or plan_applies(adapter.problem(features, fallback), rest)
             report.steps.append(StepRecord(steps_text[k], asdict(action), outcome.grasp_ok,
                                            sorted(predicted), sorted(observed), match, still_valid))
             if on_step is not None:
@@ -231,7 +238,7 @@ def run(world: TabletopWorld, adapter, goal, goal_features: np.ndarray | None = 
                 mismatch = True
                 break
         else:  # every step ran and the goal does not hold (it would have stopped there): with
-            mismatch = monitor == "steps"  # "steps" the plan may end short of the goal it was trusted with
+            mismatch = monitor in ("steps", "next")  # these trust a plan that may end short of the goal
         if table_full or not mismatch or executed >= max_steps or attempt == max_replans:
             break
         report.replans += 1

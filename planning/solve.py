@@ -65,8 +65,9 @@ class SolveConfig:
     max_replans: int = 8  # planning.execute.MAX_REPLANS (tests check they agree)
     obs_noise: float = 0.0  # mm: Gaussian noise on the observed positions (and yaw) the domain sees
     # replan when the rest of the plan no longer reaches the goal ("plan"), on any mismatch
-    # ("state"), or when it no longer applies or ends short of the observed goal ("steps",
-    # planning.execute.DEFAULT_MONITOR; tests check they agree)
+    # ("state"), when it no longer applies or ends short of the observed goal ("steps",
+    # planning.execute.DEFAULT_MONITOR; tests check they agree), or when its next step does not
+    # apply or it ends short of the observed goal ("next")
     monitor: str = "steps"
     failure_memory: str = "context"  # how a failed step is banned on replanning (planning.execute.FAILURE_MEMORIES)
     fidelity: str = "fast"  # the execution world's fidelity (perception.world.FIDELITIES)
@@ -109,7 +110,8 @@ def parse_args(argv=None) -> SolveConfig:
                         "skills act and success is judged on the true poses")
     p.add_argument("--monitor", choices=MONITORS, default=d.monitor,
                    help="replan when the rest of the plan fails from the observed state (plan), on any mismatch "
-                        "(state), or when it no longer applies or ends short of the observed goal (steps)")
+                        "(state), when it no longer applies or ends short of the observed goal (steps), or when its next "
+                        "step does not apply or it ends short of the observed goal (next)")
     p.add_argument("--failure-memory", choices=FAILURE_MEMORIES, default=d.failure_memory,
                    help="a step whose outcome broke the plan is banned wherever the atoms naming its objects are "
                         "as they were (context), only as the first step from the same observed state (state), "

@@ -175,3 +175,30 @@ def test_own_failure_memory_bans_only_a_step_whose_own_outcome_differed(monkeypa
     assert report.replans == 1 and seen[0] == []
     # a side atom (o1 and o2 are not the step's objects) bans nothing; its own atom bans the step
     assert seen[1] == ([("first", ("o0",), (("b0(o0)", False),))] if banned else [])
+
+
+def test_next_monitor_checks_only_the_next_step_on_what_is_observed(monkeypatch):
+    """After a mismatch the domain says the next step applies but a later one does not (its
+    precondition depends on a predicted side atom): "next" goes on and reaches the goal,
+    "steps" stops there and replans."""
+    plan = PlanResult("solved", actions=[("first", ("o0",)), ("second", ("o0",)), ("third", ("o0",))])
+    monkeypatch.setattr(execute, "plan_preferred", lambda *a, **k: (None, plan, 0.1, 0))
+    monkeypatch.setattr(execute, "predicted_trajectory", lambda problem, actions: [{"p-1"}, {"p-2"}, {"goal"}])
+    checked = []
+
+    def plan_applies(problem, steps):
+        checked.append([s[0] for s in steps])
+        return len(steps) <= 1  # each step applies on its own; the whole rest does not
+
+    monkeypatch.setattr(execute, "plan_applies", plan_applies)
+    monkeypatch.setattr(execute, "local_context", lambda problem, atoms, args: ())
+    monkeypatch.setattr(Goal, "reached", lambda self, features, goal_features=None: features[0, 0] >= 3)
+    world = CountingWorld()
+    report = execute.run(world, SideAtomAdapter(goal_after=3), Goal(towers=((0,),)), monitor="next", max_replans=1)
+    assert [s.step for s in report.steps] == ["first(o0)", "second(o0)", "third(o0)"]
+    assert report.success and report.replans == 0
+    assert checked == [["second"], ["third"]]  # one step ahead, from each observed state
+    checked.clear()
+    world = CountingWorld()
+    report = execute.run(world, SideAtomAdapter(goal_after=3), Goal(towers=((0,),)), monitor="steps", max_replans=1)
+    assert not report.steps[0].plan_still_valid and report.replans == 1
