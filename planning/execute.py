@@ -16,7 +16,7 @@ that step (unified-planning's SequentialSimulator applied to the plan). On a mis
 from the observed state (in the same domain): if so execution goes on, as an atom that
 changed and that no later step or goal needs is no reason to stop. Otherwise (always, with
 `monitor="state"`) the loop replans from the observed scene, at most `max_replans` times.
-`monitor="steps"` (the default) asks less of the domain's predictions: after a mismatch
+`monitor="steps"` asks less of the domain's predictions: after a mismatch
 execution goes on while the rest of the plan still applies from the observed state, whatever
 the domain predicts of the goal, and when the plan ends the goal is read from the observed
 scene (not reached: replan, with nothing banned). The operators' predictions of atoms beyond
@@ -24,7 +24,7 @@ the moved pair (their quantified effects: how the moved block now stands to ever
 are their least reliable part, and in scenes taller than the data they come out wrong where
 the model's reading of the scene is right; a plan then "no longer reaches the goal" only in
 the domain's prediction, and replanning around a step that did what it should loops.
-`monitor="next"` asks still less: after a mismatch only the next step must apply in the
+`monitor="next"` (the default) asks still less: after a mismatch only the next step must apply in the
 observed state, checked again from what is observed after each step; the rest of the plan is
 not simulated through the domain's quantified effects at all (a 10-block pile traced: the
 block moved five levels up stood as planned, but the effects predicted its relations to a
@@ -62,7 +62,7 @@ from planning.planner import (forbid, local_context, plan, plan_applies, plan_re
                               pretty)
 
 MONITORS = ("plan", "state", "steps", "next")
-DEFAULT_MONITOR = "steps"
+DEFAULT_MONITOR = "next"
 # what a step whose outcome broke the plan is banned by: "context" (default) in every state in
 # which the atoms naming its objects are as they were, anywhere in later plans; "state": only
 # as the first step from the same observed state; "none": nothing is remembered

@@ -65,10 +65,10 @@ class SolveConfig:
     max_replans: int = 8  # planning.execute.MAX_REPLANS (tests check they agree)
     obs_noise: float = 0.0  # mm: Gaussian noise on the observed positions (and yaw) the domain sees
     # replan when the rest of the plan no longer reaches the goal ("plan"), on any mismatch
-    # ("state"), when it no longer applies or ends short of the observed goal ("steps",
-    # planning.execute.DEFAULT_MONITOR; tests check they agree), or when its next step does not
-    # apply or it ends short of the observed goal ("next")
-    monitor: str = "steps"
+    # ("state"), when it no longer applies or ends short of the observed goal ("steps"), or when
+    # its next step does not apply or it ends short of the observed goal ("next",
+    # planning.execute.DEFAULT_MONITOR; tests check they agree)
+    monitor: str = "next"
     failure_memory: str = "context"  # how a failed step is banned on replanning (planning.execute.FAILURE_MEMORIES)
     fidelity: str = "fast"  # the execution world's fidelity (perception.world.FIDELITIES)
     render: bool = False  # write PNGs of the initial, goal and final scenes and a GIF

@@ -44,7 +44,7 @@ def make_problem(n_objects: int, index: int, attempt: int = 0):
 
 
 def run_one(worlds, domain: str, n_objects: int, index: int, learned, planner: str, timeout: float,
-            goal_mode: str = "adjacent", actions: str = "reliable-first", monitor: str = "steps") -> dict:
+            goal_mode: str = "adjacent", actions: str = "reliable-first", monitor: str = "next") -> dict:
     """One problem, run as `planning.solve --execute` runs it (planning.episode)."""
     from planning import goals
     from planning.episode import run_drawn
@@ -68,7 +68,7 @@ class SuiteConfig:
     timeout: float = 30.0              # seconds per planner call
     goal_mode: str = "adjacent"        # planning.learned: which goal-scene literals form the goal
     actions: str = "reliable-first"  # planning.learned.DEFAULT_ACTIONS: which learned operators the planner may use
-    monitor: str = "steps"             # planning.execute.DEFAULT_MONITOR: when to replan
+    monitor: str = "next"              # planning.execute.DEFAULT_MONITOR: when to replan
     fidelity: str = "fast"             # execution world (perception.world)
     run: str | None = None             # the learned model's run and domain folders, as given:
     domain: str | None = None          # part of a learned row's key

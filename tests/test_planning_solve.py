@@ -145,7 +145,7 @@ class StackBystanders(PerturbOnce):
         self.move(3, (x, y, Z + 0.076))
 
 
-@pytest.mark.parametrize("monitor, replans", [("plan", 0), ("steps", 0), ("state", 1)])
+@pytest.mark.parametrize("monitor, replans", [("plan", 0), ("steps", 0), ("next", 0), ("state", 1)])
 def test_plan_monitor_goes_on_when_the_rest_of_the_plan_still_works(monitor, replans):
     positions = ((0.6, -0.3, Z + 0.025), (0.75, 0.0, Z + 0.025), (0.6, 0.3, Z + 0.025),
                  (0.9, -0.35, Z + 0.025), (0.9, 0.35, Z + 0.025))
