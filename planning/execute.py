@@ -31,7 +31,8 @@ block moved five levels up stood as planned, but the effects predicted its relat
 table block otherwise, so that in the domain a step three later no longer applied).
 Success is physical: `planning.goals.Goal.reached` on the final poses (the towers stand, or
 every block rests as in the goal scene). A table placement that finds no free spot
-(`perception.world.TableFullError`) ends the run, not reached.
+(`perception.world.TableFullError`) ends the run, not reached, and so does a block of the
+goal that has left the table (`blocks_off_table`: the world moves no block on the floor).
 
 Failure memory (`failure_memory="context"`, the default): a step whose outcome broke the plan
 (the rest of it no longer reaches the goal from what was observed) is banned from every later
@@ -192,7 +193,7 @@ def run(world: TabletopWorld, adapter, goal, goal_features: np.ndarray | None = 
             report.status, report.message = "planner-failed", f"invalid plan: {err}"
             break
         exec_start = exec_start or time.perf_counter()
-        mismatch = table_full = False
+        mismatch = table_full = blocks_lost = False
         for k, step in enumerate(result.actions):
             if executed >= max_steps:
                 report.message = f"stopped after {max_steps} executed actions"
@@ -209,6 +210,14 @@ def run(world: TabletopWorld, adapter, goal, goal_features: np.ndarray | None = 
                 break
             executed += 1
             features = observe()
+            lost = blocks_off_table(world, goal, len(features))
+            if lost:  # the world moves no block that left the table: no plan can reach the goal now
+                report.message = (f"step {steps_text[k]}: {', '.join(f'o{i}' for i in lost)} left the table "
+                                  "(out of the arm's reach); the goal can no longer be reached")
+                report.steps.append(StepRecord(steps_text[k], asdict(action), outcome.grasp_ok,
+                                               sorted(predicted), sorted(adapter.atoms(features)), False, False))
+                blocks_lost = True
+                break
             observed = adapter.atoms(features)
             match = observed == predicted
             still_valid = match
@@ -239,7 +248,7 @@ def run(world: TabletopWorld, adapter, goal, goal_features: np.ndarray | None = 
                 break
         else:  # every step ran and the goal does not hold (it would have stopped there): with
             mismatch = monitor in ("steps", "next")  # these trust a plan that may end short of the goal
-        if table_full or not mismatch or executed >= max_steps or attempt == max_replans:
+        if table_full or blocks_lost or not mismatch or executed >= max_steps or attempt == max_replans:
             break
         report.replans += 1
     if exec_start is not None:
@@ -249,6 +258,17 @@ def run(world: TabletopWorld, adapter, goal, goal_features: np.ndarray | None = 
     if report.success:  # physics is the judge, whatever the symbols or a last replan said
         report.status = "reached"
     return report
+
+
+def blocks_off_table(world, goal: Goal, n_objects: int) -> list[int]:
+    """The goal's blocks that have left the table (fallen to the floor), by the world's own
+    test of what its skills can reach (`TabletopWorld.over_table`; a world without one loses
+    nothing). Ground truth ends a run here as it judges one: such a goal is out of reach."""
+    over_table = getattr(world, "over_table", None)
+    if over_table is None:
+        return []
+    reachable = over_table()
+    return [i for i in goal.blocks(n_objects) if not reachable[i]]
 
 
 def atom_args(atom: str) -> tuple[str, ...]:

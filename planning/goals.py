@@ -372,6 +372,10 @@ class Goal:
         """The towers as names, bottom first, or "scene"."""
         return [[f"o{i}" for i in t] for t in self.towers] if self.towers else "scene"
 
+    def blocks(self, n_objects: int) -> list[int]:
+        """The blocks the goal names: those of its towers, or every block of a goal scene."""
+        return sorted({i for t in self.towers for i in t}) if self.towers else list(range(n_objects))
+
     def reached(self, final_features: np.ndarray, goal_features: np.ndarray | None = None) -> bool:
         """Physical success on the final poses: the towers stand (`towers_stand`), or every
         block rests as in the goal scene (`resting_relations_equal`; needs its features)."""

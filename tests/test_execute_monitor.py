@@ -202,3 +202,29 @@ def test_next_monitor_checks_only_the_next_step_on_what_is_observed(monkeypatch)
     world = CountingWorld()
     report = execute.run(world, SideAtomAdapter(goal_after=3), Goal(towers=((0,),)), monitor="steps", max_replans=1)
     assert not report.steps[0].plan_still_valid and report.replans == 1
+
+
+class FallingWorld(BlocksWorld):
+    """Two blocks; the first action throws `falls` off the table (TabletopWorld.over_table)."""
+
+    def __init__(self, falls):
+        super().__init__(2)
+        self.falls = falls
+
+    def over_table(self):
+        return np.array([not (self.executed and i == self.falls) for i in range(self.n)])
+
+
+@pytest.mark.parametrize("falls, stops", [(0, True), (1, False)])
+def test_a_run_ends_when_a_block_of_the_goal_leaves_the_table(monkeypatch, falls, stops):
+    plan = PlanResult("solved", actions=[("first", ("o0",)), ("second", ("o0",))])
+    monkeypatch.setattr(execute, "plan_preferred", lambda *a, **k: (None, plan, 0.1, 0))
+    monkeypatch.setattr(execute, "predicted_trajectory", lambda problem, actions: [{"start"}, {"start"}])
+    monkeypatch.setattr(Goal, "reached", lambda self, features, goal_features=None: False)
+    world = FallingWorld(falls)
+    report = execute.run(world, SameAdapter(), Goal(towers=((0,),)), max_replans=2)
+    if stops:  # o0 is in the goal: one step, no replan, and the message says why
+        assert len(world.executed) == 1 and report.replans == 0
+        assert "o0 left the table" in report.message and not report.success
+    else:  # o1 is not: the run goes on (replans after the plan ends short of the goal)
+        assert len(world.executed) == 6 and report.replans == 2 and "left the table" not in report.message
