@@ -24,11 +24,11 @@ the moved pair (their quantified effects: how the moved block now stands to ever
 are their least reliable part, and in scenes taller than the data they come out wrong where
 the model's reading of the scene is right; a plan then "no longer reaches the goal" only in
 the domain's prediction, and replanning around a step that did what it should loops.
-`monitor="next"` (the default) asks still less: after a mismatch only the next step must apply in the
-observed state, checked again from what is observed after each step; the rest of the plan is
-not simulated through the domain's quantified effects at all (a 10-block pile traced: the
-block moved five levels up stood as planned, but the effects predicted its relations to a
-table block otherwise, so that in the domain a step three later no longer applied).
+`monitor="next"` (the default) asks still less: after a mismatch only the next step must
+apply in the observed state, checked again on what is observed after each step; the rest of
+the plan is not simulated through the domain's quantified effects at all (a 10-block pile
+traced: the block moved to the 6th level stood as planned, but the effects predicted its
+relations to a table block otherwise, so that in the domain a later step no longer applied).
 Success is physical: `planning.goals.Goal.reached` on the final poses (the towers stand, or
 every block rests as in the goal scene). A table placement that finds no free spot
 (`perception.world.TableFullError`) ends the run, not reached, and so does a block of the
