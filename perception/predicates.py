@@ -72,14 +72,16 @@ def clear(features: np.ndarray) -> np.ndarray:
     return ~on(features).any(axis=0) & (block_types(features) >= 0)
 
 
-def levels(features: np.ndarray) -> np.ndarray:
+def levels(features: np.ndarray, on_rel: np.ndarray | None = None) -> np.ndarray:
     """(N,) 1 for a block on the table, 1 + level of its support otherwise, 0 if padded
-    or resting on nothing recognisable (e.g. leaning)."""
-    on_rel = on(features)
-    level = np.where(on_table(features), 1, 0)
+    or resting on nothing recognisable (e.g. leaning). `on_rel`: `on(features)`, where the
+    caller has it already."""
+    on_rel = on(features) if on_rel is None else on_rel
+    table = on_table(features)
+    level = np.where(table, 1, 0)
     for _ in range(len(features)):
         support = np.where(on_rel, level[None, :], 0).max(axis=1)
-        new = np.where(on_table(features), 1, np.where(support > 0, support + 1, 0))
+        new = np.where(table, 1, np.where(support > 0, support + 1, 0))
         if np.array_equal(new, level):
             break
         level = new
@@ -88,8 +90,10 @@ def levels(features: np.ndarray) -> np.ndarray:
 
 def stack_heights(features: np.ndarray) -> list[int]:
     """Height of every tower (the level of each clear block that stands on something)."""
-    lv = levels(features)
-    return [int(h) for h in lv[clear(features) & (lv > 0)]]
+    on_rel = on(features)  # once: `levels` and "clear" both read it (the shard statistics call this per sample)
+    lv = levels(features, on_rel)
+    is_clear = ~on_rel.any(axis=0) & (block_types(features) >= 0)
+    return [int(h) for h in lv[is_clear & (lv > 0)]]
 
 
 def same_stack(features: np.ndarray) -> np.ndarray:
