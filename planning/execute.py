@@ -216,6 +216,8 @@ def run(world: TabletopWorld, adapter, goal, goal_features: np.ndarray | None = 
                                   "(out of the arm's reach); the goal can no longer be reached")
                 report.steps.append(StepRecord(steps_text[k], asdict(action), outcome.grasp_ok,
                                                sorted(predicted), sorted(adapter.atoms(features)), False, False))
+                if on_step is not None:  # the step that lost them is shown too (a rendered run's last frame)
+                    on_step(world)
                 blocks_lost = True
                 break
             observed = adapter.atoms(features)

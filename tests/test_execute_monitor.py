@@ -222,7 +222,10 @@ def test_a_run_ends_when_a_block_of_the_goal_leaves_the_table(monkeypatch, falls
     monkeypatch.setattr(execute, "predicted_trajectory", lambda problem, actions: [{"start"}, {"start"}])
     monkeypatch.setattr(Goal, "reached", lambda self, features, goal_features=None: False)
     world = FallingWorld(falls)
-    report = execute.run(world, SameAdapter(), Goal(towers=((0,),)), max_replans=2)
+    shown = []
+    report = execute.run(world, SameAdapter(), Goal(towers=((0,),)), max_replans=2,
+                         on_step=lambda w: shown.append(len(w.executed)))
+    assert shown == list(range(1, len(world.executed) + 1))  # every executed step is shown
     if stops:  # o0 is in the goal: one step, no replan, and the message says why
         assert len(world.executed) == 1 and report.replans == 0
         assert "o0 left the table" in report.message and not report.success
