@@ -163,7 +163,9 @@ def markdown(summary: dict, meta: dict) -> str:
         f"Command: `{meta['command']}`  ",
         f"Machine: {machine_text(meta['machine'])}; code {meta['git_head']}; planner {meta['planner']}; "
         f"learned model {meta['run'] or 'default_model'}, domain {meta['domain'] or 'default_model/domain'}, "
-        f"--actions {meta['actions']}, observation noise {meta['obs_noise_mm']:g} mm, "
+        f"--actions {meta['actions']}"
+        + (f" (reliability floor {meta['reliability_floor']:g})" if meta.get("reliability_floor") is not None else "")
+        + f", observation noise {meta['obs_noise_mm']:g} mm, "
         f"at most {meta['max_replans']} replans, monitor {meta.get('monitor', 'plan')}.",
         "",
         "Success is physical (towers stand / resting relations equal the goal scene's); within 5 cm "
@@ -201,11 +203,16 @@ def parse_args(argv=None):
     p.add_argument("--families", nargs="+", default=list(FAMILIES), choices=FAMILIES)
     p.add_argument("--objects", type=int, nargs="+", default=list(range(2, 11)))
     p.add_argument("--problems", type=int, default=20, help="problems per family and object count")
-    p.add_argument("--first", type=int, default=0, help="index of the first problem (e.g. 500: a disjoint set)")
+    p.add_argument("--first", type=int, default=0,
+                   help="index of the first problem (goal scenes are drawn from the problem seed + 500: "
+                        "problems 200-299 are disjoint from the reported 0-99, as model selection needs)")
     p.add_argument("--planner", default="fast-downward", choices=("fast-downward", "pyperplan"))
     p.add_argument("--timeout", type=float, default=30.0)
     p.add_argument("--actions", default=DEFAULT_ACTIONS,
                    help="learned operators the planner may use (planning.learned)")
+    p.add_argument("--reliability-floor", type=float, default=None, metavar="P",
+                   help="with --actions reliable-first: the reliability the first operator set needs "
+                        "(default planning.learned.RELIABILITY_FLOOR)")
     p.add_argument("--obs-noise", type=float, default=0.0, metavar="MM",
                    help="Gaussian noise (mm) on the positions (and yaw) the domains observe")
     p.add_argument("--max-replans", type=int, default=MAX_REPLANS,
@@ -277,12 +284,16 @@ def _main(argv) -> int:
     if args.max_replans < 0:
         print("error: --max-replans must be >= 0", file=sys.stderr)
         return 2
+    if args.reliability_floor is not None and not 0.0 <= args.reliability_floor <= 1.0:
+        print("error: --reliability-floor must be in [0, 1]", file=sys.stderr)
+        return 2
     raw.parent.mkdir(parents=True, exist_ok=True)  # only once every argument is checked: bad input writes nothing
     # the options a finished row was made with: it counts only for the same ones
     options_tag = f"|noise={args.obs_noise:g}mm" if args.obs_noise else ""
     options_tag += f"|replans={args.max_replans}|memory={args.failure_memory}"
     options_tag += "" if args.monitor == "plan" else f"|monitor={args.monitor}"
-    model_id = "|".join(learned_paths + (args.actions,)) + options_tag if learned_paths else ""
+    floor_tag = "" if args.reliability_floor is None else f"|floor={args.reliability_floor:g}"
+    model_id = "|".join(learned_paths + (args.actions,)) + floor_tag + options_tag if learned_paths else ""
     tag = lambda d: model_id if d == "learned" else "reference" + options_tag  # noqa: E731
     done = {}
     if raw.exists():
@@ -294,7 +305,8 @@ def _main(argv) -> int:
             for i in range(args.first, args.first + args.problems) for d in domains]
     pending = [t for t in todo if (*t, tag(t[3])) not in done]
     options = dict(planner=args.planner, timeout=args.timeout, actions=args.actions, obs_noise=args.obs_noise / 1000,
-                   max_replans=args.max_replans, failure_memory=args.failure_memory, monitor=args.monitor)
+                   max_replans=args.max_replans, failure_memory=args.failure_memory, monitor=args.monitor,
+                   reliability_floor=args.reliability_floor)
     from tqdm import tqdm
 
     with raw.open("a") as log:
@@ -314,7 +326,11 @@ def _main(argv) -> int:
             raise exit_with(PROG, e.code, e) from None
     rows = [done[(*t, tag(t[3]))] for t in todo]
     summary = summarise(rows)
+    from planning.learned import RELIABILITY_FLOOR
+
+    floor = RELIABILITY_FLOOR if args.reliability_floor is None else args.reliability_floor
     meta = result_meta(PROG, argv, planner=args.planner, run=args.run, domain=args.domain, actions=args.actions,
+                       reliability_floor=floor,
                        obs_noise_mm=args.obs_noise, max_replans=args.max_replans, failure_memory=args.failure_memory,
                        monitor=args.monitor, families=args.families, objects=args.objects,
                        problem_indices=[args.first, args.first + args.problems - 1])

@@ -115,10 +115,11 @@ def run_problem(worlds, domain: str, scene: goals.Scene, goal: goals.Goal, seed:
                 planner: str = "fast-downward", timeout: float = 30.0, goal_mode: str = "adjacent",
                 actions: str = "reliable-first", monitor: str = execute.DEFAULT_MONITOR,
                 max_replans: int = execute.MAX_REPLANS, obs_noise: float = 0.0,
-                failure_memory: str = "context") -> dict:
+                failure_memory: str = "context", reliability_floor: float | None = None) -> dict:
     """Plan and execute one problem in `domain` ("learned": `learned` = (model, operators),
     or "reference"); `worlds` = (goal world, execution world), reused across problems;
-    `obs_noise` (m): noise on what the domain observes (planning.execute.run)."""
+    `obs_noise` (m): noise on what the domain observes (planning.execute.run);
+    `reliability_floor`: planning.learned's (None: RELIABILITY_FLOOR)."""
     goal_world, world = worlds
     target = goal_features(goal_world, scene, goal, seed)
     world.place(scene.types, scene.positions, scene.orientations)
@@ -127,9 +128,10 @@ def run_problem(worlds, domain: str, scene: goals.Scene, goal: goals.Goal, seed:
     if domain == "reference":
         adapter = execute.ReferenceAdapter(goal, target)
     else:
-        from planning.learned import LearnedAdapter
+        from planning.learned import RELIABILITY_FLOOR, LearnedAdapter
 
-        adapter = LearnedAdapter(learned[0], learned[1], target, goal, goal_mode, actions)
+        floor = RELIABILITY_FLOOR if reliability_floor is None else reliability_floor
+        adapter = LearnedAdapter(learned[0], learned[1], target, goal, goal_mode, actions, floor)
     start = time.perf_counter()
     report = execute.run(world, adapter, goal, target, planner, timeout, max_replans=max_replans,
                          monitor=monitor, obs_noise=obs_noise, noise_seed=seed, failure_memory=failure_memory)

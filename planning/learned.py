@@ -152,11 +152,13 @@ def chain_distant_pairs(rel: np.ndarray) -> np.ndarray:
 
 class LearnedAdapter:
     def __init__(self, model, operators, goal_features: np.ndarray, goal, goal_mode: str = "adjacent",
-                 actions: str = DEFAULT_ACTIONS):
+                 actions: str = DEFAULT_ACTIONS, reliability_floor: float = RELIABILITY_FLOOR):
         if goal_mode not in GOAL_MODES:
             raise ValueError(f"unknown goal mode {goal_mode!r}; expected one of {GOAL_MODES}")
         if actions not in ACTION_SETS:
             raise ValueError(f"unknown action set {actions!r}; expected one of {ACTION_SETS}")
+        if not 0.0 <= reliability_floor <= 1.0:
+            raise ValueError(f"the reliability floor must be in [0, 1], got {reliability_floor}")
         if model.config.frame != "state":
             raise ValueError("planning needs a model trained in the state frame (--frame state)")
         # operator sets to plan with, in order of preference; self.operators: the active one
@@ -169,7 +171,7 @@ class LearnedAdapter:
         else:  # centred-first without centred operators: all of them
             self.action_sets = [operators]
         if actions == "reliable-first":  # the reliable ones of the preferred set first
-            self.action_sets = [s for s in (reliable_only(self.action_sets[0]), *self.action_sets) if s is not None]
+            self.action_sets = [s for s in (reliable_only(self.action_sets[0], reliability_floor), *self.action_sets) if s is not None]
         self.domains = [domain_problem(ops, costs=actions in COSTED) for ops in self.action_sets]
         from planning.goals import Goal
 

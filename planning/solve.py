@@ -61,6 +61,7 @@ class SolveConfig:
     timeout: float = 30.0  # planner time limit per call (s)
     goal_mode: str = "adjacent"  # which goal-scene literals become the goal (planning.learned)
     actions: str = "reliable-first"  # learned operators to plan with (planning.learned.DEFAULT_ACTIONS)
+    reliability_floor: float = 0.6  # reliable-first: the first set's reliability (planning.learned.RELIABILITY_FLOOR)
     execute: bool = False  # run the plan in the simulator, monitor and replan
     max_replans: int = 8  # planning.execute.MAX_REPLANS (tests check they agree)
     obs_noise: float = 0.0  # mm: Gaussian noise on the observed positions (and yaw) the domain sees
@@ -103,6 +104,8 @@ def parse_args(argv=None) -> SolveConfig:
     p.add_argument("--actions", choices=ACTION_SETS, default=d.actions,
                    help="centred-first: plan with the centred operators, else with all of them; "
                         "-cost: each operator costs what its measured reliability says")
+    p.add_argument("--reliability-floor", type=float, default=d.reliability_floor, metavar="P",
+                   help="--actions reliable-first: plan first with the centred operators of at least this reliability")
     p.add_argument("--execute", action="store_true")
     p.add_argument("--max-replans", type=int, default=d.max_replans)
     p.add_argument("--obs-noise", type=float, default=d.obs_noise, metavar="MM",
@@ -256,7 +259,7 @@ def solve(cfg: SolveConfig) -> int:
                 from planning.learned import LearnedAdapter
 
                 adapter = LearnedAdapter(learned[0], learned[1], goal_features, goal, cfg.goal_mode,
-                                         cfg.actions)
+                                         cfg.actions, cfg.reliability_floor)
         except ValueError as err:
             print(f"error: {err}", file=sys.stderr)
             return _discard(out, EXIT_BAD_INPUT)  # a refused problem leaves no outputs

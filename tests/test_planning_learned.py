@@ -182,6 +182,16 @@ def test_reliable_first_plans_without_unreliable_operators_first(default):
     assert reliable_only(ops, floor=0.0) is None
 
 
+def test_the_reliability_floor_chooses_the_first_set(default):
+    model, ops, goal_features, towers = default
+    strict = LearnedAdapter(model, ops, goal_features, towers, actions="reliable-first", reliability_floor=0.9)
+    assert all(op.reliability >= 0.9 for op in strict.action_sets[0])
+    loose = LearnedAdapter(model, ops, goal_features, towers, actions="reliable-first")
+    assert len(strict.action_sets[0]) < len(loose.action_sets[0])  # the default floor keeps more
+    with pytest.raises(ValueError, match="reliability floor"):
+        LearnedAdapter(model, ops, goal_features, towers, reliability_floor=1.5)
+
+
 def test_a_banned_step_keeps_the_action_costs(default):
     """`planner.forbid` adds a precondition to a copied action; the costs must follow it
     (they are keyed by the action, whose hash changes), or the PDDL writer fails."""

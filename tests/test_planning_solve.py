@@ -218,6 +218,9 @@ def test_solve_replans_as_often_and_monitors_as_execute_by_default():
     assert solve.SolveConfig.__dataclass_fields__["max_replans"].default == MAX_REPLANS
     assert solve.SolveConfig.__dataclass_fields__["monitor"].default == DEFAULT_MONITOR
     assert SuiteConfig.__dataclass_fields__["monitor"].default == DEFAULT_MONITOR
+    from planning.learned import RELIABILITY_FLOOR
+
+    assert solve.SolveConfig.__dataclass_fields__["reliability_floor"].default == RELIABILITY_FLOOR
 
 
 @pytest.mark.parametrize("display", [None, ":99"])  # no DISPLAY; one with no X server behind it
