@@ -142,6 +142,9 @@ def _main(argv) -> int:
                         f"quick {QUICK_SHARD})")
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--ray", action="store_true", help="also the 2-worker fast runs on --backend ray (needs ray)")
+    p.add_argument("--ray-shards", type=int, default=1, metavar="S",
+                   help="shards per worker in the Ray comparison; above 1, the process pool is run again at that "
+                        "size beside it (a longer collection, over which Ray's start-up weighs what it weighs)")
     p.add_argument("--out", default=RESULTS, help="results folder")
     add_allow_dirty(p)
     args = p.parse_args(argv)
@@ -151,6 +154,8 @@ def _main(argv) -> int:
         p.error(f"--shard-size must be at least 1, got {args.shard_size}")
     if args.seed < 0:
         p.error(f"--seed must be >= 0, got {args.seed}")
+    if args.ray_shards < 1:
+        p.error(f"--ray-shards must be at least 1, got {args.ray_shards}")
     check_out(PROG, args.out, args.allow_dirty)
     if args.ray:  # no ray installed: one line and its exit code now, not after the process runs
         from common import parallel
@@ -180,13 +185,18 @@ def _main(argv) -> int:
                       file=sys.stderr)
             fast[f"{n}/{workers}"] = median_of(runs)
     ray = {}  # objects -> the 2-worker fast runs on Ray, with the process runs' seeds (the same shards)
+    ray_process = {}  # with --ray-shards > 1: the process pool on the same, longer collections
     for n in (2, 3, 4) if args.ray else ():
-        runs = []
+        runs, process_runs = [], []
         for rep in range(repeats):
-            r = one_run([n], shard * per_worker_shards * 2, 2, "fast", shard, args.seed + rep, backend="ray")
-            runs.append(r)
-            print(f"ray {n} objects, 2 workers, repeat {rep + 1}: {r['samples_per_s']:.1f} samples/s wall", file=sys.stderr)
+            for backend in ("process", "ray") if args.ray_shards > 1 else ("ray",):
+                r = one_run([n], shard * args.ray_shards * 2, 2, "fast", shard, args.seed + rep, backend=backend)
+                (runs if backend == "ray" else process_runs).append(r)
+                print(f"{backend} {n} objects, 2 workers, {args.ray_shards * 2} shards, repeat {rep + 1}: "
+                      f"{r['samples_per_s']:.1f} samples/s wall", file=sys.stderr)
         ray[str(n)] = median_of(runs)
+        if process_runs:
+            ray_process[str(n)] = median_of(process_runs)
     full = {}
     for n in (2, 3, 4):
         runs = []
@@ -223,22 +233,25 @@ def _main(argv) -> int:
         "targets": TARGETS,
     }
     if ray:
-        summary["ray_vs_process_2w"] = {n: v["samples_per_s"] / fast[f"{n}/2"]["samples_per_s"] for n, v in ray.items()}
-        summary["ray_vs_process_2w"]["mix"] = paper_mix({int(n): v["samples_per_s"] for n, v in ray.items()}) / wall2
+        base = ray_process or {n: fast[f"{n}/2"] for n in ray}  # the process runs of the same shards
+        summary["ray_vs_process_2w"] = {n: v["samples_per_s"] / base[n]["samples_per_s"] for n, v in ray.items()}
+        summary["ray_vs_process_2w"]["mix"] = (paper_mix({int(n): v["samples_per_s"] for n, v in ray.items()})
+                                               / paper_mix({int(n): v["samples_per_s"] for n, v in base.items()}))
         summary["ray_vs_process_2w_steady"] = {
-            n: v["steady_samples_per_s_per_worker"] / fast[f"{n}/2"]["steady_samples_per_s_per_worker"] for n, v in ray.items()}
+            n: v["steady_samples_per_s_per_worker"] / base[n]["steady_samples_per_s_per_worker"] for n, v in ray.items()}
     command = ("python -m benchmarks.collect_throughput" + (" --quick" if args.quick else "")
                + (f" --repeats {args.repeats}" if args.repeats else "") + (f" --shard-size {args.shard_size}" if args.shard_size else "")
-               + (f" --seed {args.seed}" if args.seed else "") + (" --ray" if args.ray else ""))
+               + (f" --seed {args.seed}" if args.seed else "") + (" --ray" if args.ray else "")
+               + (f" --ray-shards {args.ray_shards}" if args.ray_shards > 1 else ""))
     result = {
         "benchmark": "collect_throughput", "command": command, "machine": env,
         "machine_after": machine()["loadavg_1_5_15"], "seconds": time.perf_counter() - t_start,
         "settings": {"repeats": repeats, "shard_size": shard, "shards_per_worker": per_worker_shards,
                      "episode_length": CollectConfig().episode_length, "full_samples": full_samples, "seed": args.seed,
-                     "production_shard_size": PRODUCTION_SHARD},
+                     "production_shard_size": PRODUCTION_SHARD, "ray_shards_per_worker": args.ray_shards},
         "authors": AUTHORS, "paper_counts": PAPER_COUNTS,
         "world_config": dataclasses.asdict(WorldConfig()), "git_head": git_head("perception"),
-        "fast": fast, "full": full, "ray": ray, "summary": summary,
+        "fast": fast, "full": full, "ray": ray, "ray_process": ray_process, "summary": summary,
     }
     print(write(result, args.out))
     return 0
@@ -326,18 +339,21 @@ def markdown(r: dict) -> str:
         "",
     ]
     if r.get("ray"):
+        base = r.get("ray_process") or {n: r["fast"][f"{n}/2"] for n in r["ray"]}
+        n_shards = 2 * st.get("ray_shards_per_worker", 1)
         lines += [
             "## Ray against the process pool (2 workers, fast mode)",
             "",
-            "The same shards (the process runs' seeds) collected as Ray tasks on a local Ray with 2 CPUs that each "
-            "collection starts and stops, as `perception.collect --backend ray` does: accepted samples/s include "
-            "Ray's start-up; steady = samples per second per worker inside the shards.",
+            f"The same {n_shards} shards per object count (the process runs' seeds) collected as Ray tasks on a local "
+            "Ray with 2 CPUs that each collection starts and stops, as `perception.collect --backend ray` does, and by "
+            "the process pool: accepted samples/s include each backend's start-up; steady = samples per second per "
+            "worker inside the shards.",
             "",
             "| objects | process, accepted samples/s | Ray, accepted samples/s | Ray / process | Ray / process, steady |",
             "|---|---|---|---|---|",
         ]
         for n, v in r["ray"].items():
-            lines.append(f"| {n} | {r['fast'][f'{n}/2']['samples_per_s']:.1f} | {v['samples_per_s']:.1f} | "
+            lines.append(f"| {n} | {base[n]['samples_per_s']:.1f} | {v['samples_per_s']:.1f} | "
                          f"{s['ray_vs_process_2w'][n]:.2f} | {s['ray_vs_process_2w_steady'][n]:.2f} |")
         lines += ["", f"The paper's mix: Ray gives {s['ray_vs_process_2w']['mix']:.2f} of the process pool's accepted "
                       f"samples/s (target >= {s['targets']['ray_vs_process']}, within 10%).", ""]

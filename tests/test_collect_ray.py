@@ -152,11 +152,11 @@ def test_ctrl_c_stops_a_ray_run_and_resume_completes(reference, tmp_path):
 def test_throughput_benchmark_compares_ray_with_the_process_pool(tmp_path):
     from benchmarks import collect_throughput
 
-    argv = ["--quick", "--shard-size", "10", "--ray", "--out", str(tmp_path)]
+    argv = ["--quick", "--shard-size", "10", "--ray", "--ray-shards", "2", "--out", str(tmp_path)]
     assert collect_throughput.main(argv) == 0
     result = json.loads((tmp_path / "collect_throughput.json").read_text())
-    assert set(result["ray"]) == {"2", "3", "4"}
-    for n, row in result["ray"].items():  # the same shards as the process runs: as many samples
-        assert row["samples"] == result["fast"][f"{n}/2"]["samples"]
+    assert set(result["ray"]) == set(result["ray_process"]) == {"2", "3", "4"}
+    for n, row in result["ray"].items():  # the same, longer collection as the process runs beside it
+        assert row["samples"] == result["ray_process"][n]["samples"] == 2 * result["fast"][f"{n}/2"]["samples"]
     assert result["summary"]["ray_vs_process_2w"]["mix"] > 0
     assert "## Ray against the process pool" in (tmp_path / "collect_throughput.md").read_text()

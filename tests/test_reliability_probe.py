@@ -232,6 +232,7 @@ def test_sigterm_kills_a_forked_worker_as_before():
     ("benchmarks.planning", ["--reference-only", "--objects", "2", "--problems", "1", "--timeout", "nan"], "--timeout"),
     ("benchmarks.collect_throughput", ["--repeats", "0"], "--repeats"),
     ("benchmarks.collect_throughput", ["--repeats", "-1"], "--repeats"),
+    ("benchmarks.collect_throughput", ["--ray-shards", "0"], "--ray-shards"),
     ("benchmarks.fidelity_agreement", ["--pairs", "0"], "--pairs"),
     ("benchmarks.fidelity_agreement", ["--workers", "0"], "--workers"),
     ("benchmarks.effect_prediction", ["--data", "{data}", "--epochs", "0"], "--epochs"),
@@ -241,6 +242,8 @@ def test_sigterm_kills_a_forked_worker_as_before():
     ("benchmarks.symbolic", ["--data", "{data}", "--workers", "0"], "--workers"),
     ("benchmarks.rearrangement", ["--reference-only", "--objects", "2", "--problems", "1", "--obs-noise", "-1"],
      "--obs-noise"),
+    ("benchmarks.rearrangement", ["--reference-only", "--objects", "2", "--problems", "1", "--reliability-floor", "2"],
+     "--reliability-floor"),
 ])
 def test_benchmark_bad_numbers_exit_2_and_write_nothing(tmp_path, capsys, module, argv, needle):
     import importlib
