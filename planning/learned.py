@@ -57,7 +57,11 @@ GOAL_MODES = ("adjacent", "relations", "relations+bits")
 # RELIABILITY_FLOOR (`reliable_only`) tried before them.
 ACTION_SETS = ("centred-first", "all", "centred", "cost", "centred-first-cost", "reliable-first")
 COSTED = ("cost", "centred-first-cost", "reliable-first")
-RELIABILITY_FLOOR = 0.6
+# Selected on validation problems (benchmarks.rearrangement --first 200: stacked towers and
+# piles at 6-10 objects, seeds disjoint from every reported problem) between 0.6 and 0.65, which
+# give the embedded domain different first sets (docs/results/rearrangement.md, "The
+# reliability floor"): a choice made on this domain's reliabilities, not a law.
+RELIABILITY_FLOOR = 0.65
 DEFAULT_ACTIONS = "reliable-first"
 
 

@@ -61,7 +61,7 @@ class SolveConfig:
     timeout: float = 30.0  # planner time limit per call (s)
     goal_mode: str = "adjacent"  # which goal-scene literals become the goal (planning.learned)
     actions: str = "reliable-first"  # learned operators to plan with (planning.learned.DEFAULT_ACTIONS)
-    reliability_floor: float = 0.6  # reliable-first: the first set's reliability (planning.learned.RELIABILITY_FLOOR)
+    reliability_floor: float = 0.65  # reliable-first: the first set's reliability (planning.learned.RELIABILITY_FLOOR)
     execute: bool = False  # run the plan in the simulator, monitor and replan
     max_replans: int = 8  # planning.execute.MAX_REPLANS (tests check they agree)
     obs_noise: float = 0.0  # mm: Gaussian noise on the observed positions (and yaw) the domain sees
