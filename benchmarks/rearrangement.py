@@ -292,8 +292,11 @@ def _main(argv) -> int:
     options_tag = f"|noise={args.obs_noise:g}mm" if args.obs_noise else ""
     options_tag += f"|replans={args.max_replans}|memory={args.failure_memory}"
     options_tag += "" if args.monitor == "plan" else f"|monitor={args.monitor}"
-    floor_tag = "" if args.reliability_floor is None else f"|floor={args.reliability_floor:g}"
-    model_id = "|".join(learned_paths + (args.actions,)) + floor_tag + options_tag if learned_paths else ""
+    from planning.learned import RELIABILITY_FLOOR, floor_tag
+
+    floor = RELIABILITY_FLOOR if args.reliability_floor is None else args.reliability_floor
+    model_id = "|".join(learned_paths + (args.actions,)) + floor_tag(args.actions, floor) + options_tag \
+        if learned_paths else ""
     tag = lambda d: model_id if d == "learned" else "reference" + options_tag  # noqa: E731
     done = {}
     if raw.exists():
@@ -326,9 +329,6 @@ def _main(argv) -> int:
             raise exit_with(PROG, e.code, e) from None
     rows = [done[(*t, tag(t[3]))] for t in todo]
     summary = summarise(rows)
-    from planning.learned import RELIABILITY_FLOOR
-
-    floor = RELIABILITY_FLOOR if args.reliability_floor is None else args.reliability_floor
     meta = result_meta(PROG, argv, planner=args.planner, run=args.run, domain=args.domain, actions=args.actions,
                        reliability_floor=floor,
                        obs_noise_mm=args.obs_noise, max_replans=args.max_replans, failure_memory=args.failure_memory,

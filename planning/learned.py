@@ -59,10 +59,18 @@ ACTION_SETS = ("centred-first", "all", "centred", "cost", "centred-first-cost", 
 COSTED = ("cost", "centred-first-cost", "reliable-first")
 # Selected on validation problems (benchmarks.rearrangement --first 200: stacked towers and
 # piles at 6-10 objects, seeds disjoint from every reported problem) between 0.6 and 0.65, which
-# give the embedded domain different first sets (docs/results/rearrangement.md, "The
-# reliability floor"): a choice made on this domain's reliabilities, not a law.
+# give the embedded domain different first sets (docs/design.md, on `--actions`): a choice
+# made on this domain's reliabilities, not a law.
 RELIABILITY_FLOOR = 0.65
 DEFAULT_ACTIONS = "reliable-first"
+UNTAGGED_FLOOR = 0.6  # the floor of benchmark rows made before it was an option: their keys name none
+
+
+def floor_tag(actions: str, floor: float) -> str:
+    """The part of a benchmark row's key that names the reliability floor (resumed rows count
+    only for the floor they were made with): empty where the floor plays no part or is the
+    one rows made before the option had."""
+    return "" if actions != "reliable-first" or floor == UNTAGGED_FLOOR else f"|floor={floor:g}"
 
 
 def centred_only(operators):
@@ -175,7 +183,8 @@ class LearnedAdapter:
         else:  # centred-first without centred operators: all of them
             self.action_sets = [operators]
         if actions == "reliable-first":  # the reliable ones of the preferred set first
-            self.action_sets = [s for s in (reliable_only(self.action_sets[0], reliability_floor), *self.action_sets) if s is not None]
+            first = reliable_only(self.action_sets[0], reliability_floor)
+            self.action_sets = [s for s in (first, *self.action_sets) if s is not None]
         self.domains = [domain_problem(ops, costs=actions in COSTED) for ops in self.action_sets]
         from planning.goals import Goal
 

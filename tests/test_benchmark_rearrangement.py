@@ -27,6 +27,21 @@ def test_quick_run_covers_every_family_and_resumes(tmp_path):
     assert rearrangement.main(["--quick", "--out", str(tmp_path)]) == 0  # resumes: nothing rerun
     assert raw.read_text().splitlines() == lines
     assert "| stacked-piles | 3 | learned |" in (tmp_path / "rearrangement_quick.md").read_text()
+    from planning.learned import RELIABILITY_FLOOR
+
+    # a learned row names the floor it was planned with, so a run with another floor reruns it
+    assert all(f"floor={RELIABILITY_FLOOR:g}" in r["model"] for r in rows if r["domain"] == "learned")
+
+
+def test_row_keys_name_the_reliability_floor_where_it_plays_a_part():
+    from planning.learned import RELIABILITY_FLOOR, UNTAGGED_FLOOR, floor_tag
+    from planning.suite import SuiteConfig
+
+    assert floor_tag("reliable-first", 0.7) == "|floor=0.7"
+    assert floor_tag("reliable-first", UNTAGGED_FLOOR) == ""  # rows made before the option keep their keys
+    assert floor_tag("centred-first-cost", 0.7) == ""  # no floor in that action set
+    learned_id, reference_id = SuiteConfig().row_ids(learned=True)
+    assert learned_id.endswith(floor_tag("reliable-first", RELIABILITY_FLOOR)) and "floor" not in reference_id
 
 
 def test_problems_are_deterministic_and_start_as_named():
