@@ -46,8 +46,9 @@ import tempfile
 import time
 
 from benchmarks.common import add_allow_dirty, check_out, git_head, machine, write_results
-from common.cli import Parser, exit_code
+from common.cli import Parser, exit_code, exit_with
 from perception.collect import CollectConfig, collect
+from perception.shards import CollectError
 from perception.world import WorldConfig
 
 PROG = "benchmarks.collect_throughput"
@@ -77,7 +78,12 @@ def one_run(objects, samples, workers, fidelity, shard_size, seed, backend: str 
                             out=os.path.join(tmp, "data"), fidelity=fidelity, shard_size=shard_size,
                             progress=False, backend=backend)
         t0 = time.perf_counter()
-        meta = collect(cfg)
+        try:
+            meta = collect(cfg)
+        except CollectError as e:  # a worker that died: one line naming the run, not a traceback
+            # (its "continue with --resume" is for a user's --out: this run's folder is temporary)
+            raise exit_with(PROG, e.code, f"{fidelity} mode, {list(objects)} objects, {workers} workers, "
+                                          f"{backend}: {str(e).split(';')[0]}") from None
         wall = time.perf_counter() - t0
     shards = meta["shards"]
     inter = sum(s["stats"]["interactions"] for s in shards)

@@ -310,3 +310,18 @@ def test_exit_code_ends_the_import_guard():
     finally:
         signal.signal(signal.SIGINT, old[0])
         signal.signal(signal.SIGTERM, old[1])
+
+
+def test_throughput_benchmark_with_a_worker_that_died_is_one_line_and_exit_1(tmp_path, capsys, monkeypatch):
+    from benchmarks import collect_throughput
+    from common.exit_codes import FAILED
+    from perception.shards import CollectError
+
+    def died(cfg):
+        raise CollectError("worker 4242 died (exit code -11); finished shards are kept, continue with --resume", FAILED)
+
+    monkeypatch.setattr(collect_throughput, "collect", died)
+    assert collect_throughput.main(["--quick", "--out", str(tmp_path / "out")]) == FAILED
+    err = capsys.readouterr().err
+    assert "Traceback" not in err and "worker 4242 died" in err.strip().splitlines()[-1]  # after the machine line
+    assert not (tmp_path / "out" / "collect_throughput.json").exists()
