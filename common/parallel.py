@@ -114,6 +114,15 @@ def check_reachable(address: str, timeout: float = 5.0) -> None:
                             f"({e.strerror or type(e).__name__})") from None
 
 
+_RAY_RAN_HERE = False  # set once ray.init has run in this process
+
+
+def ray_ran_here() -> bool:
+    """Whether Ray has been started or joined in this process (it may be shut down since):
+    its threads' state lives on in a forked copy of the process (perception.backends)."""
+    return _RAY_RAN_HERE
+
+
 def start_ray(workers: int, address: str | None = None):
     """-> (ray, started here): a new local Ray with `workers` CPUs (whatever RAY_ADDRESS says),
     or this process joined to the cluster at `address`; nothing when Ray already runs here.
@@ -127,6 +136,8 @@ def start_ray(workers: int, address: str | None = None):
         return ray, False
     if address is not None:
         check_reachable(address)
+    global _RAY_RAN_HERE
+    _RAY_RAN_HERE = True
     main_thread = threading.current_thread() is threading.main_thread()
     old_term = signal.getsignal(signal.SIGTERM) if main_thread else None
     quiet = dict(log_to_driver=False, logging_level=logging.ERROR)

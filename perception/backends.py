@@ -2,7 +2,8 @@
 
 Neither backend changes a byte of the data: both run `perception.shards.collect_shard` per
 pending shard and hand each finished entry to `on_done` (which records it in meta.json).
-`run_pool` runs the shards in W worker processes (fork where available); a worker that fails
+`run_pool` runs the shards in W worker processes (fork where available, a forkserver once Ray
+has run in this process); a worker that fails
 or dies is a CollectError(FAILED). `run_ray` runs each shard as one Ray task on a local Ray
 with W CPUs or on the cluster at `--ray-address`; a task writes its shard in a temporary
 folder of its node and sends the bytes back, and the driver checks their sha256 and writes
@@ -71,7 +72,13 @@ def _worker_main(tasks, results) -> None:
 
 def run_pool(pending: list[ShardTask], workers: int, on_progress, on_done) -> None:
     """Run the tasks in `workers` processes; raises CollectError if a worker fails or dies."""
-    method = "fork" if "fork" in mp.get_all_start_methods() else "spawn"
+    # fork (quick to start) unless Ray has run in this process: a forked copy inherits the
+    # state of Ray's threads and their locks, and such workers died with SIGSEGV (three runs of
+    # benchmarks.collect_throughput --ray --ray-shards 5, the pool right after Ray runs); a
+    # forkserver forks them from a clean server process instead
+    methods = mp.get_all_start_methods()
+    method = ("fork" if "fork" in methods and not parallel.ray_ran_here()
+              else "forkserver" if "forkserver" in methods else "spawn")
     ctx = mp.get_context(method)
     tasks, results = ctx.Queue(), ctx.Queue()
     procs = [ctx.Process(target=_worker_main, args=(tasks, results), daemon=True) for _ in range(min(workers, len(pending)))]

@@ -74,6 +74,19 @@ def test_same_seed_same_bytes_with_one_or_two_workers(reference, tmp_path):
 
 
 @pytest.mark.sim
+def test_after_ray_ran_here_the_pool_forks_from_a_clean_server_with_the_same_bytes(reference, tmp_path, monkeypatch):
+    from common import parallel
+
+    started = []
+    real = backends.mp.get_context
+    monkeypatch.setattr(backends.mp, "get_context", lambda method=None: started.append(method) or real(method))
+    monkeypatch.setattr(parallel, "_RAY_RAN_HERE", True)  # as after a --backend ray collection in this process
+    assert run(tmp_path / "after_ray", workers=2) == 0
+    assert started and started[-1] != "fork"  # workers forked from this process crashed after Ray
+    assert hashes(tmp_path / "after_ray") == hashes(reference)
+
+
+@pytest.mark.sim
 def test_other_seed_other_data(reference, tmp_path):
     argv = [a if a != "7" else "8" for a in ARGS]
     assert col.main([*argv, "--out", str(tmp_path / "s8")]) == 0
