@@ -193,7 +193,7 @@ PROG = "benchmarks.rearrangement"
 
 def parse_args(argv=None):
     from planning.execute import DEFAULT_MONITOR, FAILURE_MEMORIES, MAX_REPLANS, MONITORS
-    from planning.learned import DEFAULT_ACTIONS
+    from planning.learned import DEFAULT_ACTIONS, RELIABILITY_FLOOR
 
     p = Parser(prog=PROG, description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--run", help="trained model folder (default: the embedded default model)")
@@ -210,9 +210,8 @@ def parse_args(argv=None):
     p.add_argument("--timeout", type=float, default=30.0)
     p.add_argument("--actions", default=DEFAULT_ACTIONS,
                    help="learned operators the planner may use (planning.learned)")
-    p.add_argument("--reliability-floor", type=float, default=None, metavar="P",
-                   help="with --actions reliable-first: the reliability the first operator set needs "
-                        "(default planning.learned.RELIABILITY_FLOOR)")
+    p.add_argument("--reliability-floor", type=float, default=RELIABILITY_FLOOR, metavar="P",
+                   help="with --actions reliable-first: the reliability the first operator set needs")
     p.add_argument("--obs-noise", type=float, default=0.0, metavar="MM",
                    help="Gaussian noise (mm) on the positions (and yaw) the domains observe")
     p.add_argument("--max-replans", type=int, default=MAX_REPLANS,
@@ -284,7 +283,7 @@ def _main(argv) -> int:
     if args.max_replans < 0:
         print("error: --max-replans must be >= 0", file=sys.stderr)
         return 2
-    if args.reliability_floor is not None and not 0.0 <= args.reliability_floor <= 1.0:
+    if not 0.0 <= args.reliability_floor <= 1.0:
         print("error: --reliability-floor must be in [0, 1]", file=sys.stderr)
         return 2
     raw.parent.mkdir(parents=True, exist_ok=True)  # only once every argument is checked: bad input writes nothing
@@ -292,11 +291,10 @@ def _main(argv) -> int:
     options_tag = f"|noise={args.obs_noise:g}mm" if args.obs_noise else ""
     options_tag += f"|replans={args.max_replans}|memory={args.failure_memory}"
     options_tag += "" if args.monitor == "plan" else f"|monitor={args.monitor}"
-    from planning.learned import RELIABILITY_FLOOR, floor_tag
+    from planning.learned import floor_tag
 
-    floor = RELIABILITY_FLOOR if args.reliability_floor is None else args.reliability_floor
-    model_id = "|".join(learned_paths + (args.actions,)) + floor_tag(args.actions, floor) + options_tag \
-        if learned_paths else ""
+    floor_part = floor_tag(args.actions, args.reliability_floor)
+    model_id = "|".join(learned_paths + (args.actions,)) + floor_part + options_tag if learned_paths else ""
     tag = lambda d: model_id if d == "learned" else "reference" + options_tag  # noqa: E731
     done = {}
     if raw.exists():
@@ -330,7 +328,7 @@ def _main(argv) -> int:
     rows = [done[(*t, tag(t[3]))] for t in todo]
     summary = summarise(rows)
     meta = result_meta(PROG, argv, planner=args.planner, run=args.run, domain=args.domain, actions=args.actions,
-                       reliability_floor=floor,
+                       reliability_floor=args.reliability_floor,
                        obs_noise_mm=args.obs_noise, max_replans=args.max_replans, failure_memory=args.failure_memory,
                        monitor=args.monitor, families=args.families, objects=args.objects,
                        problem_indices=[args.first, args.first + args.problems - 1])

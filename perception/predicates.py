@@ -68,8 +68,10 @@ def on_table(features: np.ndarray) -> np.ndarray:
     return (lo[:, 2] < TABLE_TOP_Z + CONTACT_TOL) & (block_types(features) >= 0)
 
 
-def clear(features: np.ndarray) -> np.ndarray:
-    return ~on(features).any(axis=0) & (block_types(features) >= 0)
+def clear(features: np.ndarray, on_rel: np.ndarray | None = None) -> np.ndarray:
+    """(N,) nothing rests on the block; `on_rel`: `on(features)`, where the caller has it."""
+    on_rel = on(features) if on_rel is None else on_rel
+    return ~on_rel.any(axis=0) & (block_types(features) >= 0)
 
 
 def levels(features: np.ndarray, on_rel: np.ndarray | None = None) -> np.ndarray:
@@ -92,8 +94,7 @@ def stack_heights(features: np.ndarray) -> list[int]:
     """Height of every tower (the level of each clear block that stands on something)."""
     on_rel = on(features)  # once: `levels` and "clear" both read it (the shard statistics call this per sample)
     lv = levels(features, on_rel)
-    is_clear = ~on_rel.any(axis=0) & (block_types(features) >= 0)
-    return [int(h) for h in lv[is_clear & (lv > 0)]]
+    return [int(h) for h in lv[clear(features, on_rel) & (lv > 0)]]
 
 
 def same_stack(features: np.ndarray) -> np.ndarray:
