@@ -73,6 +73,12 @@ def floor_tag(actions: str, floor: float) -> str:
     return "" if actions != "reliable-first" or floor == UNTAGGED_FLOOR else f"|floor={floor:g}"
 
 
+def search_tag(actions: str) -> str:
+    """The part of a benchmark row's key that names the search of a costed action set: rows
+    made while it was COST_SEARCH alone (planning.planner.plan) name none, so they rerun."""
+    return "|cost-search=w1-then-w3" if actions in COSTED else ""
+
+
 def centred_only(operators):
     """The operators learned for the centred action kind (g=0, r=0) and for the table
     placement grasped at the centre (g=0), executed as such.

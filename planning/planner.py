@@ -2,7 +2,8 @@
 
 `solve()` runs Fast Downward (search `SEARCH`, or `COST_SEARCH` with action costs, translator
 `TRANSLATE_OPTIONS`, through up-fast-downward) or pyperplan (with the problem compiled down to
-what it supports) in a private working folder; `plan()` is the same for the known `PLANNERS`.
+what it supports) in a private working folder; `plan()` is the same for the known `PLANNERS`,
+and with action costs gives `COST_SEARCH` a share of the time and `GREEDIER_COST_SEARCH` the rest.
 `plan_to_actions()` turns a plan into robot actions.
 `predicted_trajectory()` (and `predicted_atoms()`) apply plan steps with unified-planning's SequentialSimulator: the
 state the domain predicts, compared with what the robot then observes.
@@ -48,6 +49,7 @@ class PlanResult:
     planner: str = ""
     time_s: float = 0.0
     message: str = ""
+    search: str = ""  # Fast Downward's search configuration that gave this result
 
     @property
     def solved(self) -> bool:
@@ -138,6 +140,11 @@ def _private_cwd():
 # in the same time: every step saved is one fewer chance for the physics to go otherwise.
 SEARCH = "let(hff,ff(),lazy_greedy([hff],preferred=[hff]))"
 COST_SEARCH = "let(hff,ff(),lazy_wastar([hff],preferred=[hff],w=1))"
+# w = 1 can spend its whole limit where a greedier weight finds a plan in seconds (reversing a
+# tower of 10 with the learned domain's centred operators: no plan in 30 s at w = 1, 30 steps
+# in 4.5 s at w = 3): `plan()` gives w = 1 COST_SEARCH_SHARE of the limit, then w = 3 the rest.
+GREEDIER_COST_SEARCH = "let(hff,ff(),lazy_wastar([hff],preferred=[hff],w=3))"
+COST_SEARCH_SHARE = 0.5
 # Translator: existential preconditions become axioms, not extra action parameters (which
 # multiplied every put-down, with its quantified effects, by the number of objects); and no
 # variable reordering: it serves heuristics that the FF searches here do not use, and took a
@@ -187,7 +194,7 @@ def solve(problem, planner: str = "fast-downward", timeout: float | None = None,
                           message=f"{type(e).__name__}: {e}".splitlines()[0])
     status = _STATUS.get(res.status.name, "error")
     out = PlanResult(status, planner=planner, time_s=time.perf_counter() - t0,
-                     message=res.status.name)
+                     message=res.status.name, search=search or "")
     if status == "solved":
         plan = res.plan
         for step in reversed(steps):
@@ -214,10 +221,21 @@ def plan_to_actions(ops: OperatorSet, plan: PlanResult, objects: Sequence[str]) 
 def plan(problem: up.Problem, planner: str = "fast-downward", timeout: float = 30.0,
          search: str | None = None) -> PlanResult:
     """Solve `problem` (`search`: as in `solve`); the result's status is solved, unsolvable,
-    timeout or error."""
+    timeout or error. Fast Downward on a problem with action costs and no `search` given:
+    COST_SEARCH for COST_SEARCH_SHARE of `timeout`, and where that times out,
+    GREEDIER_COST_SEARCH for the rest (`time_s` counts both)."""
     if planner not in PLANNERS:
         raise ValueError(f"unknown planner {planner!r}; expected one of {PLANNERS}")
-    return solve(problem, planner, timeout, search)
+    if planner != "fast-downward" or search is not None or timeout is None or not problem.quality_metrics:
+        return solve(problem, planner, timeout, search)
+    first = solve(problem, planner, timeout * COST_SEARCH_SHARE, COST_SEARCH)
+    if first.status != "timeout":
+        return first
+    rest = max(1.0, timeout - first.time_s)
+    second = solve(problem, planner, rest, GREEDIER_COST_SEARCH)
+    second.time_s += first.time_s
+    second.search = GREEDIER_COST_SEARCH
+    return second
 
 
 def pretty(result: PlanResult) -> list[str]:

@@ -85,10 +85,10 @@ class SuiteConfig:
         existed keep their keys."""
         ref_id = "|".join(filter(None, ("" if self.monitor == "plan" else f"monitor={self.monitor}",
                                         "" if self.fidelity == "fast" else f"fidelity={self.fidelity}")))
-        from planning.learned import RELIABILITY_FLOOR, floor_tag
+        from planning.learned import RELIABILITY_FLOOR, floor_tag, search_tag
 
         model_id = "|".join(filter(None, (self.run, self.domain, self.goal_mode, self.actions, ref_id))) \
-            + floor_tag(self.actions, RELIABILITY_FLOOR) if learned else ""
+            + floor_tag(self.actions, RELIABILITY_FLOOR) + search_tag(self.actions) if learned else ""
         return model_id, ref_id
 
 

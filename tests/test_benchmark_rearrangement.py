@@ -41,7 +41,17 @@ def test_row_keys_name_the_reliability_floor_where_it_plays_a_part():
     assert floor_tag("reliable-first", UNTAGGED_FLOOR) == ""  # rows made before the option keep their keys
     assert floor_tag("centred-first-cost", 0.7) == ""  # no floor in that action set
     learned_id, reference_id = SuiteConfig().row_ids(learned=True)
-    assert learned_id.endswith(floor_tag("reliable-first", RELIABILITY_FLOOR)) and "floor" not in reference_id
+    assert floor_tag("reliable-first", RELIABILITY_FLOOR) in learned_id and "floor" not in reference_id
+
+
+def test_row_keys_name_the_search_of_costed_action_sets():
+    from planning.learned import search_tag
+    from planning.suite import SuiteConfig
+
+    # rows planned with the w = 1 search alone (before the greedier second search) rerun
+    assert search_tag("reliable-first") and search_tag("cost") and not search_tag("centred-first")
+    learned_id, reference_id = SuiteConfig().row_ids(learned=True)
+    assert learned_id.endswith(search_tag("reliable-first")) and "search" not in reference_id
 
 
 def test_problems_are_deterministic_and_start_as_named():

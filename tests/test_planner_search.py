@@ -78,3 +78,45 @@ def test_a_planning_call_leaves_the_problem_as_it_was_and_a_changed_problem_is_s
     assert problem.kind.has_actions_cost() and not before.has_actions_cost()
     result = planner.plan(problem)  # lazy A* on the costs: two picks (2) beat pick-both (5)
     assert result.status == "solved" and [name for name, _ in result.actions] == ["pick", "pick"]
+
+
+def _costed_pick_problem():
+    import unified_planning.shortcuts as up
+    from unified_planning.model.metrics import MinimizeActionCosts
+
+    block = up.UserType("block")
+    held = up.Fluent("held", up.BoolType(), b=block)
+    problem = up.Problem("one-costed-pick")
+    problem.add_fluent(held, default_initial_value=False)
+    b = up.Object("b", block)
+    problem.add_object(b)
+    pick = up.InstantaneousAction("pick", x=block)
+    pick.add_effect(held(pick.parameter("x")), True)
+    problem.add_action(pick)
+    problem.add_goal(held(b))
+    problem.add_quality_metric(MinimizeActionCosts({pick: 3}))
+    return problem
+
+
+def test_a_costed_search_that_runs_out_of_time_hands_the_rest_to_a_greedier_one(monkeypatch):
+    """With action costs, plan() gives the w = 1 search its share of the time limit; where
+    that times out, the w = 3 search gets the rest, and the time of both is counted."""
+    calls = []
+    real_solve = planner.solve
+
+    def first_times_out(problem, name, timeout, search):
+        calls.append((search, timeout))
+        if len(calls) == 1:
+            return planner.PlanResult("timeout", planner=name, time_s=timeout, message="TIMEOUT", search=search)
+        return real_solve(problem, name, timeout, search)
+
+    monkeypatch.setattr(planner, "solve", first_times_out)
+    result = planner.plan(_costed_pick_problem(), timeout=10.0)
+    assert calls[0] == (planner.COST_SEARCH, 10.0 * planner.COST_SEARCH_SHARE)
+    assert calls[1] == (planner.GREEDIER_COST_SEARCH, 10.0 - 10.0 * planner.COST_SEARCH_SHARE)
+    assert result.solved and result.actions == [("pick", ("b",))]
+    assert result.search == planner.GREEDIER_COST_SEARCH and result.time_s >= 10.0 * planner.COST_SEARCH_SHARE
+    calls.clear()
+    monkeypatch.setattr(planner, "solve", lambda *a: calls.append(a) or real_solve(*a))
+    assert planner.plan(_costed_pick_problem(), timeout=10.0).search == planner.COST_SEARCH  # solved at w = 1
+    assert len(calls) == 1
