@@ -60,7 +60,7 @@ import numpy as np
 from perception.world import Action, TableFullError, TabletopWorld
 from planning.goals import Goal
 from planning.planner import (forbid, local_context, plan, plan_applies, plan_reaches_goal, predicted_trajectory,
-                              pretty)
+                              pretty, search_stages)
 
 MONITORS = ("plan", "state", "steps", "next")
 DEFAULT_MONITOR = "next"
@@ -111,24 +111,35 @@ class ExecutionReport:
 def plan_preferred(adapter, features, planner: str = "fast-downward", timeout: float = 30.0, banned=(),
                    search: str | None = None):
     """Plan with the adapter's preferred actions, then, while that finds no plan (none exists,
-    or none within `timeout`: a goal the preferred actions cannot reach may take the search
-    longer to prove so than a wider set takes to reach it), with its less preferred ones (e.g.
-    the learned domain's centred operators first), each with its own `timeout`; the ground
-    actions in `banned` ((name, args), or (name, args, context)) are left out (`planner.forbid`);
-    `search`: Fast Downward's search configuration (`planner.solve`'s default when None).
-    -> (problem, PlanResult, planning seconds in all, index of the action set)."""
-    problem = forbid(adapter.problem(features), banned)
-    result = plan(problem, planner, timeout, search)
-    seconds, fallback = result.time_s, 0
-    while result.status in ("unsolvable", "timeout"):
-        wider = adapter.problem(features, fallback + 1)
-        if wider is None:
-            break
-        fallback += 1
-        wider = forbid(wider, banned)
-        problem, result = wider, plan(wider, planner, timeout, search)
-        seconds += result.time_s
-    return problem, result, seconds, fallback
+    or none within the time limit: a goal the preferred actions cannot reach may take the
+    search longer to prove so than a wider set takes to reach it), with its less preferred
+    ones (e.g. the learned domain's centred operators first). Each set gets each stage of
+    `planner.search_stages` (with action costs: w = 1 for half of `timeout`, then w = 3 for
+    the rest), w = 1 over every set before w = 3 over any, as w = 1's plans are shorter; a set
+    proven unsolvable is not tried again. The ground actions in `banned` ((name, args), or
+    (name, args, context)) are left out (`planner.forbid`); `search`: Fast Downward's search
+    configuration (then one stage). -> (problem, PlanResult, planning seconds in all, index of
+    the action set)."""
+    problems = [forbid(adapter.problem(features), banned)]  # built as they are needed
+    seconds, unsolvable, active = 0.0, set(), 0
+    for stage_search, limit in search_stages(problems[0], planner, timeout, search):
+        k = 0
+        while k < len(problems) or (wider := adapter.problem(features, k)) is not None:
+            if k == len(problems):
+                problems.append(forbid(wider, banned))
+                active = k
+            if k not in unsolvable:
+                if active != k:  # adapter.problem makes the set it builds the one to_action executes
+                    adapter.problem(features, k)
+                    active = k
+                result = plan(problems[k], planner, limit, stage_search)
+                seconds += result.time_s
+                if result.status == "unsolvable":
+                    unsolvable.add(k)
+                elif result.status != "timeout":
+                    return problems[k], result, seconds, k
+            k += 1
+    return problems[active], result, seconds, active
 
 
 def run(world: TabletopWorld, adapter, goal, goal_features: np.ndarray | None = None,

@@ -2,8 +2,8 @@
 
 `solve()` runs Fast Downward (search `SEARCH`, or `COST_SEARCH` with action costs, translator
 `TRANSLATE_OPTIONS`, through up-fast-downward) or pyperplan (with the problem compiled down to
-what it supports) in a private working folder; `plan()` is the same for the known `PLANNERS`,
-and with action costs gives `COST_SEARCH` a share of the time and `GREEDIER_COST_SEARCH` the rest.
+what it supports) in a private working folder; `plan()` is the same for the known `PLANNERS`;
+`search_stages()`: with action costs, `COST_SEARCH` for a share of the time, then `GREEDIER_COST_SEARCH`.
 `plan_to_actions()` turns a plan into robot actions.
 `predicted_trajectory()` (and `predicted_atoms()`) apply plan steps with unified-planning's SequentialSimulator: the
 state the domain predicts, compared with what the robot then observes.
@@ -142,7 +142,8 @@ SEARCH = "let(hff,ff(),lazy_greedy([hff],preferred=[hff]))"
 COST_SEARCH = "let(hff,ff(),lazy_wastar([hff],preferred=[hff],w=1))"
 # w = 1 can spend its whole limit where a greedier weight finds a plan in seconds (reversing a
 # tower of 10 with the learned domain's centred operators: no plan in 30 s at w = 1, 30 steps
-# in 4.5 s at w = 3): `plan()` gives w = 1 COST_SEARCH_SHARE of the limit, then w = 3 the rest.
+# in 4.5 s at w = 3): `search_stages` gives w = 1 COST_SEARCH_SHARE of the limit, then w = 3 the
+# rest (planning.execute.plan_preferred: w = 1 over every action set first, as its plans are shorter).
 GREEDIER_COST_SEARCH = "let(hff,ff(),lazy_wastar([hff],preferred=[hff],w=3))"
 COST_SEARCH_SHARE = 0.5
 # Translator: existential preconditions become axioms, not extra action parameters (which
@@ -221,21 +222,20 @@ def plan_to_actions(ops: OperatorSet, plan: PlanResult, objects: Sequence[str]) 
 def plan(problem: up.Problem, planner: str = "fast-downward", timeout: float = 30.0,
          search: str | None = None) -> PlanResult:
     """Solve `problem` (`search`: as in `solve`); the result's status is solved, unsolvable,
-    timeout or error. Fast Downward on a problem with action costs and no `search` given:
-    COST_SEARCH for COST_SEARCH_SHARE of `timeout`, and where that times out,
-    GREEDIER_COST_SEARCH for the rest (`time_s` counts both)."""
+    timeout or error."""
     if planner not in PLANNERS:
         raise ValueError(f"unknown planner {planner!r}; expected one of {PLANNERS}")
+    return solve(problem, planner, timeout, search)
+
+
+def search_stages(problem, planner: str = "fast-downward", timeout: float | None = 30.0,
+                  search: str | None = None) -> list[tuple[str | None, float | None]]:
+    """[(search, time limit)] to try in turn: with action costs and no `search` given, Fast
+    Downward's COST_SEARCH for COST_SEARCH_SHARE of `timeout`, then GREEDIER_COST_SEARCH for
+    the rest; otherwise `search` alone, for all of it."""
     if planner != "fast-downward" or search is not None or timeout is None or not problem.quality_metrics:
-        return solve(problem, planner, timeout, search)
-    first = solve(problem, planner, timeout * COST_SEARCH_SHARE, COST_SEARCH)
-    if first.status != "timeout":
-        return first
-    rest = max(1.0, timeout - first.time_s)
-    second = solve(problem, planner, rest, GREEDIER_COST_SEARCH)
-    second.time_s += first.time_s
-    second.search = GREEDIER_COST_SEARCH
-    return second
+        return [(search, timeout)]
+    return [(COST_SEARCH, timeout * COST_SEARCH_SHARE), (GREEDIER_COST_SEARCH, timeout * (1 - COST_SEARCH_SHARE))]
 
 
 def pretty(result: PlanResult) -> list[str]:

@@ -98,25 +98,40 @@ def _costed_pick_problem():
     return problem
 
 
-def test_a_costed_search_that_runs_out_of_time_hands_the_rest_to_a_greedier_one(monkeypatch):
-    """With action costs, plan() gives the w = 1 search its share of the time limit; where
-    that times out, the w = 3 search gets the rest, and the time of both is counted."""
+def test_costed_planning_tries_w1_over_every_action_set_before_w3(monkeypatch):
+    """With action costs, plan_preferred gives each action set the w = 1 search for its share
+    of the time limit, in order of preference, before the w = 3 search gets any (w = 1's plans
+    are shorter); a set proven unsolvable is not tried again, and the set that gave the plan
+    is the adapter's active one, which executes it."""
+    from planning import execute
+
+    class ThreeSets:  # the adapter interface plan_preferred uses
+        active = None
+
+        def problem(self, features, fallback=0):
+            if fallback >= 3:
+                return None
+            self.active = fallback
+            p = _costed_pick_problem()
+            p.name = f"set{fallback}"
+            return p
+
+    outcomes = {("set0", planner.COST_SEARCH): "timeout", ("set1", planner.COST_SEARCH): "unsolvable",
+                ("set2", planner.COST_SEARCH): "timeout", ("set0", planner.GREEDIER_COST_SEARCH): "timeout",
+                ("set2", planner.GREEDIER_COST_SEARCH): "solved"}
     calls = []
-    real_solve = planner.solve
 
-    def first_times_out(problem, name, timeout, search):
-        calls.append((search, timeout))
-        if len(calls) == 1:
-            return planner.PlanResult("timeout", planner=name, time_s=timeout, message="TIMEOUT", search=search)
-        return real_solve(problem, name, timeout, search)
+    def fake_plan(problem, name, limit, search):
+        calls.append((problem.name, search, limit))
+        return planner.PlanResult(outcomes[(problem.name, search)], planner=name, time_s=1.0, search=search)
 
-    monkeypatch.setattr(planner, "solve", first_times_out)
-    result = planner.plan(_costed_pick_problem(), timeout=10.0)
-    assert calls[0] == (planner.COST_SEARCH, 10.0 * planner.COST_SEARCH_SHARE)
-    assert calls[1] == (planner.GREEDIER_COST_SEARCH, 10.0 - 10.0 * planner.COST_SEARCH_SHARE)
-    assert result.solved and result.actions == [("pick", ("b",))]
-    assert result.search == planner.GREEDIER_COST_SEARCH and result.time_s >= 10.0 * planner.COST_SEARCH_SHARE
-    calls.clear()
-    monkeypatch.setattr(planner, "solve", lambda *a: calls.append(a) or real_solve(*a))
-    assert planner.plan(_costed_pick_problem(), timeout=10.0).search == planner.COST_SEARCH  # solved at w = 1
-    assert len(calls) == 1
+    monkeypatch.setattr(execute, "plan", fake_plan)
+    adapter = ThreeSets()
+    problem, result, seconds, k = execute.plan_preferred(adapter, None, timeout=10.0)
+    w1, w3 = 10.0 * planner.COST_SEARCH_SHARE, 10.0 * (1 - planner.COST_SEARCH_SHARE)
+    assert calls == [("set0", planner.COST_SEARCH, w1), ("set1", planner.COST_SEARCH, w1),
+                     ("set2", planner.COST_SEARCH, w1), ("set0", planner.GREEDIER_COST_SEARCH, w3),
+                     ("set2", planner.GREEDIER_COST_SEARCH, w3)]
+    assert result.solved and k == 2 and problem.name == "set2" and adapter.active == 2 and seconds == 5.0
+    # a given search configuration is one stage, for the whole limit
+    assert planner.search_stages(_costed_pick_problem(), timeout=10.0, search="x") == [("x", 10.0)]
