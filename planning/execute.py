@@ -45,6 +45,10 @@ operators are deterministic and so, nearly, is the physics: without a memory, re
 would repeat the same plan and the same failure; banning a step only from the very state it
 failed in (`"state"`) still let the planner walk back into it from a neighbouring state (e.g.
 a release onto a block that something still stands on, tried again after a put-down).
+A plan that repeats a failed attempt (the same plan from the same observed atoms) also bans,
+each in its context, the steps of that attempt whose outcome was not the predicted one
+(before the step that broke it, the plan still applying): the step banned before may look
+allowed where the plan predicts it, and the physics would repeat the failure.
 `"own"` bans as `"context"` does, but only a step whose outcome on its own objects (the atoms
 that name nothing else) differed from the prediction: a step that did what it should and broke
 the plan only through how the moved block now stands to the others is not to blame.
@@ -180,7 +184,15 @@ def run(world: TabletopWorld, adapter, goal, goal_features: np.ndarray | None = 
     # (name, args) of a step whose outcome broke the plan -> the atoms naming its objects that
     # were the same every time it did (the first failure's local context, narrowed by each next one)
     in_context: dict[tuple, dict] = {}
-    for attempt in range(max_replans + 1):
+    # (observed atoms at a plan's start, the plan) of an attempt that failed -> the steps of it
+    # whose outcome differed from the prediction: (step, problem, atoms before it, its objects)
+    failed_attempts: dict[tuple, list] = {}
+
+    def ban(key, ctx):  # a step banned in `ctx`; banned again, only where both contexts agree
+        seen = in_context.get(key)
+        in_context[key] = ctx if seen is None else {a: v for a, v in seen.items() if ctx.get(a) == v}
+
+    def plan_around_failures():
         if failure_memory in ("context", "own"):
             banned = sorted((name, args, tuple(sorted(ctx.items()))) for (name, args), ctx in in_context.items())
         else:
@@ -189,6 +201,21 @@ def run(world: TabletopWorld, adapter, goal, goal_features: np.ndarray | None = 
         if banned and result.status == "unsolvable":  # only through what failed: try it again
             problem, result, more, fallback = plan_preferred(adapter, features, planner, timeout)
             seconds += more
+        return problem, result, seconds, fallback
+
+    for attempt in range(max_replans + 1):
+        problem, result, seconds, fallback = plan_around_failures()
+        signature = (frozenset(adapter.atoms(features)), tuple(pretty(result)))
+        if result.status == "solved" and signature in failed_attempts and failure_memory == "context":
+            # the same plan from the same scene as an attempt that failed: the physics would
+            # repeat it (a step that went otherwise, though the plan still applied after it,
+            # led to the step that broke it, and that step's ban does not hold where the plan
+            # predicts it). Ban the steps that went otherwise there too, and plan again.
+            for key, attempt_problem, before, args in failed_attempts[signature]:
+                ban(key, dict(local_context(attempt_problem, before, args)))
+            problem, result, more, fallback = plan_around_failures()
+            seconds += more
+            signature = (frozenset(adapter.atoms(features)), tuple(pretty(result)))
         report.planning_seconds.append(seconds)
         if result.status != "solved":
             report.status = "no-plan" if result.status == "unsolvable" else "planner-failed"
@@ -205,6 +232,7 @@ def run(world: TabletopWorld, adapter, goal, goal_features: np.ndarray | None = 
             break
         exec_start = exec_start or time.perf_counter()
         mismatch = table_full = blocks_lost = False
+        went_otherwise = []  # the steps whose outcome was not the predicted one (failed_attempts)
         for k, step in enumerate(result.actions):
             if executed >= max_steps:
                 report.message = f"stopped after {max_steps} executed actions"
@@ -244,6 +272,8 @@ def run(world: TabletopWorld, adapter, goal, goal_features: np.ndarray | None = 
                 still_valid = not rest or plan_applies(adapter.problem(features, fallback), rest)
             report.steps.append(StepRecord(steps_text[k], asdict(action), outcome.grasp_ok,
                                            sorted(predicted), sorted(observed), match, still_valid))
+            if not match:
+                went_otherwise.append(((step[0], tuple(step[1])), problem, set(before), step[1]))
             if on_step is not None:
                 on_step(world)
             if adapter.goal_holds(observed):  # reached before the plan's end (an outcome it did not
@@ -254,13 +284,13 @@ def run(world: TabletopWorld, adapter, goal, goal_features: np.ndarray | None = 
                     failed.setdefault(before, set()).add(key)
                 elif failure_memory == "context" or (failure_memory == "own" and own_outcome_differed(step, observed,
                                                                                                      predicted)):
-                    ctx = dict(local_context(problem, set(before), step[1]))
-                    seen = in_context.get(key)
-                    in_context[key] = ctx if seen is None else {a: v for a, v in seen.items() if ctx.get(a) == v}
+                    ban(key, dict(local_context(problem, set(before), step[1])))
                 mismatch = True
                 break
         else:  # every step ran and the goal does not hold (it would have stopped there): with
             mismatch = monitor in ("steps", "next")  # these trust a plan that may end short of the goal
+        if mismatch:
+            failed_attempts[signature] = went_otherwise
         if table_full or blocks_lost or not mismatch or executed >= max_steps or attempt == max_replans:
             break
         report.replans += 1

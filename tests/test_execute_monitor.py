@@ -231,3 +231,42 @@ def test_a_run_ends_when_a_block_of_the_goal_leaves_the_table(monkeypatch, falls
         assert "o0 left the table" in report.message and not report.success
     else:  # o1 is not: the run goes on (replans after the plan ends short of the goal)
         assert len(world.executed) == 6 and report.replans == 2 and "left the table" not in report.message
+
+
+class CyclingWorld(CountingWorld):
+    """A scene that two actions bring back to where it started (feature 0: executed % 2)."""
+
+    def observe(self):
+        return np.array([[float(len(self.executed) % 2)] + [0.0] * 8])
+
+
+class CyclingAdapter(StepAdapter):
+    def atoms(self, features):
+        return {"start"} if features[0, 0] == 0 else {"went-otherwise"}
+
+
+@pytest.mark.parametrize("memory", ["context", "state"])
+def test_a_plan_that_repeats_a_failed_attempt_bans_the_steps_that_went_otherwise(monkeypatch, memory):
+    """The same plan from the same observed atoms as an attempt that failed would fail again:
+    with the context memory its steps whose outcome was not the predicted one are banned (each
+    in its context) and the loop plans again; the state memory keeps its own rule."""
+    plan = PlanResult("solved", actions=[("first", ("o0",)), ("second", ("o0",))])
+    seen = []
+
+    def plan_preferred(adapter, features, planner, timeout, banned=()):
+        seen.append(list(banned))
+        return None, plan, 0.1, 0
+
+    monkeypatch.setattr(execute, "plan_preferred", plan_preferred)
+    monkeypatch.setattr(execute, "predicted_trajectory", lambda problem, actions: [{"as-predicted"}, {"goal"}])
+    monkeypatch.setattr(execute, "plan_applies", lambda problem, steps: True)  # the plan goes on after a mismatch
+    monkeypatch.setattr(execute, "local_context", lambda problem, atoms, args: (("b0(o0)", False),))
+    monkeypatch.setattr(Goal, "reached", lambda self, features, goal_features=None: False)
+    report = execute.run(CyclingWorld(), CyclingAdapter(), Goal(towers=((0,),)), monitor="next",
+                         failure_memory=memory, max_replans=1)
+    assert report.replans == 1 and seen[0] == [] and seen[1] == []  # the first repeat is not known yet
+    if memory == "context":
+        context = (("b0(o0)", False),)
+        assert seen[2] == [("first", ("o0",), context), ("second", ("o0",), context)] and len(seen) == 3
+    else:
+        assert len(seen) == 2
