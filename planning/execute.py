@@ -45,10 +45,11 @@ operators are deterministic and so, nearly, is the physics: without a memory, re
 would repeat the same plan and the same failure; banning a step only from the very state it
 failed in (`"state"`) still let the planner walk back into it from a neighbouring state (e.g.
 a release onto a block that something still stands on, tried again after a put-down).
-A plan that repeats a failed attempt (the same plan from the same observed atoms) also bans,
-each in its context, the steps of that attempt whose outcome was not the predicted one
-(before the step that broke it, the plan still applying): the step banned before may look
-allowed where the plan predicts it, and the physics would repeat the failure.
+`"repeats"` bans as `"context"` does, and where a plan repeats a failed attempt (the same
+plan from the same observed atoms) also, each in its context, the steps of that attempt whose
+outcome was not the predicted one (before the step that broke it, the plan still applying):
+the step banned before may look allowed where the plan predicts it. On validation problems it
+changed 11 of 100 outcomes for one more reached (docs/results/rearrangement.md): an option.
 `"own"` bans as `"context"` does, but only a step whose outcome on its own objects (the atoms
 that name nothing else) differed from the prediction: a step that did what it should and broke
 the plan only through how the moved block now stands to the others is not to blame.
@@ -73,8 +74,9 @@ DEFAULT_MONITOR = "next"
 # as the first step from the same observed state; "none": nothing is remembered
 # "own": as "context", but only a step whose outcome on its own objects (the atoms naming
 # nothing else) differed from the prediction; one that did what it should, and broke the plan
-# only through how the moved block now stands to the others, is not banned
-FAILURE_MEMORIES = ("context", "state", "none", "own")
+# only through how the moved block now stands to the others, is not banned; "repeats": as
+# "context", and a plan that repeats a failed attempt bans that attempt's steps that went otherwise
+FAILURE_MEMORIES = ("context", "state", "none", "own", "repeats")
 # replanning rounds after a step broke the plan: with the failure memory each round rules out
 # what failed, so a few more rounds than a planner without one would need
 MAX_REPLANS = 8
@@ -193,7 +195,7 @@ def run(world: TabletopWorld, adapter, goal, goal_features: np.ndarray | None = 
         in_context[key] = ctx if seen is None else {a: v for a, v in seen.items() if ctx.get(a) == v}
 
     def plan_around_failures():
-        if failure_memory in ("context", "own"):
+        if failure_memory in ("context", "own", "repeats"):
             banned = sorted((name, args, tuple(sorted(ctx.items()))) for (name, args), ctx in in_context.items())
         else:
             banned = sorted(failed.get(frozenset(adapter.atoms(features)), ()))
@@ -206,7 +208,7 @@ def run(world: TabletopWorld, adapter, goal, goal_features: np.ndarray | None = 
     for attempt in range(max_replans + 1):
         problem, result, seconds, fallback = plan_around_failures()
         signature = (frozenset(adapter.atoms(features)), tuple(pretty(result)))
-        if result.status == "solved" and signature in failed_attempts and failure_memory == "context":
+        if result.status == "solved" and signature in failed_attempts and failure_memory == "repeats":
             # the same plan from the same scene as an attempt that failed: the physics would
             # repeat it (a step that went otherwise, though the plan still applied after it,
             # led to the step that broke it, and that step's ban does not hold where the plan
@@ -282,7 +284,7 @@ def run(world: TabletopWorld, adapter, goal, goal_features: np.ndarray | None = 
                 key = (step[0], tuple(step[1]))
                 if failure_memory == "state":
                     failed.setdefault(before, set()).add(key)
-                elif failure_memory == "context" or (failure_memory == "own" and own_outcome_differed(step, observed,
+                elif failure_memory in ("context", "repeats") or (failure_memory == "own" and own_outcome_differed(step, observed,
                                                                                                      predicted)):
                     ban(key, dict(local_context(problem, set(before), step[1])))
                 mismatch = True

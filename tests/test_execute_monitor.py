@@ -245,11 +245,11 @@ class CyclingAdapter(StepAdapter):
         return {"start"} if features[0, 0] == 0 else {"went-otherwise"}
 
 
-@pytest.mark.parametrize("memory", ["context", "state"])
+@pytest.mark.parametrize("memory", ["repeats", "context"])
 def test_a_plan_that_repeats_a_failed_attempt_bans_the_steps_that_went_otherwise(monkeypatch, memory):
     """The same plan from the same observed atoms as an attempt that failed would fail again:
-    with the context memory its steps whose outcome was not the predicted one are banned (each
-    in its context) and the loop plans again; the state memory keeps its own rule."""
+    with the "repeats" memory its steps whose outcome was not the predicted one are banned
+    (each in its context) and the loop plans again; the default "context" memory does not."""
     plan = PlanResult("solved", actions=[("first", ("o0",)), ("second", ("o0",))])
     seen = []
 
@@ -265,7 +265,7 @@ def test_a_plan_that_repeats_a_failed_attempt_bans_the_steps_that_went_otherwise
     report = execute.run(CyclingWorld(), CyclingAdapter(), Goal(towers=((0,),)), monitor="next",
                          failure_memory=memory, max_replans=1)
     assert report.replans == 1 and seen[0] == [] and seen[1] == []  # the first repeat is not known yet
-    if memory == "context":
+    if memory == "repeats":
         context = (("b0(o0)", False),)
         assert seen[2] == [("first", ("o0",), context), ("second", ("o0",), context)] and len(seen) == 3
     else:
