@@ -284,8 +284,8 @@ def run(world: TabletopWorld, adapter, goal, goal_features: np.ndarray | None = 
                 key = (step[0], tuple(step[1]))
                 if failure_memory == "state":
                     failed.setdefault(before, set()).add(key)
-                elif failure_memory in ("context", "repeats") or (failure_memory == "own" and own_outcome_differed(step, observed,
-                                                                                                     predicted)):
+                elif failure_memory in ("context", "repeats") or (
+                        failure_memory == "own" and own_outcome_differed(step, observed, predicted)):
                     ban(key, dict(local_context(problem, set(before), step[1])))
                 mismatch = True
                 break

@@ -74,8 +74,9 @@ def floor_tag(actions: str, floor: float) -> str:
 
 
 def search_tag(actions: str) -> str:
-    """The part of a benchmark row's key that names the search of a costed action set: rows
-    made while it was COST_SEARCH alone (planning.planner.plan) name none, so they rerun."""
+    """The part of a benchmark row's key that names the search of a costed action set (w = 1,
+    then w = 3: planning.planner.search_stages): rows made while it was w = 1 alone name none,
+    so they rerun."""
     return "|cost-search=w1-then-w3" if actions in COSTED else ""
 
 
