@@ -58,7 +58,7 @@ class SolveConfig:
     goal_scene: str | None = None  # JSON goal scene (the format of --scene) instead of --goal towers
     seed: int = 0  # seed of the random scene and of the goal towers' spots
     planner: str = "fast-downward"  # or "pyperplan"
-    timeout: float = 30.0  # planner time limit per call (s)
+    timeout: float = 30.0  # planner time limit per action set (s); with action costs half at w = 1, half at w = 3
     goal_mode: str = "adjacent"  # which goal-scene literals become the goal (planning.learned)
     actions: str = "reliable-first"  # learned operators to plan with (planning.learned.DEFAULT_ACTIONS)
     reliability_floor: float = 0.65  # reliable-first: the first set's reliability (planning.learned.RELIABILITY_FLOOR)
