@@ -205,10 +205,11 @@ def run(world: TabletopWorld, adapter, goal, goal_features: np.ndarray | None = 
             seconds += more
         return problem, result, seconds, fallback
 
+    repeats = failure_memory == "repeats"
     for attempt in range(max_replans + 1):
         problem, result, seconds, fallback = plan_around_failures()
-        signature = (frozenset(adapter.atoms(features)), tuple(pretty(result)))
-        if result.status == "solved" and signature in failed_attempts and failure_memory == "repeats":
+        signature = (frozenset(adapter.atoms(features)), tuple(pretty(result))) if repeats else None
+        if repeats and result.status == "solved" and signature in failed_attempts:
             # the same plan from the same scene as an attempt that failed: the physics would
             # repeat it (a step that went otherwise, though the plan still applied after it,
             # led to the step that broke it, and that step's ban does not hold where the plan
@@ -274,7 +275,7 @@ def run(world: TabletopWorld, adapter, goal, goal_features: np.ndarray | None = 
                 still_valid = not rest or plan_applies(adapter.problem(features, fallback), rest)
             report.steps.append(StepRecord(steps_text[k], asdict(action), outcome.grasp_ok,
                                            sorted(predicted), sorted(observed), match, still_valid))
-            if not match:
+            if repeats and not match:
                 went_otherwise.append(((step[0], tuple(step[1])), problem, set(before), step[1]))
             if on_step is not None:
                 on_step(world)
@@ -291,7 +292,7 @@ def run(world: TabletopWorld, adapter, goal, goal_features: np.ndarray | None = 
                 break
         else:  # every step ran and the goal does not hold (it would have stopped there): with
             mismatch = monitor in ("steps", "next")  # these trust a plan that may end short of the goal
-        if mismatch:
+        if repeats and mismatch:
             failed_attempts[signature] = went_otherwise
         if table_full or blocks_lost or not mismatch or executed >= max_steps or attempt == max_replans:
             break

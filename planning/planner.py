@@ -49,7 +49,6 @@ class PlanResult:
     planner: str = ""
     time_s: float = 0.0
     message: str = ""
-    search: str = ""  # Fast Downward's search configuration that gave this result
 
     @property
     def solved(self) -> bool:
@@ -195,7 +194,7 @@ def solve(problem, planner: str = "fast-downward", timeout: float | None = None,
                           message=f"{type(e).__name__}: {e}".splitlines()[0])
     status = _STATUS.get(res.status.name, "error")
     out = PlanResult(status, planner=planner, time_s=time.perf_counter() - t0,
-                     message=res.status.name, search=search or "")
+                     message=res.status.name)
     if status == "solved":
         plan = res.plan
         for step in reversed(steps):

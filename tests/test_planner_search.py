@@ -11,8 +11,10 @@ from planning import planner
 pytestmark = pytest.mark.sim
 
 
-def test_a_given_search_configuration_reaches_fast_downward():
+def one_pick_problem(cost: int | None = None):
+    """Pick block b (the goal: b held); with `cost`, the pick costs that much."""
     import unified_planning.shortcuts as up
+    from unified_planning.model.metrics import MinimizeActionCosts
 
     block = up.UserType("block")
     held = up.Fluent("held", up.BoolType(), b=block)
@@ -24,6 +26,13 @@ def test_a_given_search_configuration_reaches_fast_downward():
     pick.add_effect(held(pick.parameter("x")), True)
     problem.add_action(pick)
     problem.add_goal(held(b))
+    if cost is not None:
+        problem.add_quality_metric(MinimizeActionCosts({pick: cost}))
+    return problem
+
+
+def test_a_given_search_configuration_reaches_fast_downward():
+    problem = one_pick_problem()
     assert planner.plan(problem).status == "solved"
     # a configuration Fast Downward cannot parse: the call fails, so the argument was used
     assert planner.plan(problem, search="no_such_search()").status == "error"
@@ -80,24 +89,6 @@ def test_a_planning_call_leaves_the_problem_as_it_was_and_a_changed_problem_is_s
     assert result.status == "solved" and [name for name, _ in result.actions] == ["pick", "pick"]
 
 
-def _costed_pick_problem():
-    import unified_planning.shortcuts as up
-    from unified_planning.model.metrics import MinimizeActionCosts
-
-    block = up.UserType("block")
-    held = up.Fluent("held", up.BoolType(), b=block)
-    problem = up.Problem("one-costed-pick")
-    problem.add_fluent(held, default_initial_value=False)
-    b = up.Object("b", block)
-    problem.add_object(b)
-    pick = up.InstantaneousAction("pick", x=block)
-    pick.add_effect(held(pick.parameter("x")), True)
-    problem.add_action(pick)
-    problem.add_goal(held(b))
-    problem.add_quality_metric(MinimizeActionCosts({pick: 3}))
-    return problem
-
-
 def test_costed_planning_tries_w1_over_every_action_set_before_w3(monkeypatch):
     """With action costs, plan_preferred gives each action set the w = 1 search for its share
     of the time limit, in order of preference, before the w = 3 search gets any (w = 1's plans
@@ -112,7 +103,7 @@ def test_costed_planning_tries_w1_over_every_action_set_before_w3(monkeypatch):
             if fallback >= 3:
                 return None
             self.active = fallback
-            p = _costed_pick_problem()
+            p = one_pick_problem(cost=3)
             p.name = f"set{fallback}"
             return p
 
@@ -123,7 +114,7 @@ def test_costed_planning_tries_w1_over_every_action_set_before_w3(monkeypatch):
 
     def fake_plan(problem, name, limit, search):
         calls.append((problem.name, search, limit))
-        return planner.PlanResult(outcomes[(problem.name, search)], planner=name, time_s=1.0, search=search)
+        return planner.PlanResult(outcomes[(problem.name, search)], planner=name, time_s=1.0)
 
     monkeypatch.setattr(execute, "plan", fake_plan)
     adapter = ThreeSets()
@@ -134,4 +125,4 @@ def test_costed_planning_tries_w1_over_every_action_set_before_w3(monkeypatch):
                      ("set2", planner.GREEDIER_COST_SEARCH, w3)]
     assert result.solved and k == 2 and problem.name == "set2" and adapter.active == 2 and seconds == 5.0
     # a given search configuration is one stage, for the whole limit
-    assert planner.search_stages(_costed_pick_problem(), timeout=10.0, search="x") == [("x", 10.0)]
+    assert planner.search_stages(one_pick_problem(cost=3), timeout=10.0, search="x") == [("x", 10.0)]
