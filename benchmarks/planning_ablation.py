@@ -15,10 +15,14 @@ Variants:
     actions_all      plan with every learned operator (offsets included) from the start
     goal_relations   goal literals over every pair of a tower, not only adjacent blocks
     monitor_state    replan on any mismatch between predicted and observed symbols
+    costs_only       --actions cost: every operator, each costing its measured reliability, in
+                     one set: no hand-set order of the operators (no centred set first)
 Finished rows of benchmarks/results/raw/planning.jsonl (the main benchmark, same problems)
-are reused: its reference rows for every variant but monitor_state (which changes the
-reference run too), and its learned rows for the default (a row only counts for the run and
-domain it was made with: benchmarks.planning keys rows by them).
+and of the default variant's folder are reused where their key is the variant's (a row counts
+only for the run, domain and choices it was made with: planning.suite keys rows by them): the
+reference rows for every variant but monitor_state (which changes the reference run too), and
+the main benchmark's learned rows for the default. --workers runs that many problems at once
+(rows do not depend on it: every problem has fresh simulators).
 """
 from __future__ import annotations
 
@@ -42,14 +46,16 @@ VARIANTS = {  # variant -> the planning.suite.SuiteConfig fields it switches
     "actions_all": {"actions": "all"},
     "goal_relations": {"goal_mode": "relations"},
     "monitor_state": {"monitor": "state"},
+    "costs_only": {"actions": "cost"},
 }
 LABELS = {
-    "default": "default (reliable-first, adjacent goal, plan monitor)",
+    "default": "default (reliable-first, adjacent goal, next monitor)",
     "no_floor": "centred-first-cost, no reliability floor",
     "centred_first": "centred-first, no action costs",
     "actions_all": "all operators from the start",
     "goal_relations": "goal over every pair of a tower",
     "monitor_state": "replan on any symbol mismatch",
+    "costs_only": "every operator with reliability costs, no centred set first",
 }
 
 
@@ -61,20 +67,28 @@ class Config:
     objects: list = field(default_factory=lambda: [2, 3, 4, 5, 6])
     variants: list = field(default_factory=lambda: list(VARIANTS))
     timeout: float = 10.0              # seconds per planner call
+    workers: int = 1                   # problems run at once (planning.suite.run_suite)
     results: str = str(RESULTS)        # results folder (variants in RESULTS/ablation/<variant>/)
 
 
-def _seed_rows(out: Path, problems: int, learned_too: bool) -> None:
-    """Copy finished rows of the main benchmark (same problems, same code path): its
-    reference rows, and with `learned_too` its learned ones (the default variant)."""
-    main_raw, raw = RESULTS / "raw" / "planning.jsonl", out / "raw" / "planning.jsonl"
-    if raw.exists() or not main_raw.exists():
+def _seed_rows(out: Path, s: suite.SuiteConfig, sources) -> None:
+    """Start the variant's rows (`out`/raw/planning.jsonl, unless it exists) with the finished
+    rows of `sources` (JSON-lines files of the same problems and code path) that the suite `s`
+    would make itself: the same domain, object count and index, and the same row id."""
+    raw = out / "raw" / "planning.jsonl"
+    if raw.exists():
         return
-    raw.parent.mkdir(parents=True, exist_ok=True)
-    rows = [l for l in main_raw.read_text().splitlines()
-            if l.strip() and (r := json.loads(l))["index"] < problems
-            and ((r["domain"] == "reference" and r.get("model", "") == "") or (learned_too and r["domain"] == "learned"))]
-    raw.write_text("".join(r + "\n" for r in rows))
+    ids = dict(zip(("learned", "reference"), s.row_ids(True)))
+    wanted = {(d, n, i, ids[d]) for d in ids for n in s.objects for i in range(s.first, s.first + s.problems)}
+    rows = {}
+    for source in sources:
+        if source.exists():
+            for line in source.read_text().splitlines():
+                if line.strip() and suite.row_key(row := json.loads(line)) in wanted:
+                    rows.setdefault(suite.row_key(row), line)
+    if rows:
+        raw.parent.mkdir(parents=True, exist_ok=True)
+        raw.write_text("".join(line + "\n" for line in rows.values()))
 
 
 def variant_suite(cfg: Config, name: str) -> tuple[suite.SuiteConfig, list]:
@@ -100,6 +114,7 @@ def parse(argv) -> Config:
     p.add_argument("--objects", type=int, nargs="+", default=d.objects)
     p.add_argument("--variants", nargs="+", choices=list(VARIANTS), default=d.variants)
     p.add_argument("--timeout", type=float, default=d.timeout)
+    p.add_argument("--workers", type=int, default=d.workers, help="problems run at once")
     p.add_argument("--results", default=d.results)
     add_allow_dirty(p)
     a = vars(p.parse_args(argv))
@@ -111,6 +126,8 @@ def parse(argv) -> Config:
         p.error(f"--problems must be in 1..1000, got {cfg.problems}")
     if any(not 2 <= n <= MAX_OBJECTS for n in cfg.objects):
         p.error(f"--objects must be in 2..{MAX_OBJECTS}, got {' '.join(map(str, cfg.objects))}")
+    if cfg.workers < 1:
+        p.error(f"--workers must be at least 1, got {cfg.workers}")
     if not (math.isfinite(cfg.timeout) and cfg.timeout > 0):
         p.error(f"--timeout must be a finite number of seconds > 0, got {cfg.timeout}")
     require_dir(cfg.run, "--run", "run folder")
@@ -133,12 +150,12 @@ def _main(argv) -> int:
         return 2
     results = Path(cfg.results)
     table = {}
-    for name in cfg.variants:
+    sources = [RESULTS / "raw" / "planning.jsonl", results / "ablation" / "default" / "raw" / "planning.jsonl"]
+    for name in sorted(cfg.variants, key=lambda v: v != "default"):  # the default first: the others reuse its reference rows
         out = results / "ablation" / name
-        if name != "monitor_state":
-            _seed_rows(out, cfg.problems, learned_too=name == "default")
         s, flags = variant_suite(cfg, name)
-        summary = suite.summarise(suite.run_suite(s, out / "raw" / "planning.jsonl", learned))
+        _seed_rows(out, s, sources)
+        summary = suite.summarise(suite.run_suite(s, out / "raw" / "planning.jsonl", learned, workers=cfg.workers))
         # the variant's folder as benchmarks.planning writes it, with the command that remakes it
         meta = result_meta("benchmarks.planning", flags, **s.meta())
         write_results(PROG, out, "planning", {"meta": meta, "summary": summary},

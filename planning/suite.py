@@ -92,7 +92,8 @@ class SuiteConfig:
         return model_id, ref_id
 
 
-def _key(row: dict) -> tuple:
+def row_key(row: dict) -> tuple:
+    """(domain, objects, index, row id): what a finished row is reused for (`run_suite`)."""
     return row["domain"], row["objects"], row["index"], row.get("model", "")
 
 
@@ -135,7 +136,7 @@ def run_suite(cfg: SuiteConfig, raw: str | Path, learned=None, progress: bool = 
     if raw.exists():
         for line in raw.read_text().splitlines():
             row = json.loads(line)
-            done[_key(row)] = row
+            done[row_key(row)] = row
     todo = [(d, n, i, model_id if d == "learned" else ref_id)
             for n in cfg.objects for i in range(cfg.first, cfg.first + cfg.problems) for d in domains]
     pending = [k for k in todo if k not in done]
@@ -145,7 +146,7 @@ def run_suite(cfg: SuiteConfig, raw: str | Path, learned=None, progress: bool = 
         for row in tqdm(rows, total=len(pending), desc="problems", disable=not progress):
             log.write(json.dumps(row) + "\n")
             log.flush()
-            done[_key(row)] = row
+            done[row_key(row)] = row
     return [done[k] for k in todo]
 
 

@@ -144,7 +144,7 @@ def test_allow_dirty_reaches_every_variant_envelope(repo, tmp_path, monkeypatch)
 
     calls = []
 
-    def fake_suite(cfg, raw, learned, progress=True):  # the rows a suite would give, without planning
+    def fake_suite(cfg, raw, learned, progress=True, workers=1):  # the rows a suite would give, without planning
         calls.append(cfg)
         return [{"domain": d, "objects": 2, "index": 0, "success": True, "symbolic_success": True,
                  "plan_found": True, "plan_length": 1, "min_moves": 1, "replans": 0, "first_planning_s": 0.1}
@@ -167,3 +167,30 @@ def test_allow_dirty_reaches_every_variant_envelope(repo, tmp_path, monkeypatch)
     assert meta["dirty"] is True and meta["git_head"] == "abc1234+dirty"
     assert meta["command"] == "python -m benchmarks.planning_ablation " + " ".join(argv)
     assert (repo / "planning_ablation.md").read_text().startswith("# Planning ablation")
+
+
+def test_ablation_variants_reuse_the_default_variants_reference_rows(tmp_path, monkeypatch):
+    """The reference domain does not depend on the learned domain's choices: a variant starts
+    from the default variant's reference rows of its problems, and only from rows made with its
+    own row id (monitor_state's reference rows are made with that monitor)."""
+    from benchmarks import planning_ablation
+    from planning import suite
+
+    results = tmp_path / "res"
+    cfg = planning_ablation.Config(run="r", domain="d", problems=2, objects=[2])
+    default, _ = planning_ablation.variant_suite(cfg, "default")
+    learned_id, ref_id = default.row_ids(True)
+    rows = [{"domain": "reference", "objects": 2, "index": i, "model": ref_id} for i in (0, 1, 5)]
+    rows += [{"domain": "reference", "objects": 2, "index": 0, "model": "monitor=state"},
+             {"domain": "learned", "objects": 2, "index": 0, "model": learned_id}]
+    src = results / "ablation" / "default" / "raw" / "planning.jsonl"
+    src.parent.mkdir(parents=True)
+    src.write_text("".join(json.dumps(r) + "\n" for r in rows))
+    for name, expected in (("costs_only", {("reference", 0), ("reference", 1)}), ("monitor_state", {("reference", 0)})):
+        s, _ = planning_ablation.variant_suite(cfg, name)
+        out = results / "ablation" / name
+        planning_ablation._seed_rows(out, s, [tmp_path / "missing.jsonl", src])
+        raw = out / "raw" / "planning.jsonl"
+        seeded = [json.loads(line) for line in raw.read_text().splitlines()] if raw.exists() else []
+        assert {(r["domain"], r["index"]) for r in seeded} == expected
+        assert all(suite.row_key(r) in {suite.row_key(x) for x in rows} for r in seeded)
