@@ -1,7 +1,7 @@
 """Fast Downward's search configurations on the learned domain: plan length and planning time.
 
     python -m benchmarks.planner_search [--run R --domain D] [--objects 5 7 9] [--problems 6]
-        [--families stacked-towers stacked-piles] [--searches lazy-w3 lazy-w1 eager-w1]
+        [--families stacked-towers stacked-piles] [--searches lazy-w3 lazy-w1 eager-w1 staged]
 
 For each family and object count, `--problems` stacked starts (perception.world.sample_piles,
 through planning.goals.random_scene) with a goal of one or two random towers
@@ -37,12 +37,17 @@ RESULTS = pathlib.Path(__file__).resolve().parent / "results"
 SEED_BASE = 140_000
 FAMILIES = ("stacked-towers", "stacked-piles")
 # name -> Fast Downward search configuration (all on the cost-sensitive FF heuristic, with
-# preferred operators); lazy-w1 is planning.planner.COST_SEARCH, lazy-w3 the one before it
+# preferred operators), each for the whole time limit of every action set; lazy-w1 is
+# planning.planner.COST_SEARCH, lazy-w3 GREEDIER_COST_SEARCH. "staged" (None): what
+# planning.solve does, planning.planner.search_stages (lazy-w1 for half the limit over every
+# action set, then lazy-w3 for the other half)
 SEARCHES = {
     "lazy-w3": "let(hff,ff(),lazy_wastar([hff],preferred=[hff],w=3))",
     "lazy-w1": "let(hff,ff(),lazy_wastar([hff],preferred=[hff],w=1))",
     "eager-w1": "let(hff,ff(),eager_wastar([hff],preferred=[hff],w=1))",
+    "staged": None,
 }
+STAGED_TEXT = "lazy-w1 for half the time limit over every action set, then lazy-w3 (planning.planner.search_stages, the default)"
 
 
 def problem(family: str, n: int, index: int, goal_world):
@@ -112,7 +117,7 @@ def markdown(summary, meta: dict) -> str:
              f"model {meta['run'] or 'default_model'}, domain {meta['domain'] or 'default_model/domain'}.", "",
              "Stacked starts; goals of random towers or of another random pile configuration. "
              f"Length ratio: the plan's length over {first}'s, median over the problems both solved.", "",
-             *[f"- `{name}`: `{SEARCHES[name]}`" for name in meta["searches"]], "",
+             *[f"- `{name}`: " + (f"`{SEARCHES[name]}`" if SEARCHES[name] else STAGED_TEXT) for name in meta["searches"]], "",
              "| family | objects | search | problems | solved | plan length median | length ratio median | planning s median |",
              "|---|---|---|---|---|---|---|---|"]
     for r in summary:

@@ -32,6 +32,7 @@ from __future__ import annotations
 import contextlib
 import functools
 import multiprocessing as mp
+import os
 import signal
 import sys
 import threading
@@ -126,7 +127,8 @@ def ray_ran_here() -> bool:
 def start_ray(workers: int, address: str | None = None):
     """-> (ray, started here): a new local Ray with `workers` CPUs (whatever RAY_ADDRESS says),
     or this process joined to the cluster at `address`; nothing when Ray already runs here.
-    The SIGTERM handler ray.init takes over is given back. ParallelError when it fails."""
+    The SIGTERM handler ray.init takes over is given back, and so is PYTHONBREAKPOINT (ray.init
+    points it at Ray's remote debugger in this process). ParallelError when it fails."""
     import logging
 
     from common.cli import first_line
@@ -140,6 +142,7 @@ def start_ray(workers: int, address: str | None = None):
     _RAY_RAN_HERE = True
     main_thread = threading.current_thread() is threading.main_thread()
     old_term = signal.getsignal(signal.SIGTERM) if main_thread else None
+    old_breakpoint = os.environ.get("PYTHONBREAKPOINT")
     quiet = dict(log_to_driver=False, logging_level=logging.ERROR)
     try:
         if address is None:
@@ -151,6 +154,11 @@ def start_ray(workers: int, address: str | None = None):
     except Exception as e:  # noqa: BLE001 - ConnectionError, ValueError, RuntimeError, ...
         where = f"at --ray-address {address}" if address else "locally"
         raise ParallelError(f"cannot start or reach Ray {where}: {type(e).__name__}: {first_line(e)}") from None
+    finally:
+        if old_breakpoint is None:
+            os.environ.pop("PYTHONBREAKPOINT", None)
+        else:
+            os.environ["PYTHONBREAKPOINT"] = old_breakpoint
     if old_term is not None:
         signal.signal(signal.SIGTERM, old_term)
     return ray, True

@@ -69,6 +69,7 @@ def test_missing_ray_is_one_line(monkeypatch):
 def test_ray_backend_runs_every_task_after_its_init(tmp_path):
     from ray import cloudpickle
 
+    before = os.environ.get("PYTHONBREAKPOINT")
     # Ray workers get this package, not tests/ on their path: the toy module goes by value
     cloudpickle.register_pickle_by_value(toy)
     try:
@@ -77,6 +78,7 @@ def test_ray_backend_runs_every_task_after_its_init(tmp_path):
         cloudpickle.unregister_pickle_by_value(toy)
     check_toy(results, inits, 2)
     assert os.getpid() not in inits
+    assert os.environ.get("PYTHONBREAKPOINT") == before  # breakpoint() here is still the user's debugger
     import ray
 
     assert not ray.is_initialized()  # started here, shut down at the end

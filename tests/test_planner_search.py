@@ -40,17 +40,19 @@ def test_a_given_search_configuration_reaches_fast_downward():
 
 def test_searches_are_compared_on_the_same_problems(tmp_path):
     argv = ["--objects", "3", "--problems", "2", "--families", "stacked-towers",
-            "--searches", "lazy-w3", "lazy-w1", "--out", str(tmp_path)]
+            "--searches", "lazy-w3", "staged", "--out", str(tmp_path)]
     assert planner_search.main(argv) == 0
     result = json.loads((tmp_path / "planner_search.json").read_text())
     rows = result["rows"]
-    assert len(rows) == 4 and {r["search"] for r in rows} == {"lazy-w3", "lazy-w1"}
-    by_search = {s: [r["seed"] for r in rows if r["search"] == s] for s in ("lazy-w3", "lazy-w1")}
-    assert by_search["lazy-w3"] == by_search["lazy-w1"]  # the same problems for every search
+    assert len(rows) == 4 and {r["search"] for r in rows} == {"lazy-w3", "staged"}
+    by_search = {s: [r["seed"] for r in rows if r["search"] == s] for s in ("lazy-w3", "staged")}
+    assert by_search["lazy-w3"] == by_search["staged"]  # the same problems for every search
     first, second = result["summary"]
     assert first["search"] == "lazy-w3" and first["length_ratio_median"] == 1.0  # the baseline against itself
     assert first["solved"] == second["solved"] == 1.0
-    assert "| stacked-towers | 3 | lazy-w1 | 2 | 100% |" in (tmp_path / "planner_search.md").read_text()
+    text = (tmp_path / "planner_search.md").read_text()
+    assert "| stacked-towers | 3 | staged | 2 | 100% |" in text
+    assert "- `staged`: lazy-w1 for half the time limit" in text  # planning.solve's own stages, named as such
 
 
 def test_bad_input_is_one_line_and_exit_2(capsys):
