@@ -125,7 +125,8 @@ BENCHMARKS = {
 def test_every_benchmark_is_covered():
     found = {p.stem for p in (ROOT / "benchmarks").glob("*.py")
              if re.search(r'^if __name__ == "__main__":', p.read_text(), re.M)}
-    assert found - {"reproduce"} == set(BENCHMARKS)  # reproduce: not on the helper yet
+    # reproduce: not on the helper yet; trace_problem: a diagnostic that writes no results
+    assert found - {"reproduce", "trace_problem"} == set(BENCHMARKS)
 
 
 @pytest.mark.parametrize("name", sorted(BENCHMARKS))

@@ -48,6 +48,7 @@ ENTRY_POINTS = {
     "benchmarks.symbol_training": (["--data", MISSING, "--out", OUT], MISSING),
     "benchmarks.symbolic": (["--data", MISSING, "--out", OUT], MISSING),
     "benchmarks.symbolic_ceiling": (["--data", MISSING, "--out", OUT], MISSING),
+    "benchmarks.trace_problem": (["--run", MISSING, "--domain", MISSING, "--out", OUT + "/t.json"], MISSING),
 }
 
 
