@@ -27,8 +27,9 @@ BLOCK_HALF = {SHORT: (0.025, 0.025, 0.025), LONG: (0.025, 0.125, 0.025)}
 TABLE_MARGIN = 0.03  # m: a table placement keeps at least this clear of every other block
 TABLE_GRID = 0.01  # m: spacing of the candidate spots of a table placement
 # m: how far a long block put on a short one reaches past it on each side, along y (the long
-# blocks' axis). A table placement next to a short block, or of a short block, keeps this much
-# more clear along y, so that a long block stacked there later does not land on a neighbour.
+# blocks' axis). A table placement keeps this much more clear along y for each short block of
+# the pair (the placed one and its neighbour), so that long blocks stacked on them later do
+# not land on the neighbour, nor on each other.
 LONG_REACH = BLOCK_HALF[LONG][1] - BLOCK_HALF[SHORT][1]
 
 
@@ -47,9 +48,11 @@ def free_table_spot(client: int, bodies, index: int, exclude=(), origin=None,
     table: of the spots on a TABLE_GRID grid over WIDE_WORKSPACE where its footprint (as it
     is oriented now) keeps `margin` clear of every other block's bounding box (blocks in
     `exclude` aside), the one nearest to `origin` (default: where the block is now); ties go
-    to the lower x, then y. Where the block or the other one is short, the clearance along y
-    grows by LONG_REACH: a long block later put on the short one reaches that far past it,
-    and at `margin` alone it landed on the neighbour too and tilted (piles of 7+ blocks).
+    to the lower x, then y. For each of the two blocks that is short, the clearance along y
+    grows by LONG_REACH: a long block later put on a short one reaches that far past it. At
+    `margin` alone it landed on the neighbour too and tilted (piles of 7+ blocks); with one
+    LONG_REACH for a pair of short blocks, long blocks later put on both piles met, and the
+    upper one rested on both piles (a pile of 10 traced: the same bridge after 8 replans).
     The footprint also keeps `margin` inside the table's far edge
     (WIDE_WORKSPACE reaches it: a block centred there hung half off the table and fell at the
     next touch). Deterministic; TableFullError when no spot is free."""
@@ -71,9 +74,9 @@ def free_table_spot(client: int, bodies, index: int, exclude=(), origin=None,
             continue
         omin, omax = pb.getAABB(other, **cid)
         lo, hi = np.array(omin[:2]) - half - margin, np.array(omax[:2]) + half + margin
-        if _short(half) or _short(0.5 * (np.array(omax[:2]) - np.array(omin[:2]))):
-            # a long block may later go on the short one
-            lo[1], hi[1] = lo[1] - LONG_REACH, hi[1] + LONG_REACH
+        # a long block may later go on each short one of the two
+        reach = LONG_REACH * (int(_short(half)) + int(_short(0.5 * (np.array(omax[:2]) - np.array(omin[:2])))))
+        lo[1], hi[1] = lo[1] - reach, hi[1] + reach
         free &= ~np.all((spots > lo) & (spots < hi), axis=1)
     if not free.any():
         raise TableFullError(f"no free spot on the table for o{index} (every spot is within {margin * 100:.0f} cm "

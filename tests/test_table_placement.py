@@ -69,22 +69,24 @@ def test_table_spot_keeps_the_block_on_the_table(world):
         assert x + 0.5 * (hi[1, 0] - lo[1, 0]) + TABLE_MARGIN <= far_edge + 1e-9
 
 
-@pytest.mark.parametrize("types,widened", [([SHORT, SHORT], True), ([LONG, SHORT], True), ([SHORT, LONG], True),
-                                            ([LONG, LONG], False)])
-def test_table_spot_keeps_a_long_blocks_reach_clear_of_short_blocks(world, types, widened):
-    # o1 goes down beside o0, asked for the spot nearest a point beside o0 along y: where
-    # either block is short, the spot keeps LONG_REACH more clear along y (a long block put
-    # on the short one later reaches that far past it); two long blocks keep the margin alone
+@pytest.mark.parametrize("types,shorts", [([SHORT, SHORT], 2), ([LONG, SHORT], 1), ([SHORT, LONG], 1),
+                                           ([LONG, LONG], 0)])
+def test_table_spot_keeps_a_long_blocks_reach_clear_of_short_blocks(world, types, shorts):
+    # o1 goes down beside o0, asked for the spot nearest a point beside o0 along y: for each
+    # short block of the two, the spot keeps LONG_REACH more clear along y (a long block put
+    # on a short one later reaches that far past it: on two short neighbours, two long blocks
+    # would otherwise meet); two long blocks keep the margin alone
     world.place(types, [(0.7, 0.0, Z + 0.025), (0.7, 0.5, Z + 0.025)])
     world.settle()
     lo, hi = predicates.aabbs(world.observe())
     half_sum_y = 0.5 * ((hi[0, 1] - lo[0, 1]) + (hi[1, 1] - lo[1, 1]))
-    # asked for a spot at half the extra clearance: the nearest free one is further out along y
-    origin_y = half_sum_y + (TABLE_MARGIN + 0.5 * LONG_REACH if widened else 0.0)
+    # asked for a spot just short of the clearance along y: the nearest free one is a little
+    # further out along y (sideways along x it would be the width of both blocks away)
+    want = TABLE_MARGIN + shorts * LONG_REACH
+    origin_y = half_sum_y + want - 0.005
     x, y = world.free_table_spot(1, origin=(0.7, origin_y))
     gap_y = abs(y) - half_sum_y
     assert abs(x - 0.7) < TABLE_GRID + 1e-9  # straight out along y, the nearest way clear
-    want = TABLE_MARGIN + (LONG_REACH if widened else 0.0)
     assert want - 1e-6 <= gap_y <= want + TABLE_GRID + 1e-6
 
 
