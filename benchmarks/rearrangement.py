@@ -77,12 +77,19 @@ def problem(family: str, n: int, index: int, attempt: int = 0):
     return seed, scene, None, seed + 500  # a goal scene, built in the goal world
 
 
-def _goal_scene(world, family: str, scene, goal_seed: int):
+def drawn_problem(goal_world, family: str, n: int, index: int, attempt: int = 0):
+    """-> (start Scene, Goal, seed) of `problem`, a goal scene built in `goal_world`: what
+    planning.episode.run_drawn runs, drawn again with attempt 1, 2, ... while the goal cannot stand."""
+    from planning import goals
     from planning.episode import piles_goal_scene, random_actions_goal_scene
 
-    if family == "stacked-piles":
-        return piles_goal_scene(world, scene, goal_seed)
-    return random_actions_goal_scene(world, scene, int(family.removeprefix("random-k")), goal_seed)
+    seed, scene, goal, goal_seed = problem(family, n, index, attempt)
+    if goal is None and family == "stacked-piles":
+        goal = goals.Goal(scene=piles_goal_scene(goal_world, scene, goal_seed))
+    elif goal is None:
+        goal = goals.Goal(scene=random_actions_goal_scene(goal_world, scene, int(family.removeprefix("random-k")),
+                                                          goal_seed))
+    return scene, goal, seed
 
 
 _WORKER = {}
@@ -99,7 +106,6 @@ def _init_worker(learned_paths, options, learned=None):
 
 def _run(task):
     from perception.world import TabletopWorld
-    from planning import goals
     from planning.episode import run_drawn
 
     family, n, index, domain = task
@@ -108,14 +114,8 @@ def _run(task):
     # state across resets (contact caches, solver warm starts), so reused worlds made a row
     # depend on which problems its worker had run before it
     with TabletopWorld() as goal_world, TabletopWorld() as world:
-        def draw(attempt):
-            seed, scene, goal, goal_seed = problem(family, n, index, attempt)
-            if goal is None:
-                goal = goals.Goal(scene=_goal_scene(goal_world, family, scene, goal_seed))
-            return scene, goal, seed
-
-        row = run_drawn(draw, (goal_world, world), domain, w["learned"] if domain == "learned" else None,
-                        **w["options"])
+        row = run_drawn(lambda attempt: drawn_problem(goal_world, family, n, index, attempt), (goal_world, world),
+                        domain, w["learned"] if domain == "learned" else None, **w["options"])
     row.update(family=family, index=index)
     return row
 

@@ -91,40 +91,32 @@ def _main(argv) -> int:
         learned = load_learned(cfg.run, cfg.domain)
         if learned is None:
             return 2
-    from benchmarks.rearrangement import _goal_scene, problem
+    from benchmarks.common import git_head
+    from benchmarks.rearrangement import drawn_problem
     from perception.world import TabletopWorld
-    from planning import execute, goals
-    from planning.episode import GOAL_DRAWS, goal_features
-    from planning.learned import LearnedAdapter
+    from planning.episode import run_drawn
 
+    drawn = {}  # the problem as last drawn (a goal that cannot stand is drawn again)
+    seen = []  # the judge's verdict and the resting differences: at the start, then after every step
+
+    def draw(attempt):
+        drawn["scene"], drawn["goal"], seed = drawn_problem(goal_world, cfg.family, cfg.objects, cfg.index, attempt)
+        seen.clear()
+        return drawn["scene"], drawn["goal"], seed
+
+    def on_step(world, goal_features) -> None:
+        f = world.observe()
+        seen.append({"reached": bool(drawn["goal"].reached(f, goal_features)), **resting_differences(f, goal_features)})
+
+    domain = "reference" if cfg.reference else "learned"
     with TabletopWorld() as goal_world, TabletopWorld() as world:
-        for attempt in range(GOAL_DRAWS):  # as planning.episode.run_drawn draws it
-            seed, scene, goal, goal_seed = problem(cfg.family, cfg.objects, cfg.index, attempt)
-            try:
-                if goal is None:
-                    goal = goals.Goal(scene=_goal_scene(goal_world, cfg.family, scene, goal_seed))
-                target = goal_features(goal_world, scene, goal, seed)
-                break
-            except goals.GoalError:
-                if attempt == GOAL_DRAWS - 1:
-                    raise
-        world.place(scene.types, scene.positions, scene.orientations)
-        world.settle()
-        adapter = (execute.ReferenceAdapter(goal, target) if cfg.reference
-                   else LearnedAdapter(learned[0], learned[1], target, goal))
-        types = ["long" if t else "short" for t in scene.types]
-        from benchmarks.common import git_head
-
-        print(f"{cfg.family}, {cfg.objects} objects, problem {cfg.index} (seed {seed}, draw {attempt}); "
-              f"{'reference' if cfg.reference else 'learned'} domain; types {' '.join(types)}; code {git_head()}")
-        print("differences from the goal at the start:", resting_differences(world.observe(), target))
-        after = []
-
-        def on_step(w) -> None:
-            f = w.observe()
-            after.append({"reached": bool(goal.reached(f, target)), **resting_differences(f, target)})
-
-        report = execute.run(world, adapter, goal, target, on_step=on_step)
+        row = run_drawn(draw, (goal_world, world), domain, learned, on_step=on_step, with_report=True)
+    report = row.pop("report")
+    types = ["long" if t else "short" for t in drawn["scene"].types]
+    print(f"{cfg.family}, {cfg.objects} objects, problem {cfg.index} (seed {row['seed']}, draw {row['attempt']}); "
+          f"{domain} domain; types {' '.join(types)}; code {git_head()}")
+    start, after = seen[0], seen[1:]
+    print("differences from the goal at the start:", {k: v for k, v in start.items() if k != "reached"})
     steps = [{**asdict(s), **a} for s, a in zip(report.steps, after)]
     for k, s in enumerate(steps, 1):
         diff = {key: s[key] for key in ("extra_on", "missing_on", "on_table_differs") if s[key]}
@@ -136,7 +128,7 @@ def _main(argv) -> int:
     print(f"outcome: {report.status}; physical success {report.success}, symbolic {report.symbolic_success}; "
           f"{report.replans} replans" + (f"; {report.message}" if report.message else ""))
     if cfg.out:
-        write_json(cfg.out, {"config": asdict(cfg), "seed": seed, "draw": attempt, "types": types,
+        write_json(cfg.out, {"config": asdict(cfg), "seed": row["seed"], "draw": row["attempt"], "types": types,
                              "steps": steps, "report": report.to_json()})
     return 0
 

@@ -115,11 +115,15 @@ def run_problem(worlds, domain: str, scene: goals.Scene, goal: goals.Goal, seed:
                 planner: str = "fast-downward", timeout: float = 30.0, goal_mode: str = "adjacent",
                 actions: str = "reliable-first", monitor: str = execute.DEFAULT_MONITOR,
                 max_replans: int = execute.MAX_REPLANS, obs_noise: float = 0.0,
-                failure_memory: str = "context", reliability_floor: float | None = None) -> dict:
+                failure_memory: str = "context", reliability_floor: float | None = None,
+                on_step=None, with_report: bool = False) -> dict:
     """Plan and execute one problem in `domain` ("learned": `learned` = (model, operators),
     or "reference"); `worlds` = (goal world, execution world), reused across problems;
     `obs_noise` (m): noise on what the domain observes (planning.execute.run);
-    `reliability_floor`: planning.learned's (None: RELIABILITY_FLOOR)."""
+    `reliability_floor`: planning.learned's (None: RELIABILITY_FLOOR). `on_step(world,
+    goal features)`: called once the start has settled and after every executed step;
+    `with_report`: the row also holds the run's planning.execute.ExecutionReport ("report",
+    not JSON)."""
     goal_world, world = worlds
     target = goal_features(goal_world, scene, goal, seed)
     world.place(scene.types, scene.positions, scene.orientations)
@@ -132,12 +136,15 @@ def run_problem(worlds, domain: str, scene: goals.Scene, goal: goals.Goal, seed:
 
         floor = RELIABILITY_FLOOR if reliability_floor is None else reliability_floor
         adapter = LearnedAdapter(learned[0], learned[1], target, goal, goal_mode, actions, floor)
+    if on_step is not None:
+        on_step(world, target)
     start = time.perf_counter()
     report = execute.run(world, adapter, goal, target, planner, timeout, max_replans=max_replans,
-                         monitor=monitor, obs_noise=obs_noise, noise_seed=seed, failure_memory=failure_memory)
+                         monitor=monitor, obs_noise=obs_noise, noise_seed=seed, failure_memory=failure_memory,
+                         on_step=None if on_step is None else lambda w: on_step(w, target))
     final = world.observe()
     distances = goal.distances(final, target)
-    return {
+    return ({"report": report} if with_report else {}) | {
         "domain": domain, "objects": len(scene.types), "seed": seed,
         "goal": [list(t) for t in goal.towers] if goal.towers else "scene",
         "status": report.status, "success": bool(report.success),
