@@ -192,7 +192,7 @@ PROG = "benchmarks.rearrangement"
 
 
 def parse_args(argv=None):
-    from planning.execute import DEFAULT_MONITOR, FAILURE_MEMORIES, MAX_REPLANS, MONITORS
+    from planning.execute import DEFAULT_FAILURE_MEMORY, DEFAULT_MONITOR, FAILURE_MEMORIES, MAX_REPLANS, MONITORS
     from planning.learned import DEFAULT_ACTIONS, RELIABILITY_FLOOR
 
     p = Parser(prog=PROG, description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -218,7 +218,7 @@ def parse_args(argv=None):
                    help=f"replanning rounds per problem (planning.solve's default: {MAX_REPLANS})")
     p.add_argument("--monitor", default=DEFAULT_MONITOR, choices=MONITORS,
                    help="when a mismatch makes the loop replan (planning.execute.run)")
-    p.add_argument("--failure-memory", default="context", choices=FAILURE_MEMORIES,
+    p.add_argument("--failure-memory", default=DEFAULT_FAILURE_MEMORY, choices=FAILURE_MEMORIES,
                    help="what a step whose outcome broke the plan is banned by (planning.execute.run)")
     parallel.add_options(p)
     p.add_argument("--quick", action="store_true", help="a few 3-object problems (the default test run)")

@@ -115,7 +115,7 @@ def run_problem(worlds, domain: str, scene: goals.Scene, goal: goals.Goal, seed:
                 planner: str = "fast-downward", timeout: float = 30.0, goal_mode: str = "adjacent",
                 actions: str = "reliable-first", monitor: str = execute.DEFAULT_MONITOR,
                 max_replans: int = execute.MAX_REPLANS, obs_noise: float = 0.0,
-                failure_memory: str = "context", reliability_floor: float | None = None,
+                failure_memory: str = execute.DEFAULT_FAILURE_MEMORY, reliability_floor: float | None = None,
                 on_step=None, with_report: bool = False) -> dict:
     """Plan and execute one problem in `domain` ("learned": `learned` = (model, operators),
     or "reference"); `worlds` = (goal world, execution world), reused across problems;

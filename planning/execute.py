@@ -34,7 +34,7 @@ every block rests as in the goal scene). A table placement that finds no free sp
 (`perception.world.TableFullError`) ends the run, not reached, and so does a block of the
 goal that has left the table (`blocks_off_table`: the world moves no block on the floor).
 
-Failure memory (`failure_memory="context"`, the default): a step whose outcome broke the plan
+Failure memory (`failure_memory="predicted"`, the default): a step whose outcome broke the plan
 (the rest of it no longer reaches the goal from what was observed) is banned from every later
 plan in every state in which the atoms naming its objects are as they were when it failed
 (`planner.local_context`, a precondition added by `planner.forbid`); when the same ground
@@ -45,6 +45,15 @@ operators are deterministic and so, nearly, is the physics: without a memory, re
 would repeat the same plan and the same failure; banning a step only from the very state it
 failed in (`"state"`) still let the planner walk back into it from a neighbouring state (e.g.
 a release onto a block that something still stands on, tried again after a put-down).
+With `"predicted"` the step is also banned in the context the plan predicted for it (the atoms
+naming its objects in the domain's own successor state before it), narrowed the same way on
+each failure, apart from the observed one: after a step that went otherwise while the plan
+still applied (the `"next"` monitor goes on), the state observed before the breaking step is
+not the one the planner plans through, and a ban in the observed context alone let the next
+plan from a like scene walk into the same step where it predicts it (a traced 8-block pile:
+the same seven-step plan eight times). `"context"` (the default before) bans in the observed
+context alone. On 200 validation problems `"predicted"` reached 185, `"context"` 181 (6
+gained, 2 lost; docs/results/rearrangement.md).
 `"repeats"` bans as `"context"` does, and where a plan repeats a failed attempt (the same
 plan from the same observed atoms) also, each in its context, the steps of that attempt whose
 outcome was not the predicted one (before the step that broke it, the plan still applying):
@@ -69,14 +78,16 @@ from planning.planner import (forbid, local_context, plan, plan_applies, plan_re
 
 MONITORS = ("plan", "state", "steps", "next")
 DEFAULT_MONITOR = "next"
-# what a step whose outcome broke the plan is banned by: "context" (default) in every state in
-# which the atoms naming its objects are as they were, anywhere in later plans; "state": only
+# what a step whose outcome broke the plan is banned by: "context" in every state in which the
+# atoms naming its objects are as they were, anywhere in later plans; "predicted" (the default):
+# that, and in every state in which they are as the plan predicted them before it; "state": only
 # as the first step from the same observed state; "none": nothing is remembered
 # "own": as "context", but only a step whose outcome on its own objects (the atoms naming
 # nothing else) differed from the prediction; one that did what it should, and broke the plan
 # only through how the moved block now stands to the others, is not banned; "repeats": as
 # "context", and a plan that repeats a failed attempt bans that attempt's steps that went otherwise
-FAILURE_MEMORIES = ("context", "state", "none", "own", "repeats")
+FAILURE_MEMORIES = ("context", "state", "none", "own", "repeats", "predicted")
+DEFAULT_FAILURE_MEMORY = "predicted"
 # replanning rounds after a step broke the plan: with the failure memory each round rules out
 # what failed, so a few more rounds than a planner without one would need
 MAX_REPLANS = 8
@@ -151,7 +162,7 @@ def plan_preferred(adapter, features, planner: str = "fast-downward", timeout: f
 def run(world: TabletopWorld, adapter, goal, goal_features: np.ndarray | None = None,
         planner: str = "fast-downward", timeout: float = 30.0, max_replans: int = MAX_REPLANS,
         max_steps: int | None = None, on_step=None, monitor: str = DEFAULT_MONITOR, obs_noise: float = 0.0,
-        noise_seed: int = 0, failure_memory: str = "context") -> ExecutionReport:
+        noise_seed: int = 0, failure_memory: str = DEFAULT_FAILURE_MEMORY) -> ExecutionReport:
     """Plan from the world's current scene to the goal, execute, monitor and replan.
 
     `goal`: a `planning.goals.Goal` (or towers, as index tuples); `goal_features`: the
@@ -186,17 +197,20 @@ def run(world: TabletopWorld, adapter, goal, goal_features: np.ndarray | None = 
     # (name, args) of a step whose outcome broke the plan -> the atoms naming its objects that
     # were the same every time it did (the first failure's local context, narrowed by each next one)
     in_context: dict[tuple, dict] = {}
+    # with "predicted": the same, for the context the plan predicted the step to run in
+    in_predicted: dict[tuple, dict] = {}
     # (observed atoms at a plan's start, the plan) of an attempt that failed -> the steps of it
     # whose outcome differed from the prediction: (step, problem, atoms before it, its objects)
     failed_attempts: dict[tuple, list] = {}
 
-    def ban(key, ctx):  # a step banned in `ctx`; banned again, only where both contexts agree
-        seen = in_context.get(key)
-        in_context[key] = ctx if seen is None else {a: v for a, v in seen.items() if ctx.get(a) == v}
+    def ban(key, ctx, where=in_context):  # a step banned in `ctx`; banned again, only where both contexts agree
+        seen = where.get(key)
+        where[key] = ctx if seen is None else {a: v for a, v in seen.items() if ctx.get(a) == v}
 
     def plan_around_failures():
-        if failure_memory in ("context", "own", "repeats"):
-            banned = sorted((name, args, tuple(sorted(ctx.items()))) for (name, args), ctx in in_context.items())
+        if failure_memory in ("context", "own", "repeats", "predicted"):
+            banned = sorted({(name, args, tuple(sorted(ctx.items())))
+                             for memory in (in_context, in_predicted) for (name, args), ctx in memory.items()})
         else:
             banned = sorted(failed.get(frozenset(adapter.atoms(features)), ()))
         problem, result, seconds, fallback = plan_preferred(adapter, features, planner, timeout, banned)
@@ -235,6 +249,7 @@ def run(world: TabletopWorld, adapter, goal, goal_features: np.ndarray | None = 
             break
         exec_start = exec_start or time.perf_counter()
         mismatch = table_full = blocks_lost = False
+        plan_start = frozenset(adapter.atoms(features))  # the state the plan's predictions start from
         went_otherwise = []  # the steps whose outcome was not the predicted one (failed_attempts)
         for k, step in enumerate(result.actions):
             if executed >= max_steps:
@@ -285,9 +300,12 @@ def run(world: TabletopWorld, adapter, goal, goal_features: np.ndarray | None = 
                 key = (step[0], tuple(step[1]))
                 if failure_memory == "state":
                     failed.setdefault(before, set()).add(key)
-                elif failure_memory in ("context", "repeats") or (
+                elif failure_memory in ("context", "repeats", "predicted") or (
                         failure_memory == "own" and own_outcome_differed(step, observed, predicted)):
                     ban(key, dict(local_context(problem, set(before), step[1])))
+                if failure_memory == "predicted":  # and where the planner will look for it
+                    expected = predictions[k - 1] if k > 0 else plan_start
+                    ban(key, dict(local_context(problem, set(expected), step[1])), in_predicted)
                 mismatch = True
                 break
         else:  # every step ran and the goal does not hold (it would have stopped there): with

@@ -70,7 +70,9 @@ class SolveConfig:
     # its next step does not apply or it ends short of the observed goal ("next",
     # planning.execute.DEFAULT_MONITOR; tests check they agree)
     monitor: str = "next"
-    failure_memory: str = "context"  # how a failed step is banned on replanning (planning.execute.FAILURE_MEMORIES)
+    # how a failed step is banned on replanning (planning.execute.FAILURE_MEMORIES; the default
+    # is planning.execute.DEFAULT_FAILURE_MEMORY, tests check they agree)
+    failure_memory: str = "predicted"
     fidelity: str = "fast"  # the execution world's fidelity (perception.world.FIDELITIES)
     render: bool = False  # write PNGs of the initial, goal and final scenes and a GIF
     gui: bool = False  # watch the execution in pybullet's GUI, paced to real time (needs a display)

@@ -270,3 +270,40 @@ def test_a_plan_that_repeats_a_failed_attempt_bans_the_steps_that_went_otherwise
         assert seen[2] == [("first", ("o0",), context), ("second", ("o0",), context)] and len(seen) == 3
     else:
         assert len(seen) == 2
+
+
+class ThreeStateAdapter(StepAdapter):
+    """Symbols 'start', then 'seen-1', 'seen-2' after one and two actions: each step goes otherwise
+    than the plan predicts ('said-1', 'said-2')."""
+
+    def atoms(self, features):
+        return [{"start"}, {"seen-1"}, {"seen-2"}][min(int(features[0, 0]), 2)]
+
+    def goal_holds(self, atoms):
+        return False
+
+
+@pytest.mark.parametrize("memory", ["predicted", "context"])
+def test_a_step_that_broke_the_plan_is_banned_where_the_plan_predicted_it_too(monkeypatch, memory):
+    """The first step goes otherwise and the plan goes on (the next step applies); the second
+    step breaks it. "predicted" bans the second step both in the context observed before it
+    and in the one the plan predicted there (where the next plan would meet it again);
+    "context" in the observed one alone."""
+    plan = PlanResult("solved", actions=[("first", ("o0",)), ("second", ("o0",)), ("third", ("o0",))])
+    seen = []
+
+    def plan_preferred(adapter, features, planner, timeout, banned=()):
+        seen.append(list(banned))
+        return None, plan, 0.1, 0
+
+    monkeypatch.setattr(execute, "plan_preferred", plan_preferred)
+    monkeypatch.setattr(execute, "predicted_trajectory", lambda problem, actions: [{"said-1"}, {"said-2"}, {"goal"}])
+    monkeypatch.setattr(execute, "plan_applies", lambda problem, steps: steps[0][0] != "third")
+    # the context of a step: every atom of the state it ran in, true
+    monkeypatch.setattr(execute, "local_context", lambda problem, atoms, args: tuple((a, True) for a in sorted(atoms)))
+    monkeypatch.setattr(Goal, "reached", lambda self, features, goal_features=None: False)
+    report = execute.run(CountingWorld(), ThreeStateAdapter(), Goal(towers=((0,),)), monitor="next",
+                         failure_memory=memory, max_replans=1)
+    assert report.replans == 1 and seen[0] == []
+    observed, predicted = ("second", ("o0",), (("seen-1", True),)), ("second", ("o0",), (("said-1", True),))
+    assert seen[1] == ([predicted, observed] if memory == "predicted" else [observed])

@@ -212,10 +212,11 @@ def test_ctrl_c_exits_130_and_leaves_no_partial_outputs(tmp_path, capsys, monkey
 
 
 def test_solve_replans_as_often_and_monitors_as_execute_by_default():
-    from planning.execute import DEFAULT_MONITOR, MAX_REPLANS
+    from planning.execute import DEFAULT_FAILURE_MEMORY, DEFAULT_MONITOR, MAX_REPLANS
     from planning.suite import SuiteConfig
 
     assert solve.SolveConfig.__dataclass_fields__["max_replans"].default == MAX_REPLANS
+    assert solve.SolveConfig.__dataclass_fields__["failure_memory"].default == DEFAULT_FAILURE_MEMORY
     assert solve.SolveConfig.__dataclass_fields__["monitor"].default == DEFAULT_MONITOR
     assert SuiteConfig.__dataclass_fields__["monitor"].default == DEFAULT_MONITOR
     from planning.learned import RELIABILITY_FLOOR
