@@ -52,13 +52,12 @@ still applied (the `"next"` monitor goes on), the state observed before the brea
 not the one the planner plans through, and a ban in the observed context alone let the next
 plan from a like scene walk into the same step where it predicts it (a traced 8-block pile:
 the same seven-step plan eight times). `"context"` (the default before) bans in the observed
-context alone. On 200 validation problems `"predicted"` reached 185, `"context"` 181 (6
-gained, 2 lost; docs/results/rearrangement.md).
+context alone; validation problems chose `"predicted"` (docs/results/rearrangement.md).
 `"repeats"` bans as `"context"` does, and where a plan repeats a failed attempt (the same
 plan from the same observed atoms) also, each in its context, the steps of that attempt whose
 outcome was not the predicted one (before the step that broke it, the plan still applying):
-the step banned before may look allowed where the plan predicts it. On validation problems it
-changed 11 of 100 outcomes for one more reached (docs/results/rearrangement.md): an option.
+the step banned before may look allowed where the plan predicts it; an option, as validation
+problems changed both ways under it (docs/results/rearrangement.md).
 `"own"` bans as `"context"` does, but only a step whose outcome on its own objects (the atoms
 that name nothing else) differed from the prediction: a step that did what it should and broke
 the plan only through how the moved block now stands to the others is not to blame.
