@@ -248,7 +248,6 @@ def run(world: TabletopWorld, adapter, goal, goal_features: np.ndarray | None = 
             break
         exec_start = exec_start or time.perf_counter()
         mismatch = table_full = blocks_lost = False
-        plan_start = frozenset(adapter.atoms(features))  # the state the plan's predictions start from
         went_otherwise = []  # the steps whose outcome was not the predicted one (failed_attempts)
         for k, step in enumerate(result.actions):
             if executed >= max_steps:
@@ -303,7 +302,7 @@ def run(world: TabletopWorld, adapter, goal, goal_features: np.ndarray | None = 
                         failure_memory == "own" and own_outcome_differed(step, observed, predicted)):
                     ban(key, dict(local_context(problem, set(before), step[1])))
                 if failure_memory == "predicted":  # and where the planner will look for it
-                    expected = predictions[k - 1] if k > 0 else plan_start
+                    expected = predictions[k - 1] if k > 0 else before  # the first step: as observed
                     ban(key, dict(local_context(problem, set(expected), step[1])), in_predicted)
                 mismatch = True
                 break
