@@ -20,7 +20,7 @@ import torch
 
 from common.cli import atomic_file
 
-from .models import EffectModel, build_model, config_dict
+from .models import EffectModel, build_model, check_pair_reading, config_dict
 
 
 class CheckpointError(ValueError):
@@ -83,6 +83,19 @@ def load_model(path, expect_kind: str | None = None):
     model.eval()
     meta = {k: v for k, v in ckpt.items() if k not in ("model", "optimizer", "generator")}
     return model, meta
+
+
+def set_pair_reading(model, reading: str) -> None:
+    """Read the relation heads' pairs `reading` ("absolute" or "lowered", learning.models) from now
+    on; the weights, and so the fingerprint, stay as they are. ValueError where the model has no
+    such reading."""
+    from dataclasses import replace
+
+    if reading == "absolute" and not hasattr(model.config, "pair_reading"):
+        return  # every model reads pairs where they stand
+    config = replace(model.config, pair_reading=reading)
+    check_pair_reading(config)
+    model.config = config
 
 
 def fingerprint(model) -> str:

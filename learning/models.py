@@ -48,6 +48,7 @@ from .transition import SymbolTransition
 
 KINDS = ("relational", "deepsym", "attentive")
 RELATIONS = ("dot", "pairwise", "pairwise-relative")
+PAIR_READINGS = ("absolute", "lowered")
 # the pair MLP of "pairwise-relative" sees each object's type and orientation and their offset,
 # not where the pair stands: (type_i, quat_i, type_j, quat_j, pos_j - pos_i)
 RELATIVE_PAIR_FEATURES = 2 * (2 + 4) + 3
@@ -78,6 +79,11 @@ class RelationalConfig(ModelConfig):
                                    # the same wherever (and however high) the pair stands (ours)
     transition: bool = False       # a symbolic transition head for --symbolic-weight (ours;
                                    # learning.transition); training only, symbols unchanged
+    pair_reading: str = "absolute"  # "pairwise" only: "absolute" reads each pair where it stands;
+                                   # "lowered" reads it with both objects lowered by the lower
+                                   # one's height, as if the pair stood on the table (ours; an
+                                   # inference choice for scenes taller than the training data's,
+                                   # recorded by symbolic.extract in the domain it is used with)
 
 
 @dataclass
@@ -175,12 +181,25 @@ class EffectModel(nn.Module):
         raise NotImplementedError
 
 
+def check_pair_reading(config) -> None:
+    """ValueError unless config.pair_reading is known and, when "lowered", the relation is
+    "pairwise" in the "state" frame (where feature 4 is the height above the table)."""
+    reading = getattr(config, "pair_reading", "absolute")
+    if reading not in PAIR_READINGS:
+        raise ValueError(f"unknown pair reading {reading!r}; expected one of {PAIR_READINGS}")
+    if reading == "lowered" and (getattr(config, "relation", None) != "pairwise"
+                                 or config.frame != "state"):
+        raise ValueError("the 'lowered' pair reading needs a relational model with "
+                         "--relation pairwise in the state frame")
+
+
 class RelationalDeepSym(EffectModel):
     def __init__(self, config: RelationalConfig):
         super().__init__(config)
         c = config
         if c.relation not in RELATIONS:
             raise ValueError(f"unknown relation {c.relation!r}; expected one of {RELATIONS}")
+        check_pair_reading(c)
         self.encoder = mlp(IN_FEATURES, c.hidden, c.layers, c.n_bits)
         if c.relation == "dot":
             self.attention = mlp(IN_FEATURES, c.hidden, c.layers, 2 * c.n_heads * c.d_qk)
@@ -200,6 +219,11 @@ class RelationalDeepSym(EffectModel):
         if c.relation == "pairwise":
             xi = x[:, :, None, :].expand(B, N, N, x.shape[-1])  # (B, N, N, 9) row object i
             xj = x[:, None, :, :].expand(B, N, N, x.shape[-1])  # (B, N, N, 9) column object j
+            if c.pair_reading == "lowered":  # the pair's lower object at the table's height
+                low = torch.minimum(xi[..., 4], xj[..., 4])[..., None]  # (B, N, N, 1)
+                drop = torch.zeros_like(xi)
+                drop[..., 4:5] = low
+                xi, xj = xi - drop, xj - drop  # the offset xj - xi is unchanged
             rel = self.pair(torch.cat([xi, xj, xj - xi], dim=-1))  # (B, N, N, H)
             return self.encoder(x), rel.permute(0, 3, 1, 2)  # (B, N, n_bits), (B, H, N, N)
         if c.relation == "pairwise-relative":

@@ -185,6 +185,9 @@ def load_learned(cfg: SolveConfig):
     if recorded is not None and recorded != mine:  # domains extracted before fingerprints pass
         raise ValueError(f"{ops_path} was extracted from another model (weights {recorded}; "
                          f"{model_path} has {mine}): give the model the domain was extracted from")
+    from learning.checkpoint import set_pair_reading
+
+    set_pair_reading(model, ops.stats.get("pair_reading", "absolute"))  # as the domain was extracted
     return model, ops
 
 

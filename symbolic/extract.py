@@ -56,6 +56,8 @@ class ExtractConfig:
     reliability_depth: int = 0
     reliability_min_support: int = 50
     holdout: float = 0.1      # share of transitions kept out of learning to measure exact match
+    pair_reading: str = "absolute"  # how the relation heads read a pair (learning.models); recorded
+                              # in the domain, so that planning reads scenes the same way
     batch_size: int = 4096
     seed: int = 0
     progress: bool = True
@@ -75,13 +77,13 @@ EncodeFn = Callable[[np.ndarray, np.ndarray, np.ndarray], tuple]
 # ------------------------------------------------------------------------------------------
 # Model- and data-dependent part
 # ------------------------------------------------------------------------------------------
-def load_encoder(run_dir: str | Path) -> EncodeFn:
+def load_encoder(run_dir: str | Path, pair_reading: str = "absolute") -> EncodeFn:
     """``encode_fn(features, mask, action) -> (bits, rel)`` from the checkpoint RUN/model.pt."""
     path = Path(run_dir) / "model.pt"
     if not path.is_file():
         raise ExtractError(f"{run_dir}: no checkpoint (expected {path})")
     try:
-        from learning.checkpoint import load_model
+        from learning.checkpoint import load_model, set_pair_reading
         from learning.symbols import encode
     except ImportError as e:
         raise ExtractError(f"cannot import the model code ({e})") from None
@@ -89,12 +91,17 @@ def load_encoder(run_dir: str | Path) -> EncodeFn:
         model, _meta = load_model(path)
     except ValueError as e:  # CheckpointError: one line naming the file
         raise ExtractError(str(e)) from None
+    try:
+        set_pair_reading(model, pair_reading)
+    except ValueError as e:
+        raise ExtractError(f"{run_dir}: {e}") from None
     from learning.checkpoint import fingerprint
 
     def encode_fn(features, mask, action):
         return encode(model, features, mask, action)
 
     encode_fn.fingerprint = fingerprint(model)  # recorded in the domain (operators.json stats)
+    encode_fn.pair_reading = pair_reading
     return encode_fn
 
 
@@ -198,7 +205,7 @@ def report_markdown(cfg: ExtractConfig, ds: SymbolicDataset, ops: OperatorSet,
 
 def run(cfg: ExtractConfig) -> dict:
     t0 = time.perf_counter()
-    encode_fn = load_encoder(cfg.run)
+    encode_fn = load_encoder(cfg.run, cfg.pair_reading)
     data = load_transitions(cfg.data)
     try:
         ds = binarise(encode_fn, data["obj_pre"], data["obj_post"], data["action"], data["mask"],
@@ -231,6 +238,8 @@ def run(cfg: ExtractConfig) -> dict:
                            f"transitions)", code=NO_PLAN)
     if getattr(encode_fn, "fingerprint", None):
         ops = replace(ops, stats={**ops.stats, "model_fingerprint": encode_fn.fingerprint})
+    if getattr(encode_fn, "pair_reading", "absolute") != "absolute":  # older domains: absolute
+        ops = replace(ops, stats={**ops.stats, "pair_reading": encode_fn.pair_reading})
     heldout = None if test is None else exact_match(ops, test)
     if heldout is not None:
         ops = replace(ops, stats={**ops.stats, "heldout_exact_match": heldout,
@@ -278,6 +287,9 @@ def parse_args(argv=None) -> ExtractConfig:
     p.add_argument("--reliability-min-support", type=int, default=d.reliability_min_support,
                    help="min transitions per reliability leaf")
     p.add_argument("--holdout", type=float, default=d.holdout)
+    p.add_argument("--pair-reading", choices=("absolute", "lowered"), default=d.pair_reading,
+                   help="relation heads read each pair where it stands (absolute) or lowered to the "
+                        "table (lowered; pairwise relational models); planning reads scenes the same way")
     p.add_argument("--batch-size", type=int, default=d.batch_size)
     p.add_argument("--seed", type=int, default=d.seed)
     p.add_argument("--no-progress", action="store_true")
@@ -322,7 +334,7 @@ def parse_args(argv=None) -> ExtractConfig:
                          exists_negated_features=a.exists_negated_features,
                          others_in_class=a.others_in_class, reliability_depth=a.reliability_depth,
                          reliability_min_support=a.reliability_min_support, holdout=a.holdout,
-                         batch_size=a.batch_size, seed=a.seed, progress=not a.no_progress)
+                         pair_reading=a.pair_reading, batch_size=a.batch_size, seed=a.seed, progress=not a.no_progress)
 
 
 OUTPUTS = ("symbols.npz", "operators.json", "domain.pddl", "domain_prob.pddl", "report.md", "config.json")

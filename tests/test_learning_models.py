@@ -4,7 +4,7 @@ import pytest
 import torch
 
 from learning import checkpoint, data as dataio
-from learning.features import STATE_ORIGIN_XY, action_rows, object_inputs
+from learning.features import HALF_BLOCK, STATE_ORIGIN_XY, action_rows, object_inputs
 from learning.metrics import chains, masked_mse, sequence_errors
 from learning.models import KINDS, build_model, gumbel_sigmoid, init_weights, make_config
 from learning.symbols import bits_to_codes, encode
@@ -95,6 +95,33 @@ def test_relative_pair_heads_read_a_pair_the_same_wherever_it_stands():
     moved[:, 1, 2:5] += torch.tensor([0.0, 0.0, 0.05])  # the offset itself still counts
     logits = model.symbol_logits(moved, mask, torch.zeros(4, 4, dtype=torch.long))[1]
     assert not torch.allclose(logits, model.symbol_logits(obj, mask, torch.zeros(4, 4, dtype=torch.long))[1])
+
+
+def test_lowered_pair_reading_reads_a_pair_raised_together_as_on_the_table():
+    """pair_reading="lowered": raising both objects of a pair by the same height leaves their
+    relations as they were; the pair's own offset still counts; the absolute reading, the
+    trained one, is the default; a model without pair heads refuses the lowered reading."""
+    model = _model("relational", relation="pairwise", ground_z=0.0)
+    assert model.config.pair_reading == "absolute"
+    obj, mask, _ = random_batch(B=6, N=3, seed=11)
+    mask[:] = True
+    obj[:, :, 4] = HALF_BLOCK + torch.tensor([0.0, 0.06, 0.3])  # on the table, one up, higher
+    action = torch.zeros(6, 4, dtype=torch.long)
+    absolute = model.symbol_logits(obj, mask, action)[1]
+    checkpoint.set_pair_reading(model, "lowered")
+    lowered = model.symbol_logits(obj, mask, action)[1]
+    assert torch.allclose(lowered[:, :, 0, 1], absolute[:, :, 0, 1])  # lower block on the table already
+    raised = obj.clone()
+    raised[:, :2, 4] += 0.24  # the pair four levels up
+    high = model.symbol_logits(raised, mask, action)[1]
+    assert torch.allclose(high[:, :, :2, :2], lowered[:, :, :2, :2], atol=1e-6)
+    checkpoint.set_pair_reading(model, "absolute")
+    assert not torch.allclose(model.symbol_logits(raised, mask, action)[1][:, :, :2, :2],
+                              lowered[:, :, :2, :2])
+    with pytest.raises(ValueError, match="lowered"):
+        checkpoint.set_pair_reading(_model("relational"), "lowered")
+    with pytest.raises(ValueError, match="unknown pair reading"):
+        checkpoint.set_pair_reading(model, "sideways")
 
 
 def test_encode_is_deterministic_and_masks_padding():

@@ -145,6 +145,26 @@ def test_extract_that_learns_nothing_keeps_the_earlier_domain(stages, tmp_path, 
     assert _snapshot(out) == before
 
 
+def test_extract_records_the_lowered_pair_reading_and_planning_reads_scenes_so(stages, tmp_path, capsys):
+    """--pair-reading lowered is recorded in the domain and applied to the model planning loads
+    with it; a model without pair heads refuses it in one line, and the domain is not written."""
+    data, run, dom = stages
+    out = tmp_path / "dom_low"
+    assert extract.main(["--run", str(run), "--data", str(data), "--out", str(out), "--min-support", "2",
+                         "--pair-reading", "lowered", "--no-progress"]) == 2
+    _one_line(capsys, "'lowered' pair reading needs")
+    assert not out.exists()
+    pair_run = tmp_path / "pair_run"
+    train.run_argv(["--data", str(data), "--out", str(pair_run), "--relation", "pairwise", *FAST])
+    assert extract.main(["--run", str(pair_run), "--data", str(data), "--out", str(out), "--min-support", "2",
+                         "--pair-reading", "lowered", "--no-progress"]) == 0
+    assert OperatorSet.load(out / "operators.json").stats["pair_reading"] == "lowered"
+    model, _ = solve.load_learned(solve.SolveConfig(run=str(pair_run), domain=str(out)))
+    assert model.config.pair_reading == "lowered"
+    model, _ = solve.load_learned(solve.SolveConfig(run=str(run), domain=str(dom)))
+    assert model.config.pair_reading == "absolute"  # a domain that records none: as trained
+
+
 # ---- learning.train -----------------------------------------------------------------------
 def test_train_refuses_unusable_or_foreign_out(stages, tmp_path, capsys):
     data, run, dom = stages
