@@ -48,7 +48,7 @@ from .transition import SymbolTransition
 
 KINDS = ("relational", "deepsym", "attentive")
 RELATIONS = ("dot", "pairwise", "pairwise-relative")
-PAIR_READINGS = ("absolute", "lowered")
+PAIR_READINGS = ("absolute", "lowered", "capped")
 # the pair MLP of "pairwise-relative" sees each object's type and orientation and their offset,
 # not where the pair stands: (type_i, quat_i, type_j, quat_j, pos_j - pos_i)
 RELATIVE_PAIR_FEATURES = 2 * (2 + 4) + 3
@@ -79,11 +79,14 @@ class RelationalConfig(ModelConfig):
                                    # the same wherever (and however high) the pair stands (ours)
     transition: bool = False       # a symbolic transition head for --symbolic-weight (ours;
                                    # learning.transition); training only, symbols unchanged
-    pair_reading: str = "absolute"  # "pairwise" only: "absolute" reads each pair where it stands;
-                                   # "lowered" reads it with both objects lowered by the lower
-                                   # one's height, as if the pair stood on the table (ours; an
-                                   # inference choice for scenes taller than the training data's,
-                                   # recorded by symbolic.extract in the domain it is used with)
+    pair_reading: str = "absolute"  # "pairwise" only (ours; an inference choice for scenes taller
+                                   # than the training data's, recorded by symbolic.extract in the
+                                   # domain it is used with): "absolute" reads each pair where it
+                                   # stands; "lowered" as if its lower object stood on the table;
+                                   # "capped" lowers only a pair whose lower object stands higher
+                                   # than pair_cap, to that height; r(x, x) is read as x stands
+    pair_cap: float = 0.10         # "capped": the lower object's highest height above the table
+                                   # that the training data holds (two blocks, in towers of four)
 
 
 @dataclass
@@ -182,14 +185,14 @@ class EffectModel(nn.Module):
 
 
 def check_pair_reading(config) -> None:
-    """ValueError unless config.pair_reading is known and, when "lowered", the relation is
+    """ValueError unless config.pair_reading is known and, unless "absolute", the relation is
     "pairwise" in the "state" frame (where feature 4 is the height above the table)."""
     reading = getattr(config, "pair_reading", "absolute")
     if reading not in PAIR_READINGS:
         raise ValueError(f"unknown pair reading {reading!r}; expected one of {PAIR_READINGS}")
-    if reading == "lowered" and (getattr(config, "relation", None) != "pairwise"
-                                 or config.frame != "state"):
-        raise ValueError("the 'lowered' pair reading needs a relational model with "
+    if reading != "absolute" and (getattr(config, "relation", None) != "pairwise"
+                                  or config.frame != "state"):
+        raise ValueError(f"the {reading!r} pair reading needs a relational model with "
                          "--relation pairwise in the state frame")
 
 
@@ -219,8 +222,12 @@ class RelationalDeepSym(EffectModel):
         if c.relation == "pairwise":
             xi = x[:, :, None, :].expand(B, N, N, x.shape[-1])  # (B, N, N, 9) row object i
             xj = x[:, None, :, :].expand(B, N, N, x.shape[-1])  # (B, N, N, 9) column object j
-            if c.pair_reading == "lowered":  # the pair's lower object at the table's height
-                low = torch.minimum(xi[..., 4], xj[..., 4])[..., None]  # (B, N, N, 1)
+            if c.pair_reading != "absolute":  # the pair moved down together
+                low = torch.minimum(xi[..., 4], xj[..., 4])[..., None]  # (B, N, N, 1) lower object's height
+                if c.pair_reading == "capped":
+                    low = (low - c.pair_cap).clamp(min=0.0)
+                low = low * (1 - torch.eye(N, dtype=x.dtype, device=x.device))[..., None]  # an object
+                # with itself is no pair: r(x, x) reads where x stands, as its bits do
                 drop = torch.zeros_like(xi)
                 drop[..., 4:5] = low
                 xi, xj = xi - drop, xj - drop  # the offset xj - xi is unchanged

@@ -187,7 +187,8 @@ def load_learned(cfg: SolveConfig):
                          f"{model_path} has {mine}): give the model the domain was extracted from")
     from learning.checkpoint import set_pair_reading
 
-    set_pair_reading(model, ops.stats.get("pair_reading", "absolute"))  # as the domain was extracted
+    set_pair_reading(model, ops.stats.get("pair_reading", "absolute"),  # as the domain was extracted
+                     ops.stats.get("pair_cap"))
     return model, ops
 
 

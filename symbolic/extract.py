@@ -58,6 +58,7 @@ class ExtractConfig:
     holdout: float = 0.1      # share of transitions kept out of learning to measure exact match
     pair_reading: str = "absolute"  # how the relation heads read a pair (learning.models); recorded
                               # in the domain, so that planning reads scenes the same way
+    pair_cap: float = 0.10    # "capped": the lower object's highest height read as it stands
     batch_size: int = 4096
     seed: int = 0
     progress: bool = True
@@ -77,7 +78,7 @@ EncodeFn = Callable[[np.ndarray, np.ndarray, np.ndarray], tuple]
 # ------------------------------------------------------------------------------------------
 # Model- and data-dependent part
 # ------------------------------------------------------------------------------------------
-def load_encoder(run_dir: str | Path, pair_reading: str = "absolute") -> EncodeFn:
+def load_encoder(run_dir: str | Path, pair_reading: str = "absolute", pair_cap: float = 0.10) -> EncodeFn:
     """``encode_fn(features, mask, action) -> (bits, rel)`` from the checkpoint RUN/model.pt."""
     path = Path(run_dir) / "model.pt"
     if not path.is_file():
@@ -92,7 +93,7 @@ def load_encoder(run_dir: str | Path, pair_reading: str = "absolute") -> EncodeF
     except ValueError as e:  # CheckpointError: one line naming the file
         raise ExtractError(str(e)) from None
     try:
-        set_pair_reading(model, pair_reading)
+        set_pair_reading(model, pair_reading, pair_cap if pair_reading == "capped" else None)
     except ValueError as e:
         raise ExtractError(f"{run_dir}: {e}") from None
     from learning.checkpoint import fingerprint
@@ -101,7 +102,9 @@ def load_encoder(run_dir: str | Path, pair_reading: str = "absolute") -> EncodeF
         return encode(model, features, mask, action)
 
     encode_fn.fingerprint = fingerprint(model)  # recorded in the domain (operators.json stats)
-    encode_fn.pair_reading = pair_reading
+    encode_fn.reading_stats = {"pair_reading": pair_reading} if pair_reading != "absolute" else {}
+    if pair_reading == "capped":
+        encode_fn.reading_stats["pair_cap"] = float(pair_cap)
     return encode_fn
 
 
@@ -205,7 +208,7 @@ def report_markdown(cfg: ExtractConfig, ds: SymbolicDataset, ops: OperatorSet,
 
 def run(cfg: ExtractConfig) -> dict:
     t0 = time.perf_counter()
-    encode_fn = load_encoder(cfg.run, cfg.pair_reading)
+    encode_fn = load_encoder(cfg.run, cfg.pair_reading, cfg.pair_cap)
     data = load_transitions(cfg.data)
     try:
         ds = binarise(encode_fn, data["obj_pre"], data["obj_post"], data["action"], data["mask"],
@@ -238,8 +241,8 @@ def run(cfg: ExtractConfig) -> dict:
                            f"transitions)", code=NO_PLAN)
     if getattr(encode_fn, "fingerprint", None):
         ops = replace(ops, stats={**ops.stats, "model_fingerprint": encode_fn.fingerprint})
-    if getattr(encode_fn, "pair_reading", "absolute") != "absolute":  # older domains: absolute
-        ops = replace(ops, stats={**ops.stats, "pair_reading": encode_fn.pair_reading})
+    if getattr(encode_fn, "reading_stats", None):  # none recorded: absolute (every older domain)
+        ops = replace(ops, stats={**ops.stats, **encode_fn.reading_stats})
     heldout = None if test is None else exact_match(ops, test)
     if heldout is not None:
         ops = replace(ops, stats={**ops.stats, "heldout_exact_match": heldout,
@@ -287,9 +290,12 @@ def parse_args(argv=None) -> ExtractConfig:
     p.add_argument("--reliability-min-support", type=int, default=d.reliability_min_support,
                    help="min transitions per reliability leaf")
     p.add_argument("--holdout", type=float, default=d.holdout)
-    p.add_argument("--pair-reading", choices=("absolute", "lowered"), default=d.pair_reading,
-                   help="relation heads read each pair where it stands (absolute) or lowered to the "
-                        "table (lowered; pairwise relational models); planning reads scenes the same way")
+    p.add_argument("--pair-reading", choices=("absolute", "lowered", "capped"), default=d.pair_reading,
+                   help="relation heads read each pair where it stands (absolute), lowered to the table "
+                        "(lowered), or lowered to --pair-cap where it stands higher (capped); pairwise "
+                        "relational models only; planning reads scenes the same way")
+    p.add_argument("--pair-cap", type=float, default=d.pair_cap,
+                   help="capped: the lower object's highest height above the table read as it stands (m)")
     p.add_argument("--batch-size", type=int, default=d.batch_size)
     p.add_argument("--seed", type=int, default=d.seed)
     p.add_argument("--no-progress", action="store_true")
@@ -302,6 +308,7 @@ def parse_args(argv=None) -> ExtractConfig:
               (0 <= a.min_probability <= 1, "--min-probability must be in 0..1"),
               (0 <= a.merge_tolerance <= 1, "--merge-tolerance must be in 0..1"),
               (0 <= a.holdout < 1, "--holdout must be in [0, 1) (0: no held-out share)"),
+              (math.isfinite(a.pair_cap) and a.pair_cap >= 0, "--pair-cap must be a finite number >= 0"),
               (a.batch_size >= 1, "--batch-size must be >= 1"),
               (a.seed >= 0, "--seed must be >= 0")]
     for ok, message in checks:
@@ -334,7 +341,8 @@ def parse_args(argv=None) -> ExtractConfig:
                          exists_negated_features=a.exists_negated_features,
                          others_in_class=a.others_in_class, reliability_depth=a.reliability_depth,
                          reliability_min_support=a.reliability_min_support, holdout=a.holdout,
-                         pair_reading=a.pair_reading, batch_size=a.batch_size, seed=a.seed, progress=not a.no_progress)
+                         pair_reading=a.pair_reading, pair_cap=a.pair_cap, batch_size=a.batch_size,
+                         seed=a.seed, progress=not a.no_progress)
 
 
 OUTPUTS = ("symbols.npz", "operators.json", "domain.pddl", "domain_prob.pddl", "report.md", "config.json")

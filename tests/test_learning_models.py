@@ -100,7 +100,9 @@ def test_relative_pair_heads_read_a_pair_the_same_wherever_it_stands():
 def test_lowered_pair_reading_reads_a_pair_raised_together_as_on_the_table():
     """pair_reading="lowered": raising both objects of a pair by the same height leaves their
     relations as they were; the pair's own offset still counts; the absolute reading, the
-    trained one, is the default; a model without pair heads refuses the lowered reading."""
+    trained one, is the default; "capped" lowers only a pair standing higher than its cap, to the
+    cap; an object with itself is read where it stands; a model without pair heads refuses the
+    lowered reading."""
     model = _model("relational", relation="pairwise", ground_z=0.0)
     assert model.config.pair_reading == "absolute"
     obj, mask, _ = random_batch(B=6, N=3, seed=11)
@@ -111,13 +113,24 @@ def test_lowered_pair_reading_reads_a_pair_raised_together_as_on_the_table():
     checkpoint.set_pair_reading(model, "lowered")
     lowered = model.symbol_logits(obj, mask, action)[1]
     assert torch.allclose(lowered[:, :, 0, 1], absolute[:, :, 0, 1])  # lower block on the table already
+    assert torch.allclose(torch.diagonal(lowered, dim1=2, dim2=3), torch.diagonal(absolute, dim1=2, dim2=3))
     raised = obj.clone()
     raised[:, :2, 4] += 0.24  # the pair four levels up
     high = model.symbol_logits(raised, mask, action)[1]
-    assert torch.allclose(high[:, :, :2, :2], lowered[:, :, :2, :2], atol=1e-6)
+    assert torch.allclose(high[:, :, 0, 1], lowered[:, :, 0, 1], atol=1e-6)
+    assert torch.allclose(high[:, :, 1, 0], lowered[:, :, 1, 0], atol=1e-6)
     checkpoint.set_pair_reading(model, "absolute")
     assert not torch.allclose(model.symbol_logits(raised, mask, action)[1][:, :, :2, :2],
                               lowered[:, :, :2, :2])
+    checkpoint.set_pair_reading(model, "capped", 0.06)  # pairs above one block's height: at it
+    capped = model.symbol_logits(raised, mask, action)[1]
+    as_is = model.symbol_logits(obj, mask, action)[1]
+    assert torch.allclose(as_is, absolute, atol=1e-6)  # no pair above the cap: read as it stands
+    level_one = obj.clone()
+    level_one[:, :2, 4] += 0.06
+    one = model.symbol_logits(level_one, mask, action)[1]
+    assert torch.allclose(capped[:, :, 0, 1], one[:, :, 0, 1], atol=1e-6)
+    assert torch.allclose(capped[:, :, 1, 0], one[:, :, 1, 0], atol=1e-6)
     with pytest.raises(ValueError, match="lowered"):
         checkpoint.set_pair_reading(_model("relational"), "lowered")
     with pytest.raises(ValueError, match="unknown pair reading"):
