@@ -191,20 +191,20 @@ def run(cfg: Config, argv=None) -> dict:
     from learning.data import DataError, load as load_split
     from learning.default import run_or_default
     from perception.dataset import DatasetError, load as load_data
-    from symbolic.extract import ExtractError, binarise, load_encoder
+    from symbolic.extract import ExtractError, binarise, domain_reading, load_encoder
 
     t0 = time.perf_counter()
     run_dir = run_or_default(cfg.run)
-    try:
-        encode_fn = load_encoder(run_dir)
-    except ExtractError as e:
-        raise ReplayError(str(e)) from None
     ops = None
     if cfg.domain:
         if not (Path(cfg.domain) / "operators.json").is_file():
             raise ReplayError(f"{cfg.domain}: no operators.json (a symbolic.extract output folder)")
         from symbolic.operators import OperatorSet
         ops = OperatorSet.load(Path(cfg.domain) / "operators.json")
+    try:
+        encode_fn = load_encoder(run_dir, *(domain_reading(ops) if ops is not None else ()))
+    except ExtractError as e:
+        raise ReplayError(str(e)) from None
     sources = [(cfg.data, "test split")] + ([(cfg.fresh_dir, "fresh scenes")] if cfg.fresh_dir else [])
     for source, _ in sources:
         if not Path(source).is_dir():

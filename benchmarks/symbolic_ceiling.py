@@ -209,13 +209,16 @@ def rate(a: np.ndarray):
 def run(cfg: Config, argv=None) -> dict:
     from learning.data import DataError, load
     from learning.default import run_or_default
-    from symbolic.extract import binarise, load_encoder
+    from symbolic.extract import binarise, domain_reading, load_encoder
+    from symbolic.operators import OperatorSet
 
     t0 = time.perf_counter()
     run_dir = run_or_default(cfg.run)
     if cfg.domain and not (Path(cfg.domain) / "operators.json").is_file():
         raise CeilingError(f"{cfg.domain}: no operators.json (a symbolic.extract output folder)")
-    encode_fn = load_encoder(run_dir)  # ExtractError: no checkpoint
+    domain_ops = OperatorSet.load(Path(cfg.domain) / "operators.json") if cfg.domain else None
+    reading = domain_reading(domain_ops) if domain_ops is not None else ()
+    encode_fn = load_encoder(run_dir, *reading)  # ExtractError: no checkpoint; scenes read as the domain's were
     try:
         data = load([cfg.data])
     except DataError as e:
@@ -229,8 +232,7 @@ def run(cfg: Config, argv=None) -> dict:
     objects = mask.sum(1)[test_idx]
     ops = None
     if cfg.domain:
-        from symbolic.operators import OperatorSet
-        ops = OperatorSet.load(Path(cfg.domain) / "operators.json")
+        ops = domain_ops
         test = ds.subset(test_idx)
         matched = match_rows(ops, test)
         op_exact = matched["exact"]

@@ -108,6 +108,12 @@ def load_encoder(run_dir: str | Path, pair_reading: str = "absolute", pair_cap: 
     return encode_fn
 
 
+def domain_reading(ops: OperatorSet) -> tuple[str, float]:
+    """(pair reading, cap) a domain was extracted with: ``load_encoder(run, *domain_reading(ops))``
+    reads scenes as the domain's atoms were read (absolute where it records none)."""
+    return str(ops.stats.get("pair_reading", "absolute")), float(ops.stats.get("pair_cap", 0.10))
+
+
 def load_transitions(data_dir: str | Path) -> dict:
     """obj_pre, obj_post, action, mask of a dataset folder (``perception.dataset.load``)."""
     if not Path(data_dir).is_dir():

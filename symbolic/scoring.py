@@ -74,15 +74,16 @@ def load_inputs(run, domain, data):
             raise InputError(f"{flag} {path}: no such folder")
     from learning.data import DataError, load as load_data
 
-    from .extract import ExtractError, load_encoder
+    from .extract import ExtractError, domain_reading, load_encoder
     from .operators import OperatorSet
 
     try:
         encode_fn = load_encoder(run)
+        ops = OperatorSet.load(Path(domain) / "operators.json")
+        if domain_reading(ops)[0] != "absolute":  # scenes read as the domain's atoms were
+            encode_fn = load_encoder(run, *domain_reading(ops))
     except ExtractError as e:
         raise InputError(str(e)) from None
-    try:
-        ops = OperatorSet.load(Path(domain) / "operators.json")
     except ValueError as e:
         raise InputError(_one_line(e)) from None
     try:

@@ -321,7 +321,7 @@ def fake_run(monkeypatch, tmp_path):
     run.mkdir(), data.mkdir()
     (run / "model.pt").write_bytes(b"")
     pre, post, act, mask = make_features(3000, [2, 3, 4], seed=6)
-    monkeypatch.setattr(ex, "load_encoder", lambda r: encode_blocks)
+    monkeypatch.setattr(ex, "load_encoder", lambda r, *reading: encode_blocks)
     monkeypatch.setattr(ex, "load_transitions", lambda d: {"obj_pre": pre, "obj_post": post,
                                                            "action": act, "mask": mask})
     return ex, run, data, tmp_path / "out"
@@ -361,7 +361,7 @@ def test_extract_rejects_data_that_does_not_match_the_model(fake_run, monkeypatc
 
     def wrong(f, m, a):
         raise ValueError(f"obj must be (B, N, 9) matching mask, got {tuple(np.shape(f))}")
-    monkeypatch.setattr(ex, "load_encoder", lambda r: wrong)
+    monkeypatch.setattr(ex, "load_encoder", lambda r, *reading: wrong)
     assert ex.main(["--run", str(run), "--data", str(data), "--out", str(out), "--no-progress"]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and "obj must be" in err[0]
