@@ -186,9 +186,9 @@ def load_learned(cfg: SolveConfig):
         raise ValueError(f"{ops_path} was extracted from another model (weights {recorded}; "
                          f"{model_path} has {mine}): give the model the domain was extracted from")
     from learning.checkpoint import set_pair_reading
+    from symbolic.extract import domain_reading
 
-    set_pair_reading(model, ops.stats.get("pair_reading", "absolute"),  # as the domain was extracted
-                     ops.stats.get("pair_cap"))
+    set_pair_reading(model, *domain_reading(ops))  # scenes read as the domain's atoms were
     return model, ops
 
 

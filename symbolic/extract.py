@@ -78,7 +78,7 @@ EncodeFn = Callable[[np.ndarray, np.ndarray, np.ndarray], tuple]
 # ------------------------------------------------------------------------------------------
 # Model- and data-dependent part
 # ------------------------------------------------------------------------------------------
-def load_encoder(run_dir: str | Path, pair_reading: str = "absolute", pair_cap: float = 0.10) -> EncodeFn:
+def load_encoder(run_dir: str | Path, pair_reading: str = "absolute", pair_cap: float | None = None) -> EncodeFn:
     """``encode_fn(features, mask, action) -> (bits, rel)`` from the checkpoint RUN/model.pt."""
     path = Path(run_dir) / "model.pt"
     if not path.is_file():
@@ -93,7 +93,7 @@ def load_encoder(run_dir: str | Path, pair_reading: str = "absolute", pair_cap: 
     except ValueError as e:  # CheckpointError: one line naming the file
         raise ExtractError(str(e)) from None
     try:
-        set_pair_reading(model, pair_reading, pair_cap if pair_reading == "capped" else None)
+        set_pair_reading(model, pair_reading, pair_cap if pair_reading == "capped" else None)  # None: the model's cap
     except ValueError as e:
         raise ExtractError(f"{run_dir}: {e}") from None
     from learning.checkpoint import fingerprint
@@ -104,14 +104,14 @@ def load_encoder(run_dir: str | Path, pair_reading: str = "absolute", pair_cap: 
     encode_fn.fingerprint = fingerprint(model)  # recorded in the domain (operators.json stats)
     encode_fn.reading_stats = {"pair_reading": pair_reading} if pair_reading != "absolute" else {}
     if pair_reading == "capped":
-        encode_fn.reading_stats["pair_cap"] = float(pair_cap)
+        encode_fn.reading_stats["pair_cap"] = float(model.config.pair_cap)
     return encode_fn
 
 
-def domain_reading(ops: OperatorSet) -> tuple[str, float]:
+def domain_reading(ops: OperatorSet) -> tuple[str, float | None]:
     """(pair reading, cap) a domain was extracted with: ``load_encoder(run, *domain_reading(ops))``
     reads scenes as the domain's atoms were read (absolute where it records none)."""
-    return str(ops.stats.get("pair_reading", "absolute")), float(ops.stats.get("pair_cap", 0.10))
+    return str(ops.stats.get("pair_reading", "absolute")), ops.stats.get("pair_cap")
 
 
 def load_transitions(data_dir: str | Path) -> dict:

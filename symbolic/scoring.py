@@ -80,8 +80,9 @@ def load_inputs(run, domain, data):
     try:
         encode_fn = load_encoder(run)
         ops = OperatorSet.load(Path(domain) / "operators.json")
-        if domain_reading(ops)[0] != "absolute":  # scenes read as the domain's atoms were
-            encode_fn = load_encoder(run, *domain_reading(ops))
+        reading = domain_reading(ops)
+        if reading[0] != "absolute":  # scenes read as the domain's atoms were (the model loaded again)
+            encode_fn = load_encoder(run, *reading)
     except ExtractError as e:
         raise InputError(str(e)) from None
     except ValueError as e:
