@@ -86,16 +86,17 @@ def load_model(path, expect_kind: str | None = None):
 
 
 def set_pair_reading(model, reading: str, cap: float | None = None) -> None:
-    """Read the relation heads' pairs `reading` ("absolute", "lowered" or "capped" at `cap` metres,
-    learning.models) from now on; the weights, and so the fingerprint, stay as they are.
-    ValueError where the model has no such reading."""
+    """Read the relation heads' pairs `reading` ("absolute", "lowered", "capped" or "topped",
+    learning.models) from now on, `cap` metres being the reading's height (capped: the lower
+    object's, topped: the upper object's; None keeps the model's); the weights, and so the
+    fingerprint, stay as they are. ValueError where the model has no such reading."""
     from dataclasses import replace
 
     if reading == "absolute" and not hasattr(model.config, "pair_reading"):
         return  # every model reads pairs where they stand
     config = replace(model.config, pair_reading=reading)
-    if cap is not None:
-        config = replace(config, pair_cap=float(cap))
+    if cap is not None and reading in ("capped", "topped"):
+        config = replace(config, **{"pair_cap" if reading == "capped" else "pair_top": float(cap)})
     check_pair_reading(config)
     model.config = config
 

@@ -48,7 +48,7 @@ from .transition import SymbolTransition
 
 KINDS = ("relational", "deepsym", "attentive")
 RELATIONS = ("dot", "pairwise", "pairwise-relative")
-PAIR_READINGS = ("absolute", "lowered", "capped")
+PAIR_READINGS = ("absolute", "lowered", "capped", "topped")
 # the pair MLP of "pairwise-relative" sees each object's type and orientation and their offset,
 # not where the pair stands: (type_i, quat_i, type_j, quat_j, pos_j - pos_i)
 RELATIVE_PAIR_FEATURES = 2 * (2 + 4) + 3
@@ -84,9 +84,14 @@ class RelationalConfig(ModelConfig):
                                    # domain it is used with): "absolute" reads each pair where it
                                    # stands; "lowered" as if its lower object stood on the table;
                                    # "capped" lowers only a pair whose lower object stands higher
-                                   # than pair_cap, to that height; r(x, x) is read as x stands
+                                   # than pair_cap, to that height; "topped" lowers a pair whose
+                                   # upper object stands higher than pair_top until it stands
+                                   # there, or its lower object on the table; r(x, x) is read as
+                                   # x stands
     pair_cap: float = 0.10         # "capped": the lower object's highest height above the table
                                    # that the training data holds (two blocks, in towers of four)
+    pair_top: float = 0.15         # "topped": the upper object's highest height above the table
+                                   # that the training data holds (three blocks, in towers of four)
 
 
 @dataclass
@@ -226,6 +231,9 @@ class RelationalDeepSym(EffectModel):
                 low = torch.minimum(xi[..., 4], xj[..., 4])[..., None]  # (B, N, N, 1) lower object's height
                 if c.pair_reading == "capped":
                     low = (low - c.pair_cap).clamp(min=0.0)
+                elif c.pair_reading == "topped":
+                    high = torch.maximum(xi[..., 4], xj[..., 4])[..., None]  # (B, N, N, 1) upper object's
+                    low = torch.minimum((high - c.pair_top).clamp(min=0.0), low)  # never below the table
                 low = low * (1 - torch.eye(N, dtype=x.dtype, device=x.device))[..., None]  # an object
                 # with itself is no pair: r(x, x) reads where x stands, as its bits do
                 drop = torch.zeros_like(xi)

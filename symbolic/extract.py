@@ -58,7 +58,8 @@ class ExtractConfig:
     holdout: float = 0.1      # share of transitions kept out of learning to measure exact match
     pair_reading: str = "absolute"  # how the relation heads read a pair (learning.models); recorded
                               # in the domain, so that planning reads scenes the same way
-    pair_cap: float = 0.10    # "capped": the lower object's highest height read as it stands
+    pair_cap: float | None = None  # "capped" / "topped": the lower / upper object's highest height
+                              # read as it stands (None: the model's)
     batch_size: int = 4096
     seed: int = 0
     progress: bool = True
@@ -93,7 +94,7 @@ def load_encoder(run_dir: str | Path, pair_reading: str = "absolute", pair_cap: 
     except ValueError as e:  # CheckpointError: one line naming the file
         raise ExtractError(str(e)) from None
     try:
-        set_pair_reading(model, pair_reading, pair_cap if pair_reading == "capped" else None)  # None: the model's cap
+        set_pair_reading(model, pair_reading, pair_cap)  # None: the model's height
     except ValueError as e:
         raise ExtractError(f"{run_dir}: {e}") from None
     from learning.checkpoint import fingerprint
@@ -103,15 +104,22 @@ def load_encoder(run_dir: str | Path, pair_reading: str = "absolute", pair_cap: 
 
     encode_fn.fingerprint = fingerprint(model)  # recorded in the domain (operators.json stats)
     encode_fn.reading_stats = {"pair_reading": pair_reading} if pair_reading != "absolute" else {}
-    if pair_reading == "capped":
-        encode_fn.reading_stats["pair_cap"] = float(model.config.pair_cap)
+    if pair_reading in READING_HEIGHTS:
+        name = READING_HEIGHTS[pair_reading]
+        encode_fn.reading_stats[name] = float(getattr(model.config, name))
     return encode_fn
 
 
+READING_HEIGHTS = {"capped": "pair_cap", "topped": "pair_top"}  # the reading's height, by its name in
+# the model's config and in a domain's stats
+
+
 def domain_reading(ops: OperatorSet) -> tuple[str, float | None]:
-    """(pair reading, cap) a domain was extracted with: ``load_encoder(run, *domain_reading(ops))``
-    reads scenes as the domain's atoms were read (absolute where it records none)."""
-    return str(ops.stats.get("pair_reading", "absolute")), ops.stats.get("pair_cap")
+    """(pair reading, its height) a domain was extracted with: ``load_encoder(run,
+    *domain_reading(ops))`` reads scenes as the domain's atoms were read (absolute where it
+    records none)."""
+    reading = str(ops.stats.get("pair_reading", "absolute"))
+    return reading, ops.stats.get(READING_HEIGHTS.get(reading, ""))
 
 
 def load_transitions(data_dir: str | Path) -> dict:
@@ -296,12 +304,15 @@ def parse_args(argv=None) -> ExtractConfig:
     p.add_argument("--reliability-min-support", type=int, default=d.reliability_min_support,
                    help="min transitions per reliability leaf")
     p.add_argument("--holdout", type=float, default=d.holdout)
-    p.add_argument("--pair-reading", choices=("absolute", "lowered", "capped"), default=d.pair_reading,
+    p.add_argument("--pair-reading", choices=("absolute", "lowered", "capped", "topped"), default=d.pair_reading,
                    help="relation heads read each pair where it stands (absolute), lowered to the table "
-                        "(lowered), or lowered to --pair-cap where it stands higher (capped); pairwise "
-                        "relational models only; planning reads scenes the same way")
+                        "(lowered), lowered to --pair-cap where its lower object stands higher (capped), "
+                        "or lowered until its upper object stands at --pair-cap, its lower object at most "
+                        "to the table (topped); pairwise relational models only; planning reads scenes "
+                        "the same way")
     p.add_argument("--pair-cap", type=float, default=d.pair_cap,
-                   help="capped: the lower object's highest height above the table read as it stands (m)")
+                   help="capped / topped: the lower / upper object's highest height above the table read "
+                        "as it stands (m; default: the model's, 0.10 / 0.15)")
     p.add_argument("--batch-size", type=int, default=d.batch_size)
     p.add_argument("--seed", type=int, default=d.seed)
     p.add_argument("--no-progress", action="store_true")
@@ -314,7 +325,8 @@ def parse_args(argv=None) -> ExtractConfig:
               (0 <= a.min_probability <= 1, "--min-probability must be in 0..1"),
               (0 <= a.merge_tolerance <= 1, "--merge-tolerance must be in 0..1"),
               (0 <= a.holdout < 1, "--holdout must be in [0, 1) (0: no held-out share)"),
-              (math.isfinite(a.pair_cap) and a.pair_cap >= 0, "--pair-cap must be a finite number >= 0"),
+              (a.pair_cap is None or (math.isfinite(a.pair_cap) and a.pair_cap >= 0),
+               "--pair-cap must be a finite number >= 0"),
               (a.batch_size >= 1, "--batch-size must be >= 1"),
               (a.seed >= 0, "--seed must be >= 0")]
     for ok, message in checks:

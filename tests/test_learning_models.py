@@ -101,8 +101,9 @@ def test_lowered_pair_reading_reads_a_pair_raised_together_as_on_the_table():
     """pair_reading="lowered": raising both objects of a pair by the same height leaves their
     relations as they were; the pair's own offset still counts; the absolute reading, the
     trained one, is the default; "capped" lowers only a pair standing higher than its cap, to the
-    cap; an object with itself is read where it stands; a model without pair heads refuses the
-    lowered reading."""
+    cap; "topped" lowers a pair until its upper object stands at the cap, its lower object at
+    most to the table; an object with itself is read where it stands; a model without pair heads
+    refuses the lowered reading."""
     model = _model("relational", relation="pairwise", ground_z=0.0)
     assert model.config.pair_reading == "absolute"
     obj, mask, _ = random_batch(B=6, N=3, seed=11)
@@ -131,6 +132,19 @@ def test_lowered_pair_reading_reads_a_pair_raised_together_as_on_the_table():
     one = model.symbol_logits(level_one, mask, action)[1]
     assert torch.allclose(capped[:, :, 0, 1], one[:, :, 0, 1], atol=1e-6)
     assert torch.allclose(capped[:, :, 1, 0], one[:, :, 1, 0], atol=1e-6)
+    checkpoint.set_pair_reading(model, "topped", 0.18)  # the upper object at most three levels up
+    topped = model.symbol_logits(raised, mask, action)[1]
+    checkpoint.set_pair_reading(model, "absolute")
+    level_two = obj.clone()
+    level_two[:, :2, 4] += 0.12  # raised's pair (0, 1) moved down until its upper object is at 0.18
+    two = model.symbol_logits(level_two, mask, action)[1]
+    checkpoint.set_pair_reading(model, "topped", 0.18)
+    assert torch.allclose(topped[:, :, 0, 1], two[:, :, 0, 1], atol=1e-6)
+    assert torch.allclose(topped[:, :, 1, 0], two[:, :, 1, 0], atol=1e-6)
+    tall = model.symbol_logits(obj, mask, action)[1]  # (0, 2): lower on the table, upper 0.3: as it stands
+    assert torch.allclose(tall[:, :, 0, 2], absolute[:, :, 0, 2], atol=1e-6)
+    assert not torch.allclose(tall[:, :, 1, 2], absolute[:, :, 1, 2])  # (1, 2): lowered onto the table
+    assert torch.allclose(torch.diagonal(tall, dim1=2, dim2=3), torch.diagonal(absolute, dim1=2, dim2=3))
     with pytest.raises(ValueError, match="lowered"):
         checkpoint.set_pair_reading(_model("relational"), "lowered")
     with pytest.raises(ValueError, match="unknown pair reading"):

@@ -146,8 +146,8 @@ def test_extract_that_learns_nothing_keeps_the_earlier_domain(stages, tmp_path, 
 
 
 def test_extract_records_the_lowered_pair_reading_and_planning_reads_scenes_so(stages, tmp_path, capsys):
-    """--pair-reading lowered is recorded in the domain and applied to the model planning loads
-    with it; a model without pair heads refuses it in one line, and the domain is not written."""
+    """--pair-reading lowered (or topped, with its height) is recorded in the domain and applied
+    to the model planning loads with it; a model without pair heads refuses it in one line, and the domain is not written."""
     data, run, dom = stages
     out = tmp_path / "dom_low"
     assert extract.main(["--run", str(run), "--data", str(data), "--out", str(out), "--min-support", "2",
@@ -161,6 +161,12 @@ def test_extract_records_the_lowered_pair_reading_and_planning_reads_scenes_so(s
     assert OperatorSet.load(out / "operators.json").stats["pair_reading"] == "lowered"
     model, _ = solve.load_learned(solve.SolveConfig(run=str(pair_run), domain=str(out)))
     assert model.config.pair_reading == "lowered"
+    topped = tmp_path / "dom_top"
+    assert extract.main(["--run", str(pair_run), "--data", str(data), "--out", str(topped), "--min-support", "2",
+                         "--pair-reading", "topped", "--pair-cap", "0.2", "--no-progress"]) == 0
+    assert OperatorSet.load(topped / "operators.json").stats["pair_top"] == 0.2  # the height, by its name
+    model, _ = solve.load_learned(solve.SolveConfig(run=str(pair_run), domain=str(topped)))
+    assert (model.config.pair_reading, model.config.pair_top) == ("topped", 0.2)
     model, _ = solve.load_learned(solve.SolveConfig(run=str(run), domain=str(dom)))
     assert model.config.pair_reading == "absolute"  # a domain that records none: as trained
 
