@@ -86,7 +86,8 @@ class RelationalConfig(ModelConfig):
                                    # "capped" lowers only a pair whose lower object stands higher
                                    # than pair_cap, to that height; "topped" lowers a pair whose
                                    # upper object stands higher than pair_top until it stands
-                                   # there, or its lower object on the table; r(x, x) is read as
+                                   # there, its lower object at most onto the table (the pair then
+                                   # as tall as pair_top); heights in metres; r(x, x) is read as
                                    # x stands
     pair_cap: float = 0.10         # "capped": the lower object's highest height above the table
                                    # that the training data holds (two blocks, in towers of four)
@@ -228,17 +229,7 @@ class RelationalDeepSym(EffectModel):
             xi = x[:, :, None, :].expand(B, N, N, x.shape[-1])  # (B, N, N, 9) row object i
             xj = x[:, None, :, :].expand(B, N, N, x.shape[-1])  # (B, N, N, 9) column object j
             if c.pair_reading != "absolute":  # the pair moved down together
-                low = torch.minimum(xi[..., 4], xj[..., 4])[..., None]  # (B, N, N, 1) lower object's height
-                if c.pair_reading == "capped":
-                    low = (low - c.pair_cap).clamp(min=0.0)
-                elif c.pair_reading == "topped":
-                    high = torch.maximum(xi[..., 4], xj[..., 4])[..., None]  # (B, N, N, 1) upper object's
-                    low = torch.minimum((high - c.pair_top).clamp(min=0.0), low)  # never below the table
-                low = low * (1 - torch.eye(N, dtype=x.dtype, device=x.device))[..., None]  # an object
-                # with itself is no pair: r(x, x) reads where x stands, as its bits do
-                drop = torch.zeros_like(xi)
-                drop[..., 4:5] = low
-                xi, xj = xi - drop, xj - drop  # the offset xj - xi is unchanged
+                xi, xj = self.read_pairs_lower(xi, xj)
             rel = self.pair(torch.cat([xi, xj, xj - xi], dim=-1))  # (B, N, N, H)
             return self.encoder(x), rel.permute(0, 3, 1, 2)  # (B, N, n_bits), (B, H, N, N)
         if c.relation == "pairwise-relative":
@@ -253,6 +244,29 @@ class RelationalDeepSym(EffectModel):
         k = qk[:, :, 1].transpose(1, 2)  # (B, H, N, d)
         rel = q @ k.transpose(-1, -2) / math.sqrt(c.d_qk)  # (B, H, N, N)
         return self.encoder(x), rel  # (B, N, n_bits), (B, H, N, N)
+
+    def read_pairs_lower(self, xi, xj):
+        """The pair inputs (B, N, N, 9) of row and column objects, normalised, with their heights
+        moved down as `pair_reading` says; the heights are read in metres above the table (the
+        inputs' own units are normalised), and an object with itself is left where it stands."""
+        c = self.config
+        std, mean = self.in_std[4], self.in_mean[4]
+        zi, zj = xi[..., 4] * std + mean, xj[..., 4] * std + mean  # (B, N, N) metres above the table
+        low, high = torch.minimum(zi, zj), torch.maximum(zi, zj)  # (B, N, N)
+        if c.pair_reading == "lowered":
+            drop = low  # the lower object onto the table
+        elif c.pair_reading == "capped":
+            drop = (low - c.pair_cap).clamp(min=0.0)  # the lower object down to pair_cap
+        else:  # "topped"
+            drop = (high - c.pair_top).clamp(min=0.0)  # the upper object down to pair_top
+        N = xi.shape[1]
+        drop = drop * (1 - torch.eye(N, dtype=xi.dtype, device=xi.device))  # r(x, x): x as it stands
+        zi, zj = zi - drop, zj - drop  # the offset is unchanged, except where "topped" ...
+        if c.pair_reading == "topped":  # ... would put the lower object below the table: it
+            zi, zj = zi.clamp(min=0.0), zj.clamp(min=0.0)  # rests on it, the pair as tall as pair_top
+        xi, xj = xi.clone(), xj.clone()
+        xi[..., 4], xj[..., 4] = (zi - mean) / std, (zj - mean) / std
+        return xi, xj
 
     def sample_symbols(self, obj, mask, action, generator=None, deterministic=False):
         """Gumbel-sigmoid samples of the symbols (no noise in eval mode or with

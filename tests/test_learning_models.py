@@ -102,9 +102,12 @@ def test_lowered_pair_reading_reads_a_pair_raised_together_as_on_the_table():
     relations as they were; the pair's own offset still counts; the absolute reading, the
     trained one, is the default; "capped" lowers only a pair standing higher than its cap, to the
     cap; "topped" lowers a pair until its upper object stands at the cap, its lower object at
-    most to the table; an object with itself is read where it stands; a model without pair heads
+    most to the table (a taller pair read as tall as the cap); heights are metres whatever the
+    model's normalisation; an object with itself is read where it stands; a model without pair heads
     refuses the lowered reading."""
     model = _model("relational", relation="pairwise", ground_z=0.0)
+    model.in_mean[4], model.in_std[4] = 0.016, 0.027  # heights normalised as data/main's are: the
+    # readings' heights are metres all the same
     assert model.config.pair_reading == "absolute"
     obj, mask, _ = random_batch(B=6, N=3, seed=11)
     mask[:] = True
@@ -141,9 +144,15 @@ def test_lowered_pair_reading_reads_a_pair_raised_together_as_on_the_table():
     checkpoint.set_pair_reading(model, "topped", 0.18)
     assert torch.allclose(topped[:, :, 0, 1], two[:, :, 0, 1], atol=1e-6)
     assert torch.allclose(topped[:, :, 1, 0], two[:, :, 1, 0], atol=1e-6)
-    tall = model.symbol_logits(obj, mask, action)[1]  # (0, 2): lower on the table, upper 0.3: as it stands
-    assert torch.allclose(tall[:, :, 0, 2], absolute[:, :, 0, 2], atol=1e-6)
-    assert not torch.allclose(tall[:, :, 1, 2], absolute[:, :, 1, 2])  # (1, 2): lowered onto the table
+    tall = model.symbol_logits(obj, mask, action)[1]  # (0, 2) and (1, 2): 0.0 / 0.06 and 0.3 apart
+    checkpoint.set_pair_reading(model, "absolute")
+    shortened = obj.clone()
+    shortened[:, 2, 4] = HALF_BLOCK + 0.18  # the upper object at the cap, the lower on the table
+    short = model.symbol_logits(shortened, mask, action)[1]
+    shortened[:, 1, 4] = HALF_BLOCK  # and object 1 on the table too
+    short_1 = model.symbol_logits(shortened, mask, action)[1]
+    assert torch.allclose(tall[:, :, 0, 2], short[:, :, 0, 2], atol=1e-6)  # a pair taller than the cap
+    assert torch.allclose(tall[:, :, 1, 2], short_1[:, :, 1, 2], atol=1e-6)  # reads as tall as the cap
     assert torch.allclose(torch.diagonal(tall, dim1=2, dim2=3), torch.diagonal(absolute, dim1=2, dim2=3))
     with pytest.raises(ValueError, match="lowered"):
         checkpoint.set_pair_reading(_model("relational"), "lowered")
