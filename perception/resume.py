@@ -3,13 +3,15 @@
 `base_meta` is the meta.json of a run before any shard finished; `summarise` its statistics
 over the finished shards; `prepare_out` checks --out (and clears it for --force);
 `resumable_entries` validates the shards on disk of a run being resumed and keeps the
-finished ones (a corrupt or truncated shard is deleted and collected again).
+finished ones (a corrupt or truncated shard is deleted and collected again); it refuses a
+run made by other simulation code (`simulation_fingerprint`) or other world settings.
 """
 
 from __future__ import annotations
 
 import dataclasses
 import hashlib
+import json
 import os
 import shutil
 from collections import Counter
@@ -27,6 +29,22 @@ if TYPE_CHECKING:  # only for annotations: perception.collect imports this modul
 
 # Identity options added later: a stored run without them was collected with these values.
 IDENTITY_DEFAULTS = {"table_share": 0.0, "stacked_share": 0.0}
+
+# The modules whose code decides a shard's content (the scenes, the action, the physics, the
+# sampling); a resumed run made by other code of these would mix two rules in one dataset.
+SIMULATION_MODULES = ("action", "freespace", "grasp", "layouts", "motion", "robot", "settle", "shards", "world")
+
+
+def simulation_fingerprint() -> str:
+    """16 hex digits of the sha256 of SIMULATION_MODULES' sources and pybullet's API version."""
+    import pybullet as pb
+
+    digest = hashlib.sha256(f"pybullet-api-{pb.getAPIVersion()}".encode())
+    here = os.path.dirname(os.path.abspath(__file__))
+    for name in SIMULATION_MODULES:
+        with open(os.path.join(here, f"{name}.py"), "rb") as f:
+            digest.update(name.encode() + b"\0" + f.read())
+    return digest.hexdigest()[:16]
 
 
 def summarise(entries: list[dict], lift_height: float) -> dict:
@@ -83,6 +101,7 @@ def base_meta(config: CollectConfig, tasks: list[ShardTask]) -> dict:
         "created_by": "perception.collect",
         "complete": False,
         "config": config.identity(),
+        "simulation_fingerprint": simulation_fingerprint(),
         "objects": list(config.objects),
         "counts": {str(n): c for n, c in config.counts().items()},
         "seed": config.seed,
@@ -155,6 +174,17 @@ def resumable_entries(config: CollectConfig, stored: dict, tasks: list[ShardTask
             raise CollectError(
                 f"cannot resume {config.out}: --{key.replace('_', '-')} is {value!r}, the stored run has {stored_identity.get(key, IDENTITY_DEFAULTS.get(key))!r}"
             )
+    made_by, this = stored.get("simulation_fingerprint"), simulation_fingerprint()
+    if made_by is not None and made_by != this:  # datasets from before the fingerprint: not known
+        raise CollectError(
+            f"cannot resume {config.out}: its shards were made by other simulation code (fingerprint "
+            f"{made_by}, this code {this}); collect into a new folder, or pass --force to start it again")
+    world = json.loads(json.dumps(dataclasses.asdict(WorldConfig(fidelity=config.fidelity))))  # as stored
+    stored_world = stored.get("world_config")
+    if stored_world is not None and stored_world != world:
+        changed = sorted(k for k in set(world) | set(stored_world) if world.get(k) != stored_world.get(k))
+        raise CollectError(f"cannot resume {config.out}: the world's settings differ from the stored run's "
+                           f"({', '.join(changed)}); collect into a new folder, or pass --force to start it again")
     ds.remove_temporaries(config.out)
     recorded = {e["file"]: e for e in stored["shards"] if e.get("done")}
     lift = WorldConfig(fidelity=config.fidelity).lift_height

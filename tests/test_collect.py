@@ -287,6 +287,26 @@ def test_resume_with_other_options_is_refused_and_force_restarts(reference, tmp_
     assert len(ds.load(out)) == 2
 
 
+@pytest.mark.sim
+def test_resume_refuses_shards_of_other_simulation_code_or_world_settings(reference, tmp_path):
+    """A resumed run must not mix two physics in one dataset: meta.json records the fingerprint
+    of the simulation code and the world's settings, and --resume refuses a run made by others
+    (its finished shards stay as they are)."""
+    from perception.resume import simulation_fingerprint
+
+    out = tmp_path / "data"
+    shutil.copytree(reference, out)
+    meta = json.loads((out / "meta.json").read_text())
+    assert meta["simulation_fingerprint"] == simulation_fingerprint()
+    before = hashes(out)
+    for key, value in (("simulation_fingerprint", "0123456789abcdef"),
+                       ("world_config", {**meta["world_config"], "time_step": 0.5})):
+        (out / "meta.json").write_text(json.dumps({**meta, key: value}))
+        msg = error_of(["--out", str(out), "--resume", "--no-progress"], code=2)
+        assert ("other simulation code" if key == "simulation_fingerprint" else "time_step") in msg
+        assert hashes(out) == before
+
+
 def test_cli_error_is_one_line_on_stderr(tmp_path):
     proc = subprocess.run(
         [sys.executable, "-m", "perception.collect", "--objects", "1", "--samples", "3", "--out", str(tmp_path / "d")],
