@@ -29,12 +29,13 @@ from __future__ import annotations
 import argparse
 import json
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 from benchmarks.common import add_allow_dirty, check_out, load_learned, machine_text, result_meta, write_results
 from common.cli import Parser, exit_code, require_dir
 from planning import suite
+from planning.learned import content_tag
 
 PROG = "benchmarks.planning_ablation"
 
@@ -154,6 +155,7 @@ def _main(argv) -> int:
     for name in sorted(cfg.variants, key=lambda v: v != "default"):  # the default first: the others reuse its reference rows
         out = results / "ablation" / name
         s, flags = variant_suite(cfg, name)
+        s = replace(s, content=content_tag(learned))  # the row ids run_suite uses
         _seed_rows(out, s, sources)
         summary = suite.summarise(suite.run_suite(s, out / "raw" / "planning.jsonl", learned, workers=cfg.workers))
         # the variant's folder as benchmarks.planning writes it, with the command that remakes it

@@ -73,6 +73,21 @@ def floor_tag(actions: str, floor: float) -> str:
     return "" if actions != "reliable-first" or floor == UNTAGGED_FLOOR else f"|floor={floor:g}"
 
 
+def content_tag(learned) -> str:
+    """The part of a benchmark row's key that names what the learned pair `learned` = (model,
+    operators) is, not where it lies: the model's weights (learning.checkpoint.fingerprint) and
+    the domain's operators.json content (its reading among them), so that a row made with
+    another model or domain in the same folders does not count."""
+    import hashlib
+    import json
+
+    from learning.checkpoint import fingerprint
+
+    model, ops = learned
+    text = json.dumps(ops.to_json(), sort_keys=True).encode()
+    return f"|content={fingerprint(model)}-{hashlib.sha256(text).hexdigest()[:12]}"
+
+
 def search_tag(actions: str) -> str:
     """The part of a benchmark row's key that names the search of a costed action set (w = 1,
     then w = 3: planning.planner.search_stages): rows made while it was w = 1 alone name none,

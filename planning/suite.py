@@ -72,6 +72,7 @@ class SuiteConfig:
     fidelity: str = "fast"             # execution world (perception.world)
     run: str | None = None             # the learned model's run and domain folders, as given:
     domain: str | None = None          # part of a learned row's key
+    content: str = ""                  # planning.learned.content_tag of the pair loaded from them
 
     def meta(self) -> dict:
         """What a result envelope records about the suite (beside its provenance)."""
@@ -88,7 +89,7 @@ class SuiteConfig:
         from planning.learned import RELIABILITY_FLOOR, floor_tag, search_tag
 
         model_id = "|".join(filter(None, (self.run, self.domain, self.goal_mode, self.actions, ref_id))) \
-            + floor_tag(self.actions, RELIABILITY_FLOOR) + search_tag(self.actions) if learned else ""
+            + floor_tag(self.actions, RELIABILITY_FLOOR) + search_tag(self.actions) + self.content if learned else ""
         return model_id, ref_id
 
 
@@ -130,6 +131,12 @@ def run_suite(cfg: SuiteConfig, raw: str | Path, learned=None, progress: bool = 
 
     raw = Path(raw)
     raw.parent.mkdir(parents=True, exist_ok=True)
+    if learned is not None and not cfg.content:  # rows count for what the pair is, not where it lies
+        from dataclasses import replace
+
+        from planning.learned import content_tag
+
+        cfg = replace(cfg, content=content_tag(learned))
     domains = ["reference"] if learned is None else ["learned", "reference"]
     model_id, ref_id = cfg.row_ids(learned is not None)
     done = {}

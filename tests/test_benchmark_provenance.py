@@ -153,6 +153,7 @@ def test_allow_dirty_reaches_every_variant_envelope(repo, tmp_path, monkeypatch)
 
     monkeypatch.setattr(suite, "run_suite", fake_suite)
     monkeypatch.setattr(planning_ablation, "load_learned", lambda run, domain: ("model", "operators"))
+    monkeypatch.setattr(planning_ablation, "content_tag", lambda learned: "")  # no real pair to name
     monkeypatch.setattr(planning_ablation, "RESULTS", tmp_path / "main_results")  # no rows to seed from
     argv = ["--run", str(tmp_path), "--domain", str(tmp_path), "--results", str(repo), "--objects", "2",
             "--variants", "default", "actions_all", "--allow-dirty"]

@@ -94,3 +94,19 @@ def test_bad_input_is_one_line_and_exit_2(tmp_path, capsys, argv):
     assert rearrangement.main([*argv, "--out", str(tmp_path)]) == 2
     err = capsys.readouterr().err.strip()
     assert err.startswith("error: ") and "\n" not in err
+
+
+def test_row_keys_name_what_the_learned_pair_is_not_only_where_it_lies():
+    """A domain extracted again into the same folder (here: another reading recorded in its
+    stats) gives other row keys, so a resumed benchmark does not count the old rows."""
+    from planning.learned import content_tag
+    from planning.solve import SolveConfig, load_learned
+    from planning.suite import SuiteConfig
+    from symbolic.operators import OperatorSet
+
+    model, ops = load_learned(SolveConfig())
+    tag = content_tag((model, ops))
+    other = OperatorSet.from_json({**ops.to_json(), "stats": {**ops.stats, "pair_cap": 0.1}})
+    assert content_tag((model, other)) != tag and content_tag((model, ops)) == tag
+    learned_id, reference_id = SuiteConfig(content=tag).row_ids(learned=True)
+    assert tag in learned_id and "content" not in reference_id
