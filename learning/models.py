@@ -229,7 +229,7 @@ class RelationalDeepSym(EffectModel):
             xi = x[:, :, None, :].expand(B, N, N, x.shape[-1])  # (B, N, N, 9) row object i
             xj = x[:, None, :, :].expand(B, N, N, x.shape[-1])  # (B, N, N, 9) column object j
             if c.pair_reading != "absolute":  # the pair moved down together
-                xi, xj = self.read_pairs_lower(xi, xj)
+                xi, xj = self.lowered_pair_inputs(xi, xj)
             rel = self.pair(torch.cat([xi, xj, xj - xi], dim=-1))  # (B, N, N, H)
             return self.encoder(x), rel.permute(0, 3, 1, 2)  # (B, N, n_bits), (B, H, N, N)
         if c.relation == "pairwise-relative":
@@ -245,7 +245,7 @@ class RelationalDeepSym(EffectModel):
         rel = q @ k.transpose(-1, -2) / math.sqrt(c.d_qk)  # (B, H, N, N)
         return self.encoder(x), rel  # (B, N, n_bits), (B, H, N, N)
 
-    def read_pairs_lower(self, xi, xj):
+    def lowered_pair_inputs(self, xi, xj):
         """The pair inputs (B, N, N, 9) of row and column objects, normalised, with their heights
         moved down as `pair_reading` says; the heights are read in metres above the table (the
         inputs' own units are normalised), and an object with itself is left where it stands."""
