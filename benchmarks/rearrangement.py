@@ -293,9 +293,9 @@ def _main(argv) -> int:
     options_tag += "" if args.monitor == "plan" else f"|monitor={args.monitor}"
     from planning.learned import content_tag, floor_tag, search_tag
 
-    floor_part = floor_tag(args.actions, args.reliability_floor) + search_tag(args.actions)
-    floor_part += content_tag(learned) if learned is not None else ""  # what the pair is, not only where
-    model_id = "|".join(learned_paths + (args.actions,)) + floor_part + options_tag if learned_paths else ""
+    choices_part = floor_tag(args.actions, args.reliability_floor) + search_tag(args.actions)
+    choices_part += content_tag(learned) if learned is not None else ""  # what the pair is, not only where
+    model_id = "|".join(learned_paths + (args.actions,)) + choices_part + options_tag if learned_paths else ""
     tag = lambda d: model_id if d == "learned" else "reference" + options_tag  # noqa: E731
     done = {}
     if raw.exists():
