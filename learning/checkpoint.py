@@ -20,7 +20,7 @@ import torch
 
 from common.cli import atomic_file
 
-from .models import EffectModel, build_model, check_pair_reading, config_dict
+from .models import PAIR_READING_HEIGHTS, EffectModel, build_model, check_pair_reading, config_dict
 
 
 class CheckpointError(ValueError):
@@ -95,8 +95,8 @@ def set_pair_reading(model, reading: str, cap: float | None = None) -> None:
     if reading == "absolute" and not hasattr(model.config, "pair_reading"):
         return  # every model reads pairs where they stand
     config = replace(model.config, pair_reading=reading)
-    if cap is not None and reading in ("capped", "topped"):
-        config = replace(config, **{"pair_cap" if reading == "capped" else "pair_top": float(cap)})
+    if cap is not None and reading in PAIR_READING_HEIGHTS:
+        config = replace(config, **{PAIR_READING_HEIGHTS[reading]: float(cap)})
     check_pair_reading(config)
     model.config = config
 

@@ -49,6 +49,8 @@ from .transition import SymbolTransition
 KINDS = ("relational", "deepsym", "attentive")
 RELATIONS = ("dot", "pairwise", "pairwise-relative")
 PAIR_READINGS = ("absolute", "lowered", "capped", "topped")
+PAIR_READING_HEIGHTS = {"capped": "pair_cap", "topped": "pair_top"}  # a reading's height: its name in
+# RelationalConfig and in a domain's stats (symbolic.extract)
 # the pair MLP of "pairwise-relative" sees each object's type and orientation and their offset,
 # not where the pair stands: (type_i, quat_i, type_j, quat_j, pos_j - pos_i)
 RELATIVE_PAIR_FEATURES = 2 * (2 + 4) + 3

@@ -104,22 +104,22 @@ def load_encoder(run_dir: str | Path, pair_reading: str = "absolute", pair_cap: 
 
     encode_fn.fingerprint = fingerprint(model)  # recorded in the domain (operators.json stats)
     encode_fn.reading_stats = {"pair_reading": pair_reading} if pair_reading != "absolute" else {}
-    if pair_reading in READING_HEIGHTS:
-        name = READING_HEIGHTS[pair_reading]
+    from learning.models import PAIR_READING_HEIGHTS
+
+    if pair_reading in PAIR_READING_HEIGHTS:
+        name = PAIR_READING_HEIGHTS[pair_reading]
         encode_fn.reading_stats[name] = float(getattr(model.config, name))
     return encode_fn
-
-
-READING_HEIGHTS = {"capped": "pair_cap", "topped": "pair_top"}  # the reading's height, by its name in
-# the model's config and in a domain's stats
 
 
 def domain_reading(ops: OperatorSet) -> tuple[str, float | None]:
     """(pair reading, its height) a domain was extracted with: ``load_encoder(run,
     *domain_reading(ops))`` reads scenes as the domain's atoms were read (absolute where it
     records none)."""
+    from learning.models import PAIR_READING_HEIGHTS
+
     reading = str(ops.stats.get("pair_reading", "absolute"))
-    return reading, ops.stats.get(READING_HEIGHTS.get(reading, ""))
+    return reading, ops.stats.get(PAIR_READING_HEIGHTS.get(reading, ""))
 
 
 def load_transitions(data_dir: str | Path) -> dict:
