@@ -164,6 +164,13 @@ def acyclic_order_heads(rel: np.ndarray) -> list[int]:
             if R.any() and not (R & R.T).any() and not (reachable(R) & ~distinct).any()]
 
 
+def tower_order_heads(rel: np.ndarray) -> list[int]:
+    """The heads that order an encoded tower goal scene: the strict orders
+    (`strict_order_heads`), else the acyclic ones (`acyclic_order_heads`: the learned "above"
+    of a tower taller than the data's misses pairs far apart, so it is not transitive)."""
+    return strict_order_heads(rel) or acyclic_order_heads(rel)
+
+
 def reachable(R: np.ndarray) -> np.ndarray:
     """(N, N) pairs joined by a path of one or more steps of R (N, N): its transitive closure."""
     C = R.astype(bool).copy()
@@ -253,7 +260,9 @@ class LearnedAdapter:
         # the pins and "nothing else above" in the heads that order the goal's towers (the
         # learned "above"): the other heads between a tower block and a block elsewhere say
         # where the towers stand and how high, which no tower goal asks for
-        order = (strict_order_heads(rel) or every_head) if goal_mode == "adjacent" else every_head
+        # a tall tower's learned "above" misses far pairs (not transitive): the acyclic order
+        # heads then, as for a goal scene; every head only where no head orders the towers
+        order = (tower_order_heads(rel) or every_head) if goal_mode == "adjacent" else every_head
         for tower in towers:
             bottom = tower[0]
             for o in range(N):
