@@ -16,8 +16,10 @@ Tower goals (`goal.towers`):
   outside the tower, the atoms r_h(o, t) as in the goal scene: nothing else stands on or above
   t (a block that rode along when t was moved would otherwise sit between two tower blocks
   while their own atoms, "above", still held). The pins and the "nothing else above" atoms
-  are those of the heads that order the encoded goal scene (`strict_order_heads`: the
-  learned "above"; every head where none does): the other heads between blocks of different
+  are those of the heads that order the encoded goal scene (`tower_order_heads`: the
+  learned "above" where it is a strict order; where a tower taller than the data's makes it
+  miss pairs far apart, the acyclic order heads, as for a goal scene; every head only where
+  no head orders the scene): the other heads between blocks of different
   towers depend on where the towers stand and how high, which a tower goal does not ask,
   and asking for them made plans fail on relations the operators do not predict. A tower is
   a chain of such pairs, and the atoms do not depend on where on the table it stands. Pairs
@@ -227,7 +229,12 @@ class LearnedAdapter:
                 f"the domain has {n_bits} bits and {n_heads} relation heads but the model gives "
                 f"{bits.shape[1]} and {rel.shape[0]}: domain and model do not match"
             )
-        self.goal_literals = self._goal_literals(bits, rel, tuple(self.goal.towers), goal_mode)
+        towers = tuple(self.goal.towers)
+        # planned for: the pins in the strict order heads, else every head; held to (the run
+        # stops, goal_holds): in the heads that order the scene (tower_order_heads), which for
+        # a tower taller than the data's ask less (`stop_literals`)
+        self.goal_literals = self._goal_literals(bits, rel, towers, goal_mode, strict_order_heads)
+        self.stop_literals = self._goal_literals(bits, rel, towers, goal_mode, tower_order_heads)
 
     def encode(self, features: np.ndarray):
         from learning.symbols import encode
@@ -237,7 +244,7 @@ class LearnedAdapter:
         return bits[0], rel[0]  # (N, B), (H, N, N)
 
     @staticmethod
-    def _goal_literals(bits, rel, towers, goal_mode) -> list[str]:
+    def _goal_literals(bits, rel, towers, goal_mode, order_heads=strict_order_heads) -> list[str]:
         literals = []
 
         def add(atom: str, value: bool):
@@ -260,9 +267,9 @@ class LearnedAdapter:
         # the pins and "nothing else above" in the heads that order the goal's towers (the
         # learned "above"): the other heads between a tower block and a block elsewhere say
         # where the towers stand and how high, which no tower goal asks for
-        # a tall tower's learned "above" misses far pairs (not transitive): the acyclic order
-        # heads then, as for a goal scene; every head only where no head orders the towers
-        order = (tower_order_heads(rel) or every_head) if goal_mode == "adjacent" else every_head
+        # (`order_heads`: strict_order_heads, what the planner is asked for, or tower_order_heads,
+        # what the run holds to; every head where it finds none)
+        order = (order_heads(rel) or every_head) if goal_mode == "adjacent" else every_head
         for tower in towers:
             bottom = tower[0]
             for o in range(N):
@@ -295,7 +302,7 @@ class LearnedAdapter:
         return atoms
 
     def goal_holds(self, atoms: set[str]) -> bool:
-        for literal in self.goal_literals:
+        for literal in self.stop_literals:
             positive = not literal.startswith("(not ")
             body = literal[5:-1] if not positive else literal
             name, *args = body.strip("()").split()
