@@ -9,7 +9,8 @@ from learning.checkpoint import load_model
 from learning.default import DEFAULT_DOMAIN, DEFAULT_RUN
 from perception.world import TabletopWorld
 from planning import goals
-from planning.learned import RELIABILITY_FLOOR, LearnedAdapter, centred_only, reliable_only, strict_order_heads
+from planning.learned import (RELIABILITY_FLOOR, LearnedAdapter, acyclic_order_heads, centred_only, reliable_only,
+                              strict_order_heads)
 from symbolic.operators import OperatorSet
 from symbolic.pddl import operator_cost
 
@@ -81,6 +82,43 @@ def test_tower_goal_says_nothing_else_stands_on_a_tower_block(default):
     # goal modes other than adjacent keep every head
     relations = LearnedAdapter(model, ops, goal_features, [(0, 1)], "relations").goal_literals
     assert sum(" o0 o2)" in l for l in relations) == ops.n_heads
+
+
+def test_tall_tower_goal_holds_whatever_the_other_heads_say_between_towers(default):
+    """Where the learned "above" of the goal scene misses far pairs (no head is a strict
+    order), the planner is still asked for the pins in every head, but the run holds to them
+    in the acyclic order heads alone: the other heads between blocks of different towers say
+    where the towers stand, and a traced 9-block problem, reached physically, was torn down
+    three times for them."""
+    model, ops, _, _ = default
+    towers = [(0, 1, 2, 3), (4, 5)]
+    scene = goals.random_scene(6, 1)
+    with TabletopWorld() as world:
+        goal_features = goals.build_goal_scene(world, scene, towers, seed=1)
+    adapter = LearnedAdapter(model, ops, goal_features, towers)
+    _, rel = adapter.encode(goal_features)
+    order = acyclic_order_heads(rel)
+    assert strict_order_heads(rel) == [] and 0 < len(order) < ops.n_heads  # the case this is about
+
+    def head(literal):
+        return int(literal.removeprefix("(not ").removeprefix("(r").split()[0])
+
+    def across(literals):  # those relating a block of one tower to one of the other
+        return [l for l in literals if any(f" o{a} o{b})" in l or f" o{b} o{a})" in l
+                                           for a in range(4) for b in (4, 5))]
+
+    assert {head(l) for l in across(adapter.stop_literals)} == set(order)
+    assert {head(l) for l in across(adapter.goal_literals)} == set(range(ops.n_heads))
+    assert set(adapter.stop_literals) < set(adapter.goal_literals)
+    atoms = adapter.atoms(goal_features)
+    assert adapter.goal_holds(atoms)
+    other = next(l for l in across(adapter.goal_literals) if head(l) not in order)
+    name, *args = other.removeprefix("(not ").strip("()").split()
+    flipped = atoms ^ {f"{name}({', '.join(args)})"}  # a cross-tower atom of another head, changed
+    assert adapter.goal_holds(flipped)
+    pin = next(l for l in across(adapter.stop_literals))
+    name, *args = pin.removeprefix("(not ").strip("()").split()
+    assert not adapter.goal_holds(atoms ^ {f"{name}({', '.join(args)})"})  # an order head's atom counts
 
 
 def test_goal_scene_asks_for_every_pair_but_those_two_levels_apart(default):
