@@ -220,6 +220,12 @@ def run(world: TabletopWorld, adapter, goal, goal_features: np.ndarray | None = 
 
     repeats = failure_memory == "repeats"
     for attempt in range(max_replans + 1):
+        if attempt == 0 and adapter.goal_holds(adapter.atoms(features)):
+            # met at the start: nothing to do (the planner's goal may ask more than the run holds
+            # to: planning.learned's stop_literals), as after any step that meets it
+            report.plans.append([])
+            report.planning_seconds.append(0.0)
+            break
         problem, result, seconds, fallback = plan_around_failures()
         signature = (frozenset(adapter.atoms(features)), tuple(pretty(result))) if repeats else None
         if repeats and result.status == "solved" and signature in failed_attempts:

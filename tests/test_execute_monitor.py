@@ -58,6 +58,22 @@ def test_run_stops_once_the_goal_holds_before_the_plan_ends(monkeypatch):
     assert report.success and report.symbolic_success and report.replans == 0
 
 
+def test_run_moves_nothing_where_the_goal_holds_at_the_start(monkeypatch):
+    """A goal the observed symbols meet at the start is not planned for, even where the
+    planner's goal asks more than the run holds to (planning.learned's stop_literals)."""
+    plan = PlanResult("solved", actions=[("first", ("o0",))])
+    monkeypatch.setattr(execute, "plan_preferred", lambda *a, **k: (None, plan, 0.1, 0))
+    monkeypatch.setattr(Goal, "reached", lambda self, features, goal_features=None: True)
+
+    class MetAdapter(StepAdapter):
+        def atoms(self, features):
+            return {"goal"}
+
+    world = CountingWorld()
+    report = execute.run(world, MetAdapter(), Goal(towers=((0,),)))
+    assert world.executed == [] and report.plans == [[]] and report.success and report.symbolic_success
+
+
 class BlocksWorld(CountingWorld):
     """A CountingWorld of `n` blocks whose observation never changes."""
 
