@@ -16,12 +16,16 @@ Tower goals (`goal.towers`):
   outside the tower, the atoms r_h(o, t) as in the goal scene: nothing else stands on or above
   t (a block that rode along when t was moved would otherwise sit between two tower blocks
   while their own atoms, "above", still held). The pins and the "nothing else above" atoms
-  are those of the heads that order the encoded goal scene (`tower_order_heads`: the
-  learned "above" where it is a strict order; where a tower taller than the data's makes it
-  miss pairs far apart, the acyclic order heads, as for a goal scene; every head only where
-  no head orders the scene): the other heads between blocks of different
+  are those of the heads that order the encoded goal scene (`strict_order_heads`: the
+  learned "above"; every head where none does): the other heads between blocks of different
   towers depend on where the towers stand and how high, which a tower goal does not ask,
-  and asking for them made plans fail on relations the operators do not predict. A tower is
+  and asking for them made plans fail on relations the operators do not predict. In a tower
+  taller than the data's the learned "above" misses pairs far apart and is no strict order:
+  the planner is still asked for every head (`goal_literals`; asking for less lost
+  validation problems: the wider pins guide the search), but the run holds to the pins in
+  the heads that are acyclic orders (`stop_literals`, `tower_order_heads`): it stops, and
+  reads its symbolic success, once they hold (a traced 9-block problem reached its towers,
+  was read as not reached in a head between the two towers, and was torn down). A tower is
   a chain of such pairs, and the atoms do not depend on where on the table it stands. Pairs
   two or more levels apart are left out: the operators were fit on 2-4 object scenes where
   such pairs are rare, and asking for them made every 4-high tower unsolvable in the default
