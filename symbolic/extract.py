@@ -53,6 +53,7 @@ class ExtractConfig:
     exists_bit_features: bool = False
     exists_negated_features: bool = False
     others_in_class: bool = False
+    lifted_post_classes: bool = False  # the object and pair trees classify post-state values
     reliability_depth: int = 0
     reliability_min_support: int = 50
     holdout: float = 0.1      # share of transitions kept out of learning to measure exact match
@@ -242,7 +243,8 @@ def run(cfg: ExtractConfig) -> dict:
                      min_probability=cfg.min_probability,
                      exists_bit_features=cfg.exists_bit_features,
                      exists_negated_features=cfg.exists_negated_features,
-                     others_in_class=cfg.others_in_class, reliability_depth=cfg.reliability_depth,
+                     others_in_class=cfg.others_in_class, lifted_post_classes=cfg.lifted_post_classes,
+                     reliability_depth=cfg.reliability_depth,
                      reliability_min_support=cfg.reliability_min_support, merge_kinds=cfg.merge_kinds,
                      merge_tolerance=cfg.merge_tolerance, seed=cfg.seed)
     try:
@@ -298,6 +300,9 @@ def parse_args(argv=None) -> ExtractConfig:
                    help="also existential features with a negated relation (exists ?z: not r(?z, ?y))")
     p.add_argument("--others-in-class", action="store_true",
                    help="the operator trees' classes also say whether another object's atoms changed")
+    p.add_argument("--lifted-post-classes", action="store_true",
+                   help="the trees for the other objects classify post-state values: an atom that already "
+                        "holds the value a rule sets joins that rule's rows")
     p.add_argument("--reliability-depth", type=int, default=d.reliability_depth,
                    help="split each operator by where its whole prediction holds, to this depth (0: no split); "
                         "the copies' reliability sets the action costs of --actions centred-first-cost")
@@ -357,7 +362,8 @@ def parse_args(argv=None) -> ExtractConfig:
                          merge_tolerance=a.merge_tolerance,
                          exists_bit_features=a.exists_bit_features,
                          exists_negated_features=a.exists_negated_features,
-                         others_in_class=a.others_in_class, reliability_depth=a.reliability_depth,
+                         others_in_class=a.others_in_class, lifted_post_classes=a.lifted_post_classes,
+                         reliability_depth=a.reliability_depth,
                          reliability_min_support=a.reliability_min_support, holdout=a.holdout,
                          pair_reading=a.pair_reading, pair_cap=a.pair_cap, batch_size=a.batch_size,
                          seed=a.seed, progress=not a.no_progress)

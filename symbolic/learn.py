@@ -184,6 +184,9 @@ class _GroupLearner:
         if not C.any():
             return []
         uniq, y = row_classes(C)
+        if cfg.lifted_post_classes:
+            pre = np.stack([a.evaluate(ds.pre_bits, ds.pre_rel, rows, binding) for a in atoms], axis=1)
+            y = _post_state_classes(uniq, y, C, pre)
         lits = list(pattern) + self.bound_atoms
         specs = lits + [_InLeaf(k) for k in range(n_ops)]
         F = np.concatenate([feature_columns(lits, ds.pre_bits, ds.pre_rel, rows, binding, ds.mask),
@@ -195,7 +198,11 @@ class _GroupLearner:
                 continue
             counts = Counter(y[members].tolist())
             major, n = max(counts.items(), key=lambda kv: (kv[1], -kv[0]))
-            effects = change_literals(atoms, uniq[major])
+            # what the path already says holds is not an effect (a post-state class often
+            # "sets" atoms its rows already have); each atom is written by one leaf of one tree
+            # only, so dropping such a write changes no prediction
+            holds = {specs[f] if v else ~specs[f] for f, v in path if isinstance(specs[f], Literal)}
+            effects = tuple(e for e in change_literals(atoms, uniq[major]) if e not in holds)
             if effects:
                 rules.append(_Rule(tuple(vars_), [(specs[f], v) for f, v in path], effects,
                                    len(members), n / len(members)))
@@ -210,6 +217,31 @@ class _GroupLearner:
         specs = (pair_literals(self.H) + object_literals(self.B, self.H, Z)
                  + object_literals(self.B, self.H, W))
         return self._tree_rules((Z, W), rows, objs, self.pair_atoms, specs, leaf_index, n_ops)
+
+
+def _post_state_classes(uniq: np.ndarray, y: np.ndarray, C: np.ndarray, pre: np.ndarray) -> np.ndarray:
+    """Each row's class read as the post-state it leads to: the most frequent change class
+    (``uniq`` (K, A), ``y`` (R,)) whose writes, applied to the row's pre-state ``pre`` (R, A),
+    give its post-state, a class that writes something preferred to "nothing changes".
+
+    A class u fits row i when the row changes only atoms u changes, in u's direction
+    (C[i, j] != 0 -> u[j] == C[i, j]), and every other atom u writes already holds u's value.
+    Then the rule "when <cond> set u" predicts row i as well as its own class does, and the tree
+    may group it with u's rows: e.g. a put-down's "x is no longer above ?z" no longer needs the
+    condition "x was above ?z" (an object already not below x takes the same rule)."""
+    counts = np.bincount(y, minlength=len(uniq))
+    order = sorted(range(len(uniq)), key=lambda k: (not uniq[k].any(), -counts[k], k))
+    best = np.full(len(y), -1)
+    for k in order:
+        u = uniq[k]
+        fits = ((C == 0) | (C == u[None])).all(1)
+        w = u != 0
+        if w.any():
+            fits &= ((C[:, w] != 0) | (pre[:, w] == (u[w] > 0)[None])).all(1)
+        best[(best < 0) & fits] = k
+        if (best >= 0).all():
+            break
+    return best
 
 
 def _attach(rule: _Rule, k: int, preconditions: Sequence) -> ForallEffect | None:

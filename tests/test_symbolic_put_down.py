@@ -100,3 +100,38 @@ def test_fast_downward_solves_the_sussman_anomaly_with_put_down(world):
         state = put_down(state, x) if x == y else state.step(x, g, y, r)
     assert sorted(map(tuple, state.towers)) == [(2, 1, 0)]
     assert any(x == y for x, _, y, _ in plan_to_actions(ops, res, names))  # it had to unstack o2
+
+
+def _far_pairs_dataset(n_samples=400, seed=0):
+    """Put-downs of o0 (N = 3, one bit, heads r0 "above" and r1 "not above"): b0(o0) turns on
+    and o0 ends above nothing. Each other block starts either below o0 (r0, not r1) or not
+    (r1 already, nothing changes); the pattern "neither" never occurs in the data."""
+    rng = np.random.default_rng(seed)
+    S, N = n_samples, 3
+    pb, pr = np.zeros((S, N, 1), bool), np.zeros((S, 2, N, N), bool)
+    below = np.ones((S, N), bool)
+    below[:, 2] = rng.random(S) < 0.5
+    for z in (1, 2):
+        pr[:, 0, 0, z] = below[:, z]
+        pr[:, 1, 0, z] = ~below[:, z]
+    qb, qr = pb.copy(), pr.copy()
+    qb[:, 0, 0] = True
+    qr[:, 0, 0, 1:] = False
+    qr[:, 1, 0, 1:] = True
+    act = np.tile([0, 0, 0, 0], (S, 1))
+    return SymbolicDataset(pb, pr, act, qb, qr, np.ones((S, N), bool))
+
+
+def test_post_state_classes_let_a_rule_drop_the_atom_it_writes():
+    """With the trees' classes read as post-state values, "o0 ends above nothing" is learned for
+    every other block, so a pattern the data never showed (a far block read neither above nor
+    not above) is updated too; read as changes, the rule keeps "where o0 was above ?z"."""
+    ds = _far_pairs_dataset()
+    unseen_bits, unseen_rel = np.zeros((3, 1), bool), np.zeros((2, 3, 3), bool)
+    unseen_rel[0, 0, 1] = True  # o1 below o0; o2 read as neither
+    for post_classes, o2_updated in ((False, False), (True, True)):
+        ops = learn_operators(ds, LearnConfig(min_support=5, lifted_post_classes=post_classes))
+        assert exact_match(ops, ds) == 1.0
+        bits, rel_ = apply_operators(ops, unseen_bits, unseen_rel, [0, 0, 0, 0])
+        assert bits[0, 0] and not rel_[0, 0, 1] and rel_[1, 0, 1]
+        assert bool(rel_[1, 0, 2]) == o2_updated and not rel_[0, 0, 2]
