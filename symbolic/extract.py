@@ -53,7 +53,7 @@ class ExtractConfig:
     exists_bit_features: bool = False
     exists_negated_features: bool = False
     others_in_class: bool = False
-    lifted_post_classes: bool = False  # the object and pair trees classify post-state values
+    lifted_post_classes: str = "none"  # which of the object and pair trees classify post-state values
     reliability_depth: int = 0
     reliability_min_support: int = 50
     holdout: float = 0.1      # share of transitions kept out of learning to measure exact match
@@ -300,9 +300,10 @@ def parse_args(argv=None) -> ExtractConfig:
                    help="also existential features with a negated relation (exists ?z: not r(?z, ?y))")
     p.add_argument("--others-in-class", action="store_true",
                    help="the operator trees' classes also say whether another object's atoms changed")
-    p.add_argument("--lifted-post-classes", action="store_true",
-                   help="the trees for the other objects classify post-state values: an atom that already "
-                        "holds the value a rule sets joins that rule's rows")
+    p.add_argument("--lifted-post-classes", choices=("none", "table", "objects", "all"), default=d.lifted_post_classes,
+                   help="which trees for the other objects (table: ?z of the table placements; objects: ?z; all: ?z and pairs ?z ?w) classify "
+                        "post-state values, not changes: an atom that already holds the value a rule sets "
+                        "joins that rule's rows")
     p.add_argument("--reliability-depth", type=int, default=d.reliability_depth,
                    help="split each operator by where its whole prediction holds, to this depth (0: no split); "
                         "the copies' reliability sets the action costs of --actions centred-first-cost")

@@ -95,8 +95,9 @@ class _GroupLearner:
     """Fits the operator, object and pair trees for one group of action kinds."""
 
     def __init__(self, ds: SymbolicDataset, F: np.ndarray, specs: list, cfg: LearnConfig,
-                 others: np.ndarray):
+                 others: np.ndarray, table: bool = False):
         self.ds, self.F, self.specs, self.cfg, self.others = ds, F, specs, cfg, others
+        self.table = table  # a group of table placements
         B, H = ds.n_bits, ds.n_heads
         self.B, self.H = B, H
         self.bound_atoms = bound_literals(B, H)
@@ -184,7 +185,8 @@ class _GroupLearner:
         if not C.any():
             return []
         uniq, y = row_classes(C)
-        if cfg.lifted_post_classes:
+        mode = cfg.lifted_post_classes
+        if mode == "all" or (len(vars_) == 1 and (mode == "objects" or (mode == "table" and self.table))):
             pre = np.stack([a.evaluate(ds.pre_bits, ds.pre_rel, rows, binding) for a in atoms], axis=1)
             y = _post_state_classes(uniq, y, C, pre)
         lits = list(pattern) + self.bound_atoms
@@ -273,7 +275,8 @@ def _attach(rule: _Rule, k: int, preconditions: Sequence) -> ForallEffect | None
 
 
 def _group_model(ds, F, specs, kinds, cfg, others) -> list[Operator]:
-    ops = _GroupLearner(ds, F, specs, cfg, others).learn()
+    table = all(is_table_kind(k) for k in kinds)
+    ops = _GroupLearner(ds, F, specs, cfg, others, table).learn()
     return [replace(op, offsets=tuple(kinds)) for op in ops]
 
 

@@ -77,11 +77,13 @@ class LearnConfig:
     min_probability: float = 0.0        # leaves whose majority class is rarer yield no operator
     lifted_effects: bool = True         # learn the object and pair trees
     lifted_min_leaf: int | None = 1     # min rows per leaf of those trees (None: min_support)
-    # the object and pair trees' classes as post-state values, not changes: a row joins the most
-    # frequent class whose effects, applied to its pre-state, give its post-state (an atom that
-    # already holds the value the class sets counts as set), so that a rule need not condition on
-    # the atom it writes (see symbolic.learn._post_state_classes)
-    lifted_post_classes: bool = False
+    # which of the object trees (of the table placements: "table"; of all: "objects") and pair
+    # trees ("all": every object and pair tree; "none") classify post-state
+    # values, not changes: a row joins the most frequent class whose effects, applied to its
+    # pre-state, give its post-state (an atom that already holds the value the class sets counts
+    # as set), so that a rule need not condition on the atom it writes
+    # (symbolic.learn._post_state_classes)
+    lifted_post_classes: str = "none"
     seed: int = 0
 
 

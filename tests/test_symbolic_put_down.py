@@ -129,7 +129,7 @@ def test_post_state_classes_let_a_rule_drop_the_atom_it_writes():
     ds = _far_pairs_dataset()
     unseen_bits, unseen_rel = np.zeros((3, 1), bool), np.zeros((2, 3, 3), bool)
     unseen_rel[0, 0, 1] = True  # o1 below o0; o2 read as neither
-    for post_classes, o2_updated in ((False, False), (True, True)):
+    for post_classes, o2_updated in (("none", False), ("table", True), ("objects", True), ("all", True)):
         ops = learn_operators(ds, LearnConfig(min_support=5, lifted_post_classes=post_classes))
         assert exact_match(ops, ds) == 1.0
         bits, rel_ = apply_operators(ops, unseen_bits, unseen_rel, [0, 0, 0, 0])
