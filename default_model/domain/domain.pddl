@@ -282,25 +282,25 @@
  (and (not (= ?z ?x)) (not (= ?z ?y)) (r2 ?z ?x))))
   :effect (and (r0 ?x ?y) (not (r1 ?x ?y)) (not (r3 ?x ?y))))
  ; put-down-gm1-leaf1-ctx1: execute with g=-1 r=2; stands for offsets (g=-1,r=2) (g=1,r=2)
- ;   support=339 p=0.9840 lifted effects=3
+ ;   support=641 p=0.9840 lifted effects=3
  ;   other outcomes: 0.008:{-}, 0.007:{(r1 ?x ?x)}, 0.001:{(not (r1 ?x ?x))}
  (:action put-down-gm1-leaf1-ctx1
   :parameters ( ?x - block)
   :precondition (and (b0 ?x) (exists (?z - block)
  (and (not (= ?z ?x)) (r0 ?x ?z))) (not (exists (?z - block)
  (and (not (= ?z ?x)) (r0 ?z ?x)))) (not (exists (?z - block)
- (and (not (= ?z ?x)) (r1 ?x ?z)))))
-  :effect (and(forall (?z - block) (when (and (not (= ?z ?x)) (not (r1 ?x ?z)) (not (r3 ?x ?z))) (not (r0 ?x ?z))))(forall (?z - block) (when (and (not (= ?z ?x)) (not (r1 ?x ?z)) (not (r3 ?x ?z))) (r1 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (not (r1 ?x ?z)) (not (r3 ?x ?z))) (r3 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (r0 ?x ?z) (not (r0 ?z ?x)) (r1 ?x ?z) (not (r3 ?x ?z))) (not (r0 ?x ?z))))(forall (?z - block) (when (and (not (= ?z ?x)) (r0 ?x ?z) (not (r0 ?z ?x)) (r1 ?x ?z) (not (r3 ?x ?z))) (r3 ?x ?z)))(forall (?z - block ?w - block) (when (and (not (= ?z ?x)) (not (= ?w ?x)) (not (= ?w ?z)) (r0 ?x ?w) (r0 ?z ?w) (r1 ?z ?w) (not (r1 ?z ?x)) (not (r3 ?z ?w))) (not (r0 ?z ?w))))(forall (?z - block ?w - block) (when (and (not (= ?z ?x)) (not (= ?w ?x)) (not (= ?w ?z)) (r0 ?x ?w) (r0 ?z ?w) (r1 ?z ?w) (not (r1 ?z ?x)) (not (r3 ?z ?w))) (r3 ?z ?w)))))
+ (and (not (= ?z ?x)) (r3 ?x ?z)))))
+  :effect (and(forall (?z - block) (when (and (not (= ?z ?x)) (not (r0 ?z ?x)) (r3 ?z ?x)) (not (r0 ?x ?z))))(forall (?z - block) (when (and (not (= ?z ?x)) (not (r0 ?z ?x)) (r3 ?z ?x)) (r1 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (not (r0 ?z ?x)) (r3 ?z ?x)) (r3 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (not (r1 ?z ?x)) (not (r3 ?z ?x))) (not (r0 ?x ?z))))(forall (?z - block) (when (and (not (= ?z ?x)) (not (r1 ?z ?x)) (not (r3 ?z ?x))) (r1 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (not (r1 ?z ?x)) (not (r3 ?z ?x))) (r3 ?x ?z)))(forall (?z - block ?w - block) (when (and (not (= ?z ?x)) (not (= ?w ?x)) (not (= ?w ?z)) (r0 ?x ?w) (r0 ?z ?w) (r1 ?z ?w) (not (r1 ?z ?x)) (not (r3 ?z ?w))) (not (r0 ?z ?w))))(forall (?z - block ?w - block) (when (and (not (= ?z ?x)) (not (= ?w ?x)) (not (= ?w ?z)) (r0 ?x ?w) (r0 ?z ?w) (r1 ?z ?w) (not (r1 ?z ?x)) (not (r3 ?z ?w))) (r3 ?z ?w)))))
  ; put-down-gm1-leaf1-ctx2: execute with g=-1 r=2; stands for offsets (g=-1,r=2) (g=1,r=2)
- ;   support=886 p=0.9840 lifted effects=3
+ ;   support=584 p=0.9840 lifted effects=3
  ;   other outcomes: 0.008:{-}, 0.007:{(r1 ?x ?x)}, 0.001:{(not (r1 ?x ?x))}
  (:action put-down-gm1-leaf1-ctx2
   :parameters ( ?x - block)
   :precondition (and (b0 ?x) (exists (?z - block)
  (and (not (= ?z ?x)) (r0 ?x ?z))) (not (exists (?z - block)
  (and (not (= ?z ?x)) (r0 ?z ?x)))) (exists (?z - block)
- (and (not (= ?z ?x)) (r1 ?x ?z))))
-  :effect (and(forall (?z - block) (when (and (not (= ?z ?x)) (not (r1 ?x ?z)) (not (r3 ?x ?z))) (not (r0 ?x ?z))))(forall (?z - block) (when (and (not (= ?z ?x)) (not (r1 ?x ?z)) (not (r3 ?x ?z))) (r1 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (not (r1 ?x ?z)) (not (r3 ?x ?z))) (r3 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (r0 ?x ?z) (not (r0 ?z ?x)) (r1 ?x ?z) (not (r3 ?x ?z))) (not (r0 ?x ?z))))(forall (?z - block) (when (and (not (= ?z ?x)) (r0 ?x ?z) (not (r0 ?z ?x)) (r1 ?x ?z) (not (r3 ?x ?z))) (r3 ?x ?z)))(forall (?z - block ?w - block) (when (and (not (= ?z ?x)) (not (= ?w ?x)) (not (= ?w ?z)) (r0 ?x ?w) (r0 ?z ?w) (r1 ?z ?w) (not (r1 ?z ?x)) (not (r3 ?z ?w))) (not (r0 ?z ?w))))(forall (?z - block ?w - block) (when (and (not (= ?z ?x)) (not (= ?w ?x)) (not (= ?w ?z)) (r0 ?x ?w) (r0 ?z ?w) (r1 ?z ?w) (not (r1 ?z ?x)) (not (r3 ?z ?w))) (r3 ?z ?w)))))
+ (and (not (= ?z ?x)) (r3 ?x ?z))))
+  :effect (and(forall (?z - block) (when (and (not (= ?z ?x)) (not (r0 ?z ?x)) (r3 ?z ?x)) (not (r0 ?x ?z))))(forall (?z - block) (when (and (not (= ?z ?x)) (not (r0 ?z ?x)) (r3 ?z ?x)) (r1 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (not (r0 ?z ?x)) (r3 ?z ?x)) (r3 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (not (r1 ?z ?x)) (not (r3 ?z ?x))) (not (r0 ?x ?z))))(forall (?z - block) (when (and (not (= ?z ?x)) (not (r1 ?z ?x)) (not (r3 ?z ?x))) (r1 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (not (r1 ?z ?x)) (not (r3 ?z ?x))) (r3 ?x ?z)))(forall (?z - block ?w - block) (when (and (not (= ?z ?x)) (not (= ?w ?x)) (not (= ?w ?z)) (r0 ?x ?w) (r0 ?z ?w) (r1 ?z ?w) (not (r1 ?z ?x)) (not (r3 ?z ?w))) (not (r0 ?z ?w))))(forall (?z - block ?w - block) (when (and (not (= ?z ?x)) (not (= ?w ?x)) (not (= ?w ?z)) (r0 ?x ?w) (r0 ?z ?w) (r1 ?z ?w) (not (r1 ?z ?x)) (not (r3 ?z ?w))) (r3 ?z ?w)))))
  ; put-down-gm1-leaf1-ctx3: execute with g=-1 r=2; stands for offsets (g=-1,r=2) (g=1,r=2)
  ;   support=272 p=0.9840 lifted effects=3
  ;   other outcomes: 0.008:{-}, 0.007:{(r1 ?x ?x)}, 0.001:{(not (r1 ?x ?x))}
@@ -309,27 +309,27 @@
   :precondition (and (b0 ?x) (exists (?z - block)
  (and (not (= ?z ?x)) (r0 ?x ?z))) (exists (?z - block)
  (and (not (= ?z ?x)) (r0 ?z ?x))))
-  :effect (and(forall (?z - block) (when (and (not (= ?z ?x)) (not (r1 ?x ?z)) (not (r3 ?x ?z))) (not (r0 ?x ?z))))(forall (?z - block) (when (and (not (= ?z ?x)) (not (r1 ?x ?z)) (not (r3 ?x ?z))) (r1 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (not (r1 ?x ?z)) (not (r3 ?x ?z))) (r3 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (r0 ?x ?z) (not (r0 ?z ?x)) (r1 ?x ?z) (not (r3 ?x ?z))) (not (r0 ?x ?z))))(forall (?z - block) (when (and (not (= ?z ?x)) (r0 ?x ?z) (not (r0 ?z ?x)) (r1 ?x ?z) (not (r3 ?x ?z))) (r3 ?x ?z)))(forall (?z - block ?w - block) (when (and (not (= ?z ?x)) (not (= ?w ?x)) (not (= ?w ?z)) (r0 ?x ?w) (r0 ?z ?w) (r1 ?z ?w) (not (r1 ?z ?x)) (not (r3 ?z ?w))) (not (r0 ?z ?w))))(forall (?z - block ?w - block) (when (and (not (= ?z ?x)) (not (= ?w ?x)) (not (= ?w ?z)) (r0 ?x ?w) (r0 ?z ?w) (r1 ?z ?w) (not (r1 ?z ?x)) (not (r3 ?z ?w))) (r3 ?z ?w)))))
+  :effect (and(forall (?z - block) (when (and (not (= ?z ?x)) (not (r0 ?z ?x)) (r3 ?z ?x)) (not (r0 ?x ?z))))(forall (?z - block) (when (and (not (= ?z ?x)) (not (r0 ?z ?x)) (r3 ?z ?x)) (r1 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (not (r0 ?z ?x)) (r3 ?z ?x)) (r3 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (not (r1 ?z ?x)) (not (r3 ?z ?x))) (not (r0 ?x ?z))))(forall (?z - block) (when (and (not (= ?z ?x)) (not (r1 ?z ?x)) (not (r3 ?z ?x))) (r1 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (not (r1 ?z ?x)) (not (r3 ?z ?x))) (r3 ?x ?z)))(forall (?z - block ?w - block) (when (and (not (= ?z ?x)) (not (= ?w ?x)) (not (= ?w ?z)) (r0 ?x ?w) (r0 ?z ?w) (r1 ?z ?w) (not (r1 ?z ?x)) (not (r3 ?z ?w))) (not (r0 ?z ?w))))(forall (?z - block ?w - block) (when (and (not (= ?z ?x)) (not (= ?w ?x)) (not (= ?w ?z)) (r0 ?x ?w) (r0 ?z ?w) (r1 ?z ?w) (not (r1 ?z ?x)) (not (r3 ?z ?w))) (r3 ?z ?w)))))
  ; put-down-g0-leaf1-ctx1: execute with g=0 r=2; stands for offsets (g=0,r=2)
- ;   support=177 p=0.9877 lifted effects=3
+ ;   support=326 p=0.9877 lifted effects=3
  ;   other outcomes: 0.008:{(r1 ?x ?x)}, 0.003:{-}, 0.001:{(not (r1 ?x ?x))}
  (:action put-down-g0-leaf1-ctx1
   :parameters ( ?x - block)
   :precondition (and (b0 ?x) (exists (?z - block)
  (and (not (= ?z ?x)) (r0 ?x ?z))) (not (exists (?z - block)
  (and (not (= ?z ?x)) (r0 ?z ?x)))) (not (exists (?z - block)
- (and (not (= ?z ?x)) (r1 ?x ?z)))))
-  :effect (and(forall (?z - block) (when (and (not (= ?z ?x)) (not (r1 ?x ?z))) (not (r0 ?x ?z))))(forall (?z - block) (when (and (not (= ?z ?x)) (not (r1 ?x ?z))) (r1 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (not (r1 ?x ?z))) (r3 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (r0 ?x ?z) (not (r0 ?z ?x)) (r1 ?x ?z) (not (r3 ?x ?z))) (not (r0 ?x ?z))))(forall (?z - block) (when (and (not (= ?z ?x)) (r0 ?x ?z) (not (r0 ?z ?x)) (r1 ?x ?z) (not (r3 ?x ?z))) (r3 ?x ?z)))(forall (?z - block ?w - block) (when (and (not (= ?z ?x)) (not (= ?w ?x)) (not (= ?w ?z)) (not (r0 ?w ?x)) (r0 ?z ?w) (r1 ?z ?w) (not (r3 ?z ?w)) (not (r3 ?z ?x))) (not (r0 ?z ?w))))(forall (?z - block ?w - block) (when (and (not (= ?z ?x)) (not (= ?w ?x)) (not (= ?w ?z)) (not (r0 ?w ?x)) (r0 ?z ?w) (r1 ?z ?w) (not (r3 ?z ?w)) (not (r3 ?z ?x))) (r3 ?z ?w)))))
+ (and (not (= ?z ?x)) (r3 ?x ?z)))))
+  :effect (and(forall (?z - block) (when (and (not (= ?z ?x)) (not (r0 ?z ?x)) (r0 ?z ?z) (r3 ?z ?x)) (not (r0 ?x ?z))))(forall (?z - block) (when (and (not (= ?z ?x)) (not (r0 ?z ?x)) (r0 ?z ?z) (r3 ?z ?x)) (r1 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (not (r0 ?z ?x)) (r0 ?z ?z) (r3 ?z ?x)) (r3 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (not (r1 ?z ?x)) (not (r3 ?z ?x))) (not (r0 ?x ?z))))(forall (?z - block) (when (and (not (= ?z ?x)) (not (r1 ?z ?x)) (not (r3 ?z ?x))) (r1 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (not (r1 ?z ?x)) (not (r3 ?z ?x))) (r3 ?x ?z)))(forall (?z - block ?w - block) (when (and (not (= ?z ?x)) (not (= ?w ?x)) (not (= ?w ?z)) (not (r0 ?w ?x)) (r0 ?z ?w) (r1 ?z ?w) (not (r3 ?z ?w)) (not (r3 ?z ?x))) (not (r0 ?z ?w))))(forall (?z - block ?w - block) (when (and (not (= ?z ?x)) (not (= ?w ?x)) (not (= ?w ?z)) (not (r0 ?w ?x)) (r0 ?z ?w) (r1 ?z ?w) (not (r3 ?z ?w)) (not (r3 ?z ?x))) (r3 ?z ?w)))))
  ; put-down-g0-leaf1-ctx2: execute with g=0 r=2; stands for offsets (g=0,r=2)
- ;   support=414 p=0.9877 lifted effects=3
+ ;   support=265 p=0.9877 lifted effects=3
  ;   other outcomes: 0.008:{(r1 ?x ?x)}, 0.003:{-}, 0.001:{(not (r1 ?x ?x))}
  (:action put-down-g0-leaf1-ctx2
   :parameters ( ?x - block)
   :precondition (and (b0 ?x) (exists (?z - block)
  (and (not (= ?z ?x)) (r0 ?x ?z))) (not (exists (?z - block)
  (and (not (= ?z ?x)) (r0 ?z ?x)))) (exists (?z - block)
- (and (not (= ?z ?x)) (r1 ?x ?z))))
-  :effect (and(forall (?z - block) (when (and (not (= ?z ?x)) (not (r1 ?x ?z))) (not (r0 ?x ?z))))(forall (?z - block) (when (and (not (= ?z ?x)) (not (r1 ?x ?z))) (r1 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (not (r1 ?x ?z))) (r3 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (r0 ?x ?z) (not (r0 ?z ?x)) (r1 ?x ?z) (not (r3 ?x ?z))) (not (r0 ?x ?z))))(forall (?z - block) (when (and (not (= ?z ?x)) (r0 ?x ?z) (not (r0 ?z ?x)) (r1 ?x ?z) (not (r3 ?x ?z))) (r3 ?x ?z)))(forall (?z - block ?w - block) (when (and (not (= ?z ?x)) (not (= ?w ?x)) (not (= ?w ?z)) (not (r0 ?w ?x)) (r0 ?z ?w) (r1 ?z ?w) (not (r3 ?z ?w)) (not (r3 ?z ?x))) (not (r0 ?z ?w))))(forall (?z - block ?w - block) (when (and (not (= ?z ?x)) (not (= ?w ?x)) (not (= ?w ?z)) (not (r0 ?w ?x)) (r0 ?z ?w) (r1 ?z ?w) (not (r3 ?z ?w)) (not (r3 ?z ?x))) (r3 ?z ?w)))))
+ (and (not (= ?z ?x)) (r3 ?x ?z))))
+  :effect (and(forall (?z - block) (when (and (not (= ?z ?x)) (not (r0 ?z ?x)) (r0 ?z ?z) (r3 ?z ?x)) (not (r0 ?x ?z))))(forall (?z - block) (when (and (not (= ?z ?x)) (not (r0 ?z ?x)) (r0 ?z ?z) (r3 ?z ?x)) (r1 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (not (r0 ?z ?x)) (r0 ?z ?z) (r3 ?z ?x)) (r3 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (not (r1 ?z ?x)) (not (r3 ?z ?x))) (not (r0 ?x ?z))))(forall (?z - block) (when (and (not (= ?z ?x)) (not (r1 ?z ?x)) (not (r3 ?z ?x))) (r1 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (not (r1 ?z ?x)) (not (r3 ?z ?x))) (r3 ?x ?z)))(forall (?z - block ?w - block) (when (and (not (= ?z ?x)) (not (= ?w ?x)) (not (= ?w ?z)) (not (r0 ?w ?x)) (r0 ?z ?w) (r1 ?z ?w) (not (r3 ?z ?w)) (not (r3 ?z ?x))) (not (r0 ?z ?w))))(forall (?z - block ?w - block) (when (and (not (= ?z ?x)) (not (= ?w ?x)) (not (= ?w ?z)) (not (r0 ?w ?x)) (r0 ?z ?w) (r1 ?z ?w) (not (r3 ?z ?w)) (not (r3 ?z ?x))) (r3 ?z ?w)))))
  ; put-down-g0-leaf1-ctx3: execute with g=0 r=2; stands for offsets (g=0,r=2)
  ;   support=138 p=0.9877 lifted effects=3
  ;   other outcomes: 0.008:{(r1 ?x ?x)}, 0.003:{-}, 0.001:{(not (r1 ?x ?x))}
@@ -338,7 +338,7 @@
   :precondition (and (b0 ?x) (exists (?z - block)
  (and (not (= ?z ?x)) (r0 ?x ?z))) (exists (?z - block)
  (and (not (= ?z ?x)) (r0 ?z ?x))))
-  :effect (and(forall (?z - block) (when (and (not (= ?z ?x)) (not (r1 ?x ?z))) (not (r0 ?x ?z))))(forall (?z - block) (when (and (not (= ?z ?x)) (not (r1 ?x ?z))) (r1 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (not (r1 ?x ?z))) (r3 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (r0 ?x ?z) (not (r0 ?z ?x)) (r1 ?x ?z) (not (r3 ?x ?z))) (not (r0 ?x ?z))))(forall (?z - block) (when (and (not (= ?z ?x)) (r0 ?x ?z) (not (r0 ?z ?x)) (r1 ?x ?z) (not (r3 ?x ?z))) (r3 ?x ?z)))(forall (?z - block ?w - block) (when (and (not (= ?z ?x)) (not (= ?w ?x)) (not (= ?w ?z)) (not (r0 ?w ?x)) (r0 ?z ?w) (r1 ?z ?w) (not (r3 ?z ?w)) (not (r3 ?z ?x))) (not (r0 ?z ?w))))(forall (?z - block ?w - block) (when (and (not (= ?z ?x)) (not (= ?w ?x)) (not (= ?w ?z)) (not (r0 ?w ?x)) (r0 ?z ?w) (r1 ?z ?w) (not (r3 ?z ?w)) (not (r3 ?z ?x))) (r3 ?z ?w)))))
+  :effect (and(forall (?z - block) (when (and (not (= ?z ?x)) (not (r0 ?z ?x)) (r0 ?z ?z) (r3 ?z ?x)) (not (r0 ?x ?z))))(forall (?z - block) (when (and (not (= ?z ?x)) (not (r0 ?z ?x)) (r0 ?z ?z) (r3 ?z ?x)) (r1 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (not (r0 ?z ?x)) (r0 ?z ?z) (r3 ?z ?x)) (r3 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (not (r1 ?z ?x)) (not (r3 ?z ?x))) (not (r0 ?x ?z))))(forall (?z - block) (when (and (not (= ?z ?x)) (not (r1 ?z ?x)) (not (r3 ?z ?x))) (r1 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (not (r1 ?z ?x)) (not (r3 ?z ?x))) (r3 ?x ?z)))(forall (?z - block ?w - block) (when (and (not (= ?z ?x)) (not (= ?w ?x)) (not (= ?w ?z)) (not (r0 ?w ?x)) (r0 ?z ?w) (r1 ?z ?w) (not (r3 ?z ?w)) (not (r3 ?z ?x))) (not (r0 ?z ?w))))(forall (?z - block ?w - block) (when (and (not (= ?z ?x)) (not (= ?w ?x)) (not (= ?w ?z)) (not (r0 ?w ?x)) (r0 ?z ?w) (r1 ?z ?w) (not (r3 ?z ?w)) (not (r3 ?z ?x))) (r3 ?z ?w)))))
  ; put-down-g0-leaf2-ctx1: execute with g=0 r=2; stands for offsets (g=0,r=2)
  ;   support=511 p=0.9757 lifted effects=3
  ;   other outcomes: 0.018:{-}, 0.006:{-}
@@ -347,7 +347,7 @@
   :precondition (and (not (b0 ?x)) (exists (?z - block)
  (and (not (= ?z ?x)) (r0 ?x ?z))) (not (exists (?z - block)
  (and (not (= ?z ?x)) (r0 ?z ?x)))))
-  :effect (and (r1 ?x ?x)(forall (?z - block) (when (and (not (= ?z ?x)) (not (r1 ?x ?z))) (not (r0 ?x ?z))))(forall (?z - block) (when (and (not (= ?z ?x)) (not (r1 ?x ?z))) (r1 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (not (r1 ?x ?z))) (r3 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (r0 ?x ?z) (not (r0 ?z ?x)) (r1 ?x ?z) (not (r3 ?x ?z))) (not (r0 ?x ?z))))(forall (?z - block) (when (and (not (= ?z ?x)) (r0 ?x ?z) (not (r0 ?z ?x)) (r1 ?x ?z) (not (r3 ?x ?z))) (r3 ?x ?z)))(forall (?z - block ?w - block) (when (and (not (= ?z ?x)) (not (= ?w ?x)) (not (= ?w ?z)) (not (r0 ?w ?x)) (r0 ?z ?w) (r1 ?z ?w) (not (r3 ?z ?w)) (not (r3 ?z ?x))) (not (r0 ?z ?w))))(forall (?z - block ?w - block) (when (and (not (= ?z ?x)) (not (= ?w ?x)) (not (= ?w ?z)) (not (r0 ?w ?x)) (r0 ?z ?w) (r1 ?z ?w) (not (r3 ?z ?w)) (not (r3 ?z ?x))) (r3 ?z ?w)))))
+  :effect (and (r1 ?x ?x)(forall (?z - block) (when (and (not (= ?z ?x)) (not (r0 ?z ?x)) (r0 ?z ?z) (r3 ?z ?x)) (not (r0 ?x ?z))))(forall (?z - block) (when (and (not (= ?z ?x)) (not (r0 ?z ?x)) (r0 ?z ?z) (r3 ?z ?x)) (r1 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (not (r0 ?z ?x)) (r0 ?z ?z) (r3 ?z ?x)) (r3 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (not (r1 ?z ?x)) (not (r3 ?z ?x))) (not (r0 ?x ?z))))(forall (?z - block) (when (and (not (= ?z ?x)) (not (r1 ?z ?x)) (not (r3 ?z ?x))) (r1 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (not (r1 ?z ?x)) (not (r3 ?z ?x))) (r3 ?x ?z)))(forall (?z - block ?w - block) (when (and (not (= ?z ?x)) (not (= ?w ?x)) (not (= ?w ?z)) (not (r0 ?w ?x)) (r0 ?z ?w) (r1 ?z ?w) (not (r3 ?z ?w)) (not (r3 ?z ?x))) (not (r0 ?z ?w))))(forall (?z - block ?w - block) (when (and (not (= ?z ?x)) (not (= ?w ?x)) (not (= ?w ?z)) (not (r0 ?w ?x)) (r0 ?z ?w) (r1 ?z ?w) (not (r3 ?z ?w)) (not (r3 ?z ?x))) (r3 ?z ?w)))))
  ; put-down-g0-leaf2-ctx2: execute with g=0 r=2; stands for offsets (g=0,r=2)
  ;   support=106 p=0.9757 lifted effects=3
  ;   other outcomes: 0.018:{-}, 0.006:{-}
@@ -356,7 +356,7 @@
   :precondition (and (not (b0 ?x)) (exists (?z - block)
  (and (not (= ?z ?x)) (r0 ?x ?z))) (exists (?z - block)
  (and (not (= ?z ?x)) (r0 ?z ?x))))
-  :effect (and (r1 ?x ?x)(forall (?z - block) (when (and (not (= ?z ?x)) (not (r1 ?x ?z))) (not (r0 ?x ?z))))(forall (?z - block) (when (and (not (= ?z ?x)) (not (r1 ?x ?z))) (r1 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (not (r1 ?x ?z))) (r3 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (r0 ?x ?z) (not (r0 ?z ?x)) (r1 ?x ?z) (not (r3 ?x ?z))) (not (r0 ?x ?z))))(forall (?z - block) (when (and (not (= ?z ?x)) (r0 ?x ?z) (not (r0 ?z ?x)) (r1 ?x ?z) (not (r3 ?x ?z))) (r3 ?x ?z)))(forall (?z - block ?w - block) (when (and (not (= ?z ?x)) (not (= ?w ?x)) (not (= ?w ?z)) (not (r0 ?w ?x)) (r0 ?z ?w) (r1 ?z ?w) (not (r3 ?z ?w)) (not (r3 ?z ?x))) (not (r0 ?z ?w))))(forall (?z - block ?w - block) (when (and (not (= ?z ?x)) (not (= ?w ?x)) (not (= ?w ?z)) (not (r0 ?w ?x)) (r0 ?z ?w) (r1 ?z ?w) (not (r3 ?z ?w)) (not (r3 ?z ?x))) (r3 ?z ?w)))))
+  :effect (and (r1 ?x ?x)(forall (?z - block) (when (and (not (= ?z ?x)) (not (r0 ?z ?x)) (r0 ?z ?z) (r3 ?z ?x)) (not (r0 ?x ?z))))(forall (?z - block) (when (and (not (= ?z ?x)) (not (r0 ?z ?x)) (r0 ?z ?z) (r3 ?z ?x)) (r1 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (not (r0 ?z ?x)) (r0 ?z ?z) (r3 ?z ?x)) (r3 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (not (r1 ?z ?x)) (not (r3 ?z ?x))) (not (r0 ?x ?z))))(forall (?z - block) (when (and (not (= ?z ?x)) (not (r1 ?z ?x)) (not (r3 ?z ?x))) (r1 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (not (r1 ?z ?x)) (not (r3 ?z ?x))) (r3 ?x ?z)))(forall (?z - block ?w - block) (when (and (not (= ?z ?x)) (not (= ?w ?x)) (not (= ?w ?z)) (not (r0 ?w ?x)) (r0 ?z ?w) (r1 ?z ?w) (not (r3 ?z ?w)) (not (r3 ?z ?x))) (not (r0 ?z ?w))))(forall (?z - block ?w - block) (when (and (not (= ?z ?x)) (not (= ?w ?x)) (not (= ?w ?z)) (not (r0 ?w ?x)) (r0 ?z ?w) (r1 ?z ?w) (not (r3 ?z ?w)) (not (r3 ?z ?x))) (r3 ?z ?w)))))
  ; pick-place-gm1-r1-leaf1-ctx1: execute with g=-1 r=1; stands for offsets (g=-1,r=1)
  ;   support=391 p=0.6281 lifted effects=0
  ;   other outcomes: 0.129:{-}, 0.098:{-}, 0.036:{(r0 ?x ?y) (not (r1 ?x ?y)) (not (r3 ?x ?y))} ...
