@@ -53,3 +53,21 @@ def test_goal_scene(tmp_path):
     d = report["distances"]["per_object_m"]
     assert d["o0"] < 0.05 and d["o1"] < 0.05  # o0 stacked on o1, which stayed where the goal has it
     assert report["within_5cm"] == pytest.approx(sum(v < 0.05 for v in d.values()) / 3)
+
+
+def test_tall_tower_reversal_plans_each_block_once(tmp_path):
+    # a tower of 8 (o0 at the bottom), goal the reverse: put o7 down, then stack each block once.
+    # The put-down's learned effect must leave o7 above nothing, also of blocks far below it
+    # whose atoms read neither above nor beside (a pattern the 2-4 block data lacks)
+    # (the domain before planned 20 steps, the first ones putting down covered blocks)
+    n = 8
+    pitch = 0.0502  # 5 cm blocks; ON_ONE's 1 mm gap per level would add up past the 5 mm rest check
+    scene = write_scene(tmp_path / "s.json", [(0.7, 0.0, ON_TABLE + pitch * k) for k in range(n)],
+                        types=("short",) * n)
+    out = tmp_path / "out"
+    code = solve.main(["--scene", scene, "--goal", " ".join(f"o{k}" for k in reversed(range(n))), "--out", str(out)])
+    report = json.loads((out / "report.json").read_text())
+    assert code == 0 and report["status"] == "solved", report["message"]
+    plan = report["plan"]
+    assert plan[0].startswith("put-down") and plan[0].endswith("(o7)"), plan
+    assert len(plan) <= 2 * (n - 1), plan
