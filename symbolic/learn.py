@@ -26,6 +26,9 @@ kinds merged because they behave alike, see ``LearnConfig.merge_kinds``) three t
    Each leaf with a non-empty majority class becomes a quantified conditional effect
    ``(forall (?z) (when (and <path>) (and <changes>)))`` of the operators it is consistent with.
    This is what moves the blocks riding on a lifted block, or frees the block it stood on.
+   With ``LearnConfig.lifted_post_classes`` the class is read as a post-state instead: a row
+   whose atoms already hold what a class sets joins that class (``_post_state_classes``), so a
+   rule need not condition on the atom it writes.
 
 3. **Pair tree** for changes of relations between two other objects ``?z``, ``?w`` (e.g. a
    riding block that becomes "above" every block of the target tower): rows are ordered pairs
