@@ -32,7 +32,7 @@ from common.cli import Parser, exit_code
 from common.exit_codes import BAD_INPUT, FAILED, INTERRUPTED, NO_PLAN, OK
 
 from .dataset import SymbolicDataset
-from .operators import LearnConfig, OperatorSet, exact_match, learn_operators, write_text_atomic
+from .operators import LIFTED_POST_CLASSES, LearnConfig, OperatorSet, exact_match, learn_operators, write_text_atomic
 from .pddl import write_domain, write_prob_domain
 
 
@@ -300,10 +300,10 @@ def parse_args(argv=None) -> ExtractConfig:
                    help="also existential features with a negated relation (exists ?z: not r(?z, ?y))")
     p.add_argument("--others-in-class", action="store_true",
                    help="the operator trees' classes also say whether another object's atoms changed")
-    p.add_argument("--lifted-post-classes", choices=("none", "table", "objects", "all"), default=d.lifted_post_classes,
-                   help="which trees for the other objects (table: ?z of the table placements; objects: ?z; all: ?z and pairs ?z ?w) classify "
-                        "post-state values, not changes: an atom that already holds the value a rule sets "
-                        "joins that rule's rows")
+    p.add_argument("--lifted-post-classes", choices=LIFTED_POST_CLASSES, default=d.lifted_post_classes,
+                   help="which trees for the other objects classify post-state values, not changes (an atom "
+                        "that already holds the value a rule sets joins that rule's rows): table: ?z of the "
+                        "table placements; objects: every ?z; all: ?z and pairs ?z ?w")
     p.add_argument("--reliability-depth", type=int, default=d.reliability_depth,
                    help="split each operator by where its whole prediction holds, to this depth (0: no split); "
                         "the copies' reliability sets the action costs of --actions centred-first-cost")

@@ -45,6 +45,9 @@ def is_table_kind(kind: Kind) -> bool:
 # ------------------------------------------------------------------------------------------
 # Data structures
 # ------------------------------------------------------------------------------------------
+LIFTED_POST_CLASSES = ("none", "table", "objects", "all")
+
+
 @dataclass(frozen=True)
 class LearnConfig:
     max_depth: int | None = 10          # of every tree
@@ -85,6 +88,11 @@ class LearnConfig:
     # (symbolic.learn._post_state_classes)
     lifted_post_classes: str = "none"
     seed: int = 0
+
+    def __post_init__(self):
+        if self.lifted_post_classes not in LIFTED_POST_CLASSES:
+            raise ValueError(f"lifted_post_classes must be one of {', '.join(LIFTED_POST_CLASSES)}, "
+                             f"got {self.lifted_post_classes!r}")
 
 
 @dataclass(frozen=True)
