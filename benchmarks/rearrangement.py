@@ -56,12 +56,15 @@ RESULTS = pathlib.Path(__file__).resolve().parent / "results"
 FAMILIES = (("flat-towers", "stacked-towers", "stacked-piles") + tuple(f"random-k{k}" for k in range(1, 6))
             + ("tower-reversal",))
 SEED_BASE = 50_000
+REDRAW_SEED_STEP = 1_000_000  # a redrawn reversal's seed: above every problem seed of the benchmarks
 QUICK = dict(objects=[3], problems=1, families=["flat-towers", "stacked-towers", "stacked-piles", "random-k2"])
 
 
 def problem(family: str, n: int, index: int, attempt: int = 0):
     """-> (seed, start Scene, Goal, goal seed) of one problem; deterministic. `attempt` > 0
-    draws other towers for the same start (when the first ones cannot stand when built)."""
+    draws other towers for the same start (when the first ones cannot stand when built); for a
+    tower reversal, whose towers are fixed by its start, another spot for the goal tower (the
+    seed that places it: at some spots a tower of 10 falls when built)."""
     from planning import goals
 
     seed = SEED_BASE + 10_000 * FAMILIES.index(family) + 1000 * n + index
@@ -69,7 +72,7 @@ def problem(family: str, n: int, index: int, attempt: int = 0):
     scene = goals.random_scene(n, seed, start=start)
     rng = np.random.default_rng(seed if attempt == 0 else [seed, attempt])
     if family == "tower-reversal":  # o0 at the bottom -> o0 on top
-        return seed, scene, goals.Goal(towers=[tuple(range(n - 1, -1, -1))]), None
+        return seed + REDRAW_SEED_STEP * attempt, scene, goals.Goal(towers=[tuple(range(n - 1, -1, -1))]), None
     if family.endswith("towers"):
         from planning.episode import random_towers
 

@@ -110,3 +110,17 @@ def test_row_keys_name_what_the_learned_pair_is_not_only_where_it_lies():
     assert content_tag((model, other)) != tag and content_tag((model, ops)) == tag
     learned_id, reference_id = SuiteConfig(content=tag).row_ids(learned=True)
     assert tag in learned_id and "content" not in reference_id
+
+
+def test_a_reversal_whose_goal_tower_cannot_stand_is_drawn_again_elsewhere():
+    # problem 18 at 10 objects: at its first goal spot the reversed tower of 10 falls when built
+    from perception.world import TabletopWorld
+    from planning import goals
+
+    seed, scene, goal, _ = rearrangement.problem("tower-reversal", 10, 18)
+    seed1, scene1, goal1, _ = rearrangement.problem("tower-reversal", 10, 18, attempt=1)
+    assert scene1 == scene and goal1 == goal and seed1 != seed  # the same blocks, another spot
+    with TabletopWorld() as world:
+        with pytest.raises(goals.GoalError):
+            goals.build_goal_scene(world, scene, list(goal.towers), seed=seed)
+        assert goals.towers_stand(goals.build_goal_scene(world, scene, list(goal.towers), seed=seed1), goal.towers)
