@@ -55,11 +55,12 @@ def test_goal_scene(tmp_path):
     assert report["within_5cm"] == pytest.approx(sum(v < 0.05 for v in d.values()) / 3)
 
 
-def test_tall_tower_reversal_plans_each_block_once(tmp_path):
-    # a tower of 8 (o0 at the bottom), goal the reverse: put o7 down, then stack each block once.
-    # The put-down's learned effect must leave o7 above nothing, also of blocks far below it
-    # whose atoms read neither above nor beside (a pattern the 2-4 block data lacks)
-    # (the domain before planned 20 steps, the first ones putting down covered blocks)
+def test_tall_tower_reversal_plans_the_plain_reversal(tmp_path):
+    # a tower of 8 (o0 at the bottom), goal the reverse: o7 put down first, every other block at
+    # most put down and stacked once (2 (n - 1) steps). The put-down's learned effect must leave
+    # o7 above nothing, also of blocks far below it whose atoms read neither above nor beside (a
+    # pattern the 2-4 block data lacks); the domain before planned 20 steps, the first ones
+    # putting down covered blocks
     n = 8
     pitch = 0.0502  # 5 cm blocks; ON_ONE's 1 mm gap per level would add up past the 5 mm rest check
     scene = write_scene(tmp_path / "s.json", [(0.7, 0.0, ON_TABLE + pitch * k) for k in range(n)],
