@@ -51,14 +51,21 @@ def feature_columns(specs, bits, rel_, rows, binding, mask) -> np.ndarray:
     return F
 
 
-def atom_changes(atoms: Sequence[Literal], ds: SymbolicDataset, rows, binding) -> np.ndarray:
-    """(R, A) int8: +1 atom added, -1 deleted, 0 unchanged."""
-    C = np.zeros((len(rows), len(atoms)), dtype=np.int8)
+def atom_values(atoms: Sequence[Literal], bits, rel_, rows, binding) -> np.ndarray:
+    """(R, A) bool: each atom's truth in each row's state (``bits``, ``rel_``)."""
+    V = np.zeros((len(rows), len(atoms)), dtype=bool)
     for j, a in enumerate(atoms):
-        pre = a.evaluate(ds.pre_bits, ds.pre_rel, rows, binding)
-        post = a.evaluate(ds.post_bits, ds.post_rel, rows, binding)
-        C[:, j] = post.astype(np.int8) - pre.astype(np.int8)
-    return C
+        V[:, j] = a.evaluate(bits, rel_, rows, binding)
+    return V
+
+
+def atom_changes(atoms: Sequence[Literal], ds: SymbolicDataset, rows, binding, pre=None) -> np.ndarray:
+    """(R, A) int8: +1 atom added, -1 deleted, 0 unchanged (``pre``: the atoms' pre-state
+    values, when already evaluated)."""
+    if pre is None:
+        pre = atom_values(atoms, ds.pre_bits, ds.pre_rel, rows, binding)
+    post = atom_values(atoms, ds.post_bits, ds.post_rel, rows, binding)
+    return post.astype(np.int8) - pre.astype(np.int8)
 
 
 def row_classes(C: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

@@ -68,7 +68,7 @@ import numpy as np
 
 from .cart import tree_leaves
 from .dataset import SymbolicDataset
-from .features import (atom_changes, bound_feature_specs, bound_literals, change_literals, feature_columns,
+from .features import (atom_changes, atom_values, bound_feature_specs, bound_literals, change_literals, feature_columns,
                        object_literals, others_changed, pair_literals, row_classes)
 from .operators import (Kind, LearnConfig, Operator, OperatorSet, Outcome, action_kinds, is_table_kind,
                         jsonable, one_argument, operator_name)
@@ -184,13 +184,12 @@ class _GroupLearner:
             return []
         binding = {X: ds.action[rows, 0], Y: ds.action[rows, 2]}
         binding.update(dict(zip(vars_, objs)))
-        C = atom_changes(atoms, ds, rows, binding)
+        pre = atom_values(atoms, ds.pre_bits, ds.pre_rel, rows, binding)
+        C = atom_changes(atoms, ds, rows, binding, pre)
         if not C.any():
             return []
         uniq, y = row_classes(C)
-        mode = cfg.lifted_post_classes
-        if mode == "all" or (len(vars_) == 1 and (mode == "objects" or (mode == "table" and self.table))):
-            pre = np.stack([a.evaluate(ds.pre_bits, ds.pre_rel, rows, binding) for a in atoms], axis=1)
+        if self._post_classes(len(vars_)):
             y = _post_state_classes(uniq, y, C, pre)
         lits = list(pattern) + self.bound_atoms
         specs = lits + [_InLeaf(k) for k in range(n_ops)]
@@ -212,6 +211,11 @@ class _GroupLearner:
                 rules.append(_Rule(tuple(vars_), [(specs[f], v) for f, v in path], effects,
                                    len(members), n / len(members)))
         return rules
+
+    def _post_classes(self, n_vars: int) -> bool:
+        """Whether the tree for ``n_vars`` other objects classifies post-state values."""
+        mode = self.cfg.lifted_post_classes
+        return mode == "all" or (n_vars == 1 and (mode == "objects" or (mode == "table" and self.table)))
 
     def _object_rules(self, leaf_index, n_ops):
         rows, objs = self._rows(leaf_index, 1)
