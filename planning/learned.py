@@ -238,7 +238,11 @@ class LearnedAdapter:
         # stops, goal_holds): in the heads that order the scene (tower_order_heads), which for
         # a tower taller than the data's ask less (`stop_literals`)
         self.goal_literals = self._goal_literals(bits, rel, towers, goal_mode, strict_order_heads)
-        self.stop_literals = self._goal_literals(bits, rel, towers, goal_mode, tower_order_heads)
+        self.stop_literals = self._goal_literals(bits, rel, towers, goal_mode, acyclic_order_heads,
+                                                 pairs_in_order_heads=True)
+        # the heads the run's tower test is written in (goal_holds keeps those that order the
+        # observed scene); None: a goal scene, or a goal mode that asks every head
+        self.stop_heads = (acyclic_order_heads(rel) or None) if towers and goal_mode == "adjacent" else None
 
     def encode(self, features: np.ndarray):
         from learning.symbols import encode
@@ -248,7 +252,8 @@ class LearnedAdapter:
         return bits[0], rel[0]  # (N, B), (H, N, N)
 
     @staticmethod
-    def _goal_literals(bits, rel, towers, goal_mode, order_heads=strict_order_heads) -> list[str]:
+    def _goal_literals(bits, rel, towers, goal_mode, order_heads=strict_order_heads,
+                       pairs_in_order_heads: bool = False) -> list[str]:
         literals = []
 
         def add(atom: str, value: bool):
@@ -288,10 +293,13 @@ class LearnedAdapter:
                                 add(f"(r{h} o{o} o{t})", bool(rel[h, o, t]))
             adjacent = {(a, b) for a, b in zip(tower[:-1], tower[1:])}
             adjacent |= {(b, a) for a, b in adjacent}
+            # the tower's own pairs: every head for the planner; the order heads alone for the
+            # run (`pairs_in_order_heads`), which say who is on whom
+            pair_heads = order if pairs_in_order_heads and goal_mode == "adjacent" else every_head
             for a in tower:
                 for b in tower:
                     if a != b and (goal_mode != "adjacent" or (a, b) in adjacent):
-                        for h in range(rel.shape[0]):
+                        for h in pair_heads:
                             add(f"(r{h} o{a} o{b})", bool(rel[h, a, b]))
                 if goal_mode == "relations+bits":
                     for k in range(bits.shape[1]):
@@ -306,13 +314,29 @@ class LearnedAdapter:
         return atoms
 
     def goal_holds(self, atoms: set[str]) -> bool:
+        """Whether the observed `atoms` meet the stop literals. For a tower goal, in the goal's
+        order heads that are antisymmetric in `atoms` too (all of them when none is): a head
+        that reads a pair both ways ("a above b" and "b above a") says nothing there of who
+        is on whom (a traced reversal of 8, reached, read so at its top pair and was torn down)."""
+        heads = None
+        if self.stop_heads is not None:
+            heads = {h for h in self.stop_heads if not self._reads_both_ways(atoms, h)} or set(self.stop_heads)
         for literal in self.stop_literals:
             positive = not literal.startswith("(not ")
             body = literal[5:-1] if not positive else literal
             name, *args = body.strip("()").split()
+            if heads is not None and name.startswith("r") and int(name[1:]) not in heads:
+                continue
             if ((f"{name}({', '.join(args)})" in atoms) != positive):
                 return False
         return True
+
+    @staticmethod
+    def _reads_both_ways(atoms: set[str], head: int) -> bool:
+        """Whether head `head` holds for some pair of distinct objects in both directions."""
+        prefix = f"r{head}("
+        pairs = {tuple(a[len(prefix):-1].split(", ")) for a in atoms if a.startswith(prefix)}
+        return any(a != b and (b, a) in pairs for a, b in pairs)
 
     def problem(self, features, fallback: int = 0):
         """The problem over the `fallback`-th preferred operator set (None when there is
