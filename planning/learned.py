@@ -22,10 +22,14 @@ Tower goals (`goal.towers`):
   and asking for them made plans fail on relations the operators do not predict. In a tower
   taller than the data's the learned "above" misses pairs far apart and is no strict order:
   the planner is still asked for every head (`goal_literals`; asking for less lost
-  validation problems: the wider pins guide the search), but the run holds to the pins in
-  the heads that are acyclic orders (`stop_literals`, `tower_order_heads`): it stops, and
-  reads its symbolic success, once they hold (a traced 9-block problem reached its towers,
-  was read as not reached in a head between the two towers, and was torn down). A tower is
+  validation problems: the wider pins guide the search), but the run holds to the pins and
+  the tower pairs in the heads that are acyclic orders of the goal scene (`stop_literals`,
+  `stop_heads`), those that say who is on whom: it stops, and reads its symbolic success,
+  once they hold (a traced 9-block problem reached its towers, was read as not reached in a
+  head between the two towers, and was torn down). Of those heads, `goal_holds` leaves out
+  one that reads some pair both ways in the observed scene (all count when every one does):
+  a reached tower of 8 read "below" both ways at its top pair, out of the data's heights,
+  and was torn down for it. A tower is
   a chain of such pairs, and the atoms do not depend on where on the table it stands. Pairs
   two or more levels apart are left out: the operators were fit on 2-4 object scenes where
   such pairs are rare, and asking for them made every 4-high tower unsolvable in the default
@@ -170,13 +174,6 @@ def acyclic_order_heads(rel: np.ndarray) -> list[int]:
             if R.any() and not (R & R.T).any() and not (reachable(R) & ~distinct).any()]
 
 
-def tower_order_heads(rel: np.ndarray) -> list[int]:
-    """The heads that order an encoded tower goal scene: the strict orders
-    (`strict_order_heads`), else the acyclic ones (`acyclic_order_heads`: the learned "above"
-    of a tower taller than the data's misses pairs far apart, so it is not transitive)."""
-    return strict_order_heads(rel) or acyclic_order_heads(rel)
-
-
 def reachable(R: np.ndarray) -> np.ndarray:
     """(N, N) pairs joined by a path of one or more steps of R (N, N): its transitive closure."""
     C = R.astype(bool).copy()
@@ -234,9 +231,9 @@ class LearnedAdapter:
                 f"{bits.shape[1]} and {rel.shape[0]}: domain and model do not match"
             )
         towers = tuple(self.goal.towers)
-        # planned for: the pins in the strict order heads, else every head; held to (the run
-        # stops, goal_holds): in the heads that order the scene (tower_order_heads), which for
-        # a tower taller than the data's ask less (`stop_literals`)
+        # planned for: the pins in the strict order heads, else every head, the tower pairs in
+        # every head; held to (the run stops, goal_holds): pins and pairs in the acyclic order
+        # heads (`stop_literals`)
         self.goal_literals = self._goal_literals(bits, rel, towers, goal_mode, strict_order_heads)
         self.stop_literals = self._goal_literals(bits, rel, towers, goal_mode, acyclic_order_heads,
                                                  pairs_in_order_heads=True)
@@ -276,8 +273,8 @@ class LearnedAdapter:
         # the pins and "nothing else above" in the heads that order the goal's towers (the
         # learned "above"): the other heads between a tower block and a block elsewhere say
         # where the towers stand and how high, which no tower goal asks for
-        # (`order_heads`: strict_order_heads, what the planner is asked for, or tower_order_heads,
-        # what the run holds to; every head where it finds none)
+        # (`order_heads`: strict_order_heads, what the planner is asked for, or
+        # acyclic_order_heads, what the run holds to; every head where it finds none)
         order = (order_heads(rel) or every_head) if goal_mode == "adjacent" else every_head
         for tower in towers:
             bottom = tower[0]
