@@ -22,14 +22,10 @@ Tower goals (`goal.towers`):
   and asking for them made plans fail on relations the operators do not predict. In a tower
   taller than the data's the learned "above" misses pairs far apart and is no strict order:
   the planner is still asked for every head (`goal_literals`; asking for less lost
-  validation problems: the wider pins guide the search), but the run holds to the pins and
-  the tower pairs in the heads that are acyclic orders of the goal scene (`stop_literals`,
-  `stop_heads`), those that say who is on whom: it stops, and reads its symbolic success,
-  once they hold (a traced 9-block problem reached its towers, was read as not reached in a
-  head between the two towers, and was torn down). Of those heads, `goal_holds` leaves out
-  one that reads some pair both ways in the observed scene (all count when every one does):
-  a reached tower of 8 read "below" both ways at its top pair, out of the data's heights,
-  and was torn down for it. A tower is
+  validation problems: the wider pins guide the search), but the run holds to the pins in
+  the heads that are acyclic orders (`stop_literals`, `tower_order_heads`): it stops, and
+  reads its symbolic success, once they hold (a traced 9-block problem reached its towers,
+  was read as not reached in a head between the two towers, and was torn down). A tower is
   a chain of such pairs, and the atoms do not depend on where on the table it stands. Pairs
   two or more levels apart are left out: the operators were fit on 2-4 object scenes where
   such pairs are rare, and asking for them made every 4-high tower unsolvable in the default
@@ -174,6 +170,13 @@ def acyclic_order_heads(rel: np.ndarray) -> list[int]:
             if R.any() and not (R & R.T).any() and not (reachable(R) & ~distinct).any()]
 
 
+def tower_order_heads(rel: np.ndarray) -> list[int]:
+    """The heads that order an encoded tower goal scene: the strict orders
+    (`strict_order_heads`), else the acyclic ones (`acyclic_order_heads`: the learned "above"
+    of a tower taller than the data's misses pairs far apart, so it is not transitive)."""
+    return strict_order_heads(rel) or acyclic_order_heads(rel)
+
+
 def reachable(R: np.ndarray) -> np.ndarray:
     """(N, N) pairs joined by a path of one or more steps of R (N, N): its transitive closure."""
     C = R.astype(bool).copy()
@@ -231,15 +234,11 @@ class LearnedAdapter:
                 f"{bits.shape[1]} and {rel.shape[0]}: domain and model do not match"
             )
         towers = tuple(self.goal.towers)
-        # planned for: the pins in the strict order heads, else every head, the tower pairs in
-        # every head; held to (the run stops, goal_holds): pins and pairs in the acyclic order
-        # heads (`stop_literals`)
+        # planned for: the pins in the strict order heads, else every head; held to (the run
+        # stops, goal_holds): in the heads that order the scene (tower_order_heads), which for
+        # a tower taller than the data's ask less (`stop_literals`)
         self.goal_literals = self._goal_literals(bits, rel, towers, goal_mode, strict_order_heads)
-        self.stop_literals = self._goal_literals(bits, rel, towers, goal_mode, acyclic_order_heads,
-                                                 pairs_in_order_heads=True)
-        # the heads the run's tower test is written in (goal_holds keeps those that order the
-        # observed scene); None: a goal scene, or a goal mode that asks every head
-        self.stop_heads = (acyclic_order_heads(rel) or None) if towers and goal_mode == "adjacent" else None
+        self.stop_literals = self._goal_literals(bits, rel, towers, goal_mode, tower_order_heads)
 
     def encode(self, features: np.ndarray):
         from learning.symbols import encode
@@ -249,8 +248,7 @@ class LearnedAdapter:
         return bits[0], rel[0]  # (N, B), (H, N, N)
 
     @staticmethod
-    def _goal_literals(bits, rel, towers, goal_mode, order_heads=strict_order_heads,
-                       pairs_in_order_heads: bool = False) -> list[str]:
+    def _goal_literals(bits, rel, towers, goal_mode, order_heads=strict_order_heads) -> list[str]:
         literals = []
 
         def add(atom: str, value: bool):
@@ -273,8 +271,8 @@ class LearnedAdapter:
         # the pins and "nothing else above" in the heads that order the goal's towers (the
         # learned "above"): the other heads between a tower block and a block elsewhere say
         # where the towers stand and how high, which no tower goal asks for
-        # (`order_heads`: strict_order_heads, what the planner is asked for, or
-        # acyclic_order_heads, what the run holds to; every head where it finds none)
+        # (`order_heads`: strict_order_heads, what the planner is asked for, or tower_order_heads,
+        # what the run holds to; every head where it finds none)
         order = (order_heads(rel) or every_head) if goal_mode == "adjacent" else every_head
         for tower in towers:
             bottom = tower[0]
@@ -290,13 +288,10 @@ class LearnedAdapter:
                                 add(f"(r{h} o{o} o{t})", bool(rel[h, o, t]))
             adjacent = {(a, b) for a, b in zip(tower[:-1], tower[1:])}
             adjacent |= {(b, a) for a, b in adjacent}
-            # the tower's own pairs: every head for the planner; the order heads alone for the
-            # run (`pairs_in_order_heads`), which say who is on whom
-            pair_heads = order if pairs_in_order_heads and goal_mode == "adjacent" else every_head
             for a in tower:
                 for b in tower:
                     if a != b and (goal_mode != "adjacent" or (a, b) in adjacent):
-                        for h in pair_heads:
+                        for h in range(rel.shape[0]):
                             add(f"(r{h} o{a} o{b})", bool(rel[h, a, b]))
                 if goal_mode == "relations+bits":
                     for k in range(bits.shape[1]):
@@ -311,29 +306,13 @@ class LearnedAdapter:
         return atoms
 
     def goal_holds(self, atoms: set[str]) -> bool:
-        """Whether the observed `atoms` meet the stop literals. For a tower goal, in the goal's
-        order heads that are antisymmetric in `atoms` too (all of them when none is): a head
-        that reads a pair both ways ("a above b" and "b above a") says nothing there of who
-        is on whom (a traced reversal of 8, reached, read so at its top pair and was torn down)."""
-        heads = None
-        if self.stop_heads is not None:
-            heads = {h for h in self.stop_heads if not self._reads_both_ways(atoms, h)} or set(self.stop_heads)
         for literal in self.stop_literals:
             positive = not literal.startswith("(not ")
             body = literal[5:-1] if not positive else literal
             name, *args = body.strip("()").split()
-            if heads is not None and name.startswith("r") and int(name[1:]) not in heads:
-                continue
             if ((f"{name}({', '.join(args)})" in atoms) != positive):
                 return False
         return True
-
-    @staticmethod
-    def _reads_both_ways(atoms: set[str], head: int) -> bool:
-        """Whether head `head` holds for some pair of distinct objects in both directions."""
-        prefix = f"r{head}("
-        pairs = {tuple(a[len(prefix):-1].split(", ")) for a in atoms if a.startswith(prefix)}
-        return any(a != b and (b, a) in pairs for a, b in pairs)
 
     def problem(self, features, fallback: int = 0):
         """The problem over the `fallback`-th preferred operator set (None when there is

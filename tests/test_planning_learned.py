@@ -121,29 +121,6 @@ def test_tall_tower_goal_holds_whatever_the_other_heads_say_between_towers(defau
     assert not adapter.goal_holds(atoms ^ {f"{name}({', '.join(args)})"})  # an order head's atom counts
 
 
-def test_tower_test_leaves_out_a_head_that_reads_a_pair_both_ways(default):
-    """The run's tower test is written in the goal's order heads; one that reads some pair both
-    ways in the observed scene ("o0 above o1" and "o1 above o0") says nothing of who is on whom
-    there, and the others decide (a reached tower of 8, read so at its top pair, was torn down)."""
-    model, ops, goal_features, towers = default
-    adapter = LearnedAdapter(model, ops, goal_features, towers)
-    _, rel = adapter.encode(goal_features)
-    assert adapter.stop_heads == acyclic_order_heads(rel) and len(adapter.stop_heads) >= 2
-    first, second = adapter.stop_heads[:2]
-    atoms = adapter.atoms(goal_features)
-    _, a, b = next(l for l in adapter.stop_literals if l.startswith(f"(r{first} ")).strip("()").split()
-    assert f"(not (r{first} {b} {a}))" in adapter.stop_literals  # asked: b is not above a
-    both_ways = atoms | {f"r{first}({b}, {a})"}
-    assert adapter.goal_holds(both_ways)  # the other order heads still read the tower
-    asked = next(l for l in adapter.stop_literals if l.startswith(f"(r{second} "))  # a positive one
-    name, x, y = asked.strip("()").split()
-    wrong = f"{name}({x}, {y})"
-    assert not adapter.goal_holds(both_ways - {wrong})  # a consistent head's atom still counts
-    every_head_both_ways = atoms | {f"r{h}(o{j}, o{i})" for h in adapter.stop_heads
-                                    for i, j in np.argwhere(rel[h]) if i != j}
-    assert not adapter.goal_holds(every_head_both_ways - {wrong})  # none orders the scene: all of them count
-
-
 def test_goal_scene_asks_for_every_pair_but_those_two_levels_apart(default):
     model, ops, goal_features, _ = default  # the goal scene: the tower o0 o1 o2 o3
     scene = goals.Scene((0, 0, 0, 0), tuple(map(tuple, goal_features[:, 2:5])))
