@@ -1,6 +1,6 @@
 """Planning time as scenes grow: symbolic planning only, 4 to 16 objects.
 
-    python -m benchmarks.planning_time [--run R --domain D] [--objects 4 6 8 10 12 14 16] [--scenes 5]
+    python -m benchmarks.planning_time [--run R --domain D] [--objects 4 6 8 10 12 14 16] [--scenes 5] [--repeats 1]
 
 For each object count, `--scenes` random flat scenes (seeds 70_000 + 100 N + i, random block
 types; 11+ blocks are laid out in perception.world.WIDE_WORKSPACE) and one goal tower of the
@@ -11,7 +11,9 @@ planned with Fast Downward (planning.planner.SEARCH, or COST_SEARCH with action 
 unified-planning: nothing is executed.
 Reported per count: median and p95 of the whole planning call (problem building, PDDL
 writing, Fast Downward's translator and search) and of the problem building alone, the plan
-length and the share solved. Wall-clock times depend on the load: the machine line gives it.
+length and the share solved. Wall-clock times depend on the load, and one call varies by half
+from run to run on a shared 2-core machine: `--repeats R` plans every scene R times (all the
+counts, then again), and the medians are over every call. The machine line gives the load.
 Writes benchmarks/results/planning_time.json and .md.
 """
 
@@ -46,7 +48,7 @@ def scene(n: int, seed: int):
     return goals.Scene(tuple(int(t) for t in types), tuple(tuple(map(float, p)) for p in positions))
 
 
-def measure(n: int, index: int, learned, planner: str, timeout: float, worlds, actions: str) -> dict:
+def measure(n: int, index: int, learned, planner: str, timeout: float, worlds, actions: str, repeat: int = 0) -> dict:
     from planning import goals
     from planning.execute import plan_preferred
     from planning.learned import LearnedAdapter
@@ -66,7 +68,8 @@ def measure(n: int, index: int, learned, planner: str, timeout: float, worlds, a
     t0 = time.perf_counter()
     _, result, _, _ = plan_preferred(adapter, features, planner, timeout)
     total_s = time.perf_counter() - t0
-    return {"objects": n, "index": index, "seed": seed, "status": result.status, "plan_length": len(result.actions),
+    return {"objects": n, "index": index, "repeat": repeat, "seed": seed, "status": result.status,
+            "plan_length": len(result.actions),
             "planning_s": total_s, "problem_build_s": build_s}
 
 
@@ -76,7 +79,8 @@ def summarise(rows) -> dict:
         sel = [r for r in rows if r["objects"] == n]
         median, p95 = median_p95(r["planning_s"] for r in sel)
         solved = [r for r in sel if r["status"] == "solved"]
-        out[str(n)] = {"objects": n, "scenes": len(sel), "solved": len(solved) / len(sel),
+        out[str(n)] = {"objects": n, "scenes": len({r["index"] for r in sel}), "calls": len(sel),
+                       "solved": len(solved) / len(sel),
                        "planning_s_median": median, "planning_s_p95": p95,
                        "build_s_median": median_p95(r["problem_build_s"] for r in sel)[0],
                        "plan_length_median": float(np.median([r["plan_length"] for r in solved])) if solved else None}
@@ -91,11 +95,12 @@ def markdown(summary: dict, meta: dict) -> str:
              f"--actions {meta.get('actions', 'centred-first')}.", "",
              "One goal tower of six blocks on a random flat scene; the whole planning call (problem, "
              "PDDL, Fast Downward translate + search), and the problem building alone.", "",
-             "| objects | scenes | solved | planning s median | p95 | problem building s median | plan length median |",
-             "|---|---|---|---|---|---|---|"]
+             "| objects | scenes | calls | solved | planning s median | p95 | problem building s median | plan length median |",
+             "|---|---|---|---|---|---|---|---|"]
     for r in summary.values():
         pl = "-" if r["plan_length_median"] is None else f"{r['plan_length_median']:.0f}"
-        lines.append(f"| {r['objects']} | {r['scenes']} | {r['solved']:.0%} | {r['planning_s_median']:.2f} | "
+        lines.append(f"| {r['objects']} | {r['scenes']} | {r['calls']} | {r['solved']:.0%} | "
+                     f"{r['planning_s_median']:.2f} | "
                      f"{r['planning_s_p95']:.2f} | {r['build_s_median']:.3f} | {pl} |")
     return "\n".join(lines) + "\n"
 
@@ -113,6 +118,7 @@ def _main(argv) -> int:
     p.add_argument("--domain", help="extracted domain folder (default: the embedded default domain)")
     p.add_argument("--objects", type=int, nargs="+", default=[4, 6, 8, 10, 12, 14, 16])
     p.add_argument("--scenes", type=int, default=5)
+    p.add_argument("--repeats", type=int, default=1, help="planning calls per scene (the medians are over all)")
     p.add_argument("--planner", default="fast-downward", choices=("fast-downward", "pyperplan"))
     p.add_argument("--timeout", type=float, default=120.0)
     p.add_argument("--actions", default=DEFAULT_ACTIONS,
@@ -120,8 +126,8 @@ def _main(argv) -> int:
     p.add_argument("--out", default=str(RESULTS))
     add_allow_dirty(p)
     args = p.parse_args(argv)
-    if args.scenes < 1 or any(not 2 <= n <= 20 for n in args.objects) or not args.timeout > 0:
-        print("error: --scenes must be positive, --objects in 2..20, --timeout > 0", file=sys.stderr)
+    if args.scenes < 1 or args.repeats < 1 or any(not 2 <= n <= 20 for n in args.objects) or not args.timeout > 0:
+        print("error: --scenes and --repeats must be positive, --objects in 2..20, --timeout > 0", file=sys.stderr)
         return 2
     if args.actions not in ACTION_SETS:
         print(f"error: --actions must be one of {', '.join(ACTION_SETS)}", file=sys.stderr)
@@ -134,10 +140,12 @@ def _main(argv) -> int:
     check_out(PROG, args.out, args.allow_dirty)
     rows = []
     with TabletopWorld() as goal_world, TabletopWorld() as world:
-        for n in args.objects:
-            for i in range(args.scenes):
-                rows.append(measure(n, i, learned, args.planner, args.timeout, (goal_world, world), args.actions))
-                print(json.dumps(rows[-1]), flush=True)
+        for repeat in range(args.repeats):  # every count, then again: load drifts over them all
+            for n in args.objects:
+                for i in range(args.scenes):
+                    rows.append(measure(n, i, learned, args.planner, args.timeout, (goal_world, world), args.actions,
+                                        repeat))
+                    print(json.dumps(rows[-1]), flush=True)
     summary = summarise(rows)
     meta = result_meta(PROG, argv, planner=args.planner, run=args.run, domain=args.domain, actions=args.actions)
     write_results(PROG, args.out, "planning_time", {"meta": meta, "summary": summary, "rows": rows},
