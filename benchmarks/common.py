@@ -148,3 +148,41 @@ def load_learned(run: str | None, domain: str | None):
     except ValueError as err:
         print(f"error: {err}", file=sys.stderr)
         return None
+
+
+# benchmarks.planning_time's scenes (and benchmarks.translator_phases', the same problems)
+FLAT_TOWER_SEED_BASE = 70_000
+
+
+def flat_scene(n: int, seed: int):
+    """A random flat scene of `n` blocks of random types (seeded); 11+ blocks are laid out in
+    perception.world.WIDE_WORKSPACE."""
+    import numpy as np
+
+    from perception.world import sample_layout
+    from planning import goals
+
+    rng = np.random.default_rng(seed)
+    types = rng.integers(0, 2, size=n)
+    positions = sample_layout(types, rng)
+    return goals.Scene(tuple(int(t) for t in types), tuple(tuple(map(float, p)) for p in positions))
+
+
+def flat_tower_problem(n: int, index: int, learned, worlds, actions: str):
+    """Problem `index` with `n` blocks of the planning-time benchmarks: the flat scene of seed
+    FLAT_TOWER_SEED_BASE + 100 n + index and one goal tower of its first six blocks (o0 at the
+    bottom), built and settled in `worlds` (goal world, execution world) and encoded with the
+    learned model -> (planning.learned.LearnedAdapter, start features, seed)."""
+    from planning import goals
+    from planning.learned import LearnedAdapter
+
+    goal_world, world = worlds
+    seed = FLAT_TOWER_SEED_BASE + 100 * n + index
+    start = flat_scene(n, seed)
+    towers = [tuple(range(min(6, n)))]
+    goal_features = goals.build_goal_scene(goal_world, start, towers, seed=seed)
+    world.place(start.types, start.positions)
+    world.settle()
+    features = world.observe()
+    adapter = LearnedAdapter(learned[0], learned[1], goal_features, goals.Goal(towers=towers), actions=actions)
+    return adapter, features, seed

@@ -27,41 +27,20 @@ import time
 
 import numpy as np
 
-from benchmarks.common import (add_allow_dirty, check_out, load_learned, machine_text, result_meta,
-                               write_results)
+from benchmarks.common import (add_allow_dirty, check_out, flat_tower_problem, load_learned, machine_text,
+                               result_meta, write_results)
 from common.cli import Parser, exit_code
 from planning.suite import median_p95
 
 PROG = "benchmarks.planning_time"
 
 RESULTS = pathlib.Path(__file__).resolve().parent / "results"
-SEED_BASE = 70_000
-
-
-def scene(n: int, seed: int):
-    from perception.world import sample_layout
-    from planning import goals
-
-    rng = np.random.default_rng(seed)
-    types = rng.integers(0, 2, size=n)
-    positions = sample_layout(types, rng)
-    return goals.Scene(tuple(int(t) for t in types), tuple(tuple(map(float, p)) for p in positions))
 
 
 def measure(n: int, index: int, learned, planner: str, timeout: float, worlds, actions: str, repeat: int = 0) -> dict:
-    from planning import goals
     from planning.execute import plan_preferred
-    from planning.learned import LearnedAdapter
 
-    goal_world, world = worlds
-    seed = SEED_BASE + 100 * n + index
-    start = scene(n, seed)
-    towers = [tuple(range(min(6, n)))]
-    goal_features = goals.build_goal_scene(goal_world, start, towers, seed=seed)
-    world.place(start.types, start.positions)
-    world.settle()
-    features = world.observe()
-    adapter = LearnedAdapter(learned[0], learned[1], goal_features, goals.Goal(towers=towers), actions=actions)
+    adapter, features, seed = flat_tower_problem(n, index, learned, worlds, actions)
     t0 = time.perf_counter()
     adapter.problem(features)
     build_s = time.perf_counter() - t0

@@ -346,14 +346,19 @@ def forbid(problem: up.Problem, steps) -> up.Problem:
             atom = fluents[fname](*objs)
             same.append(atom if value else up.Not(atom))
         act.add_precondition(up.Not(up.And(*same)))
-    # action costs are keyed by the action objects, whose hash changes with a precondition:
-    # key them anew by name (else the writer finds no cost for a changed action)
-    metrics = list(out.quality_metrics)
-    out.clear_quality_metrics()
+    rekey_action_costs(out)
+    return out
+
+
+def rekey_action_costs(problem: up.Problem) -> None:
+    """Key `problem`'s action costs anew by action name, in place. They are keyed by the action
+    objects, whose hash changes with a precondition or an effect: after changing an action, the
+    PDDL writer would find no cost for it. The costs of actions no longer in `problem` go."""
+    metrics = list(problem.quality_metrics)
+    problem.clear_quality_metrics()
     for metric in metrics:
         if metric.is_minimize_action_costs():
             by_name = {a.name: c for a, c in metric.costs.items()}
-            metric = up.MinimizeActionCosts({out.action(n): c for n, c in by_name.items()}, default=metric.default,
-                                            environment=out.environment)
-        out.add_quality_metric(metric)
-    return out
+            metric = up.MinimizeActionCosts({problem.action(n): c for n, c in by_name.items() if problem.has_action(n)},
+                                            default=metric.default, environment=problem.environment)
+        problem.add_quality_metric(metric)

@@ -119,6 +119,7 @@ BENCHMARKS = {
     "symbol_training": ["--data", "{tmp}", "--out", "{out}"],
     "symbolic": ["--data", "{tmp}", "--out", "{out}"],
     "symbolic_ceiling": ["--data", "{tmp}", "--out", "{out}"],
+    "translator_phases": ["--out", "{out}"],
 }
 
 

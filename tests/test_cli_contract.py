@@ -49,6 +49,7 @@ ENTRY_POINTS = {
     "benchmarks.symbolic": (["--data", MISSING, "--out", OUT], MISSING),
     "benchmarks.symbolic_ceiling": (["--data", MISSING, "--out", OUT], MISSING),
     "benchmarks.trace_problem": (["--run", MISSING, "--domain", MISSING, "--out", OUT + "/t.json"], MISSING),
+    "benchmarks.translator_phases": (["--run", MISSING, "--domain", MISSING, "--out", OUT], MISSING),
 }
 
 

@@ -1,10 +1,11 @@
-"""benchmarks.planning_time: every scene planned --repeats times, the medians over every call."""
+"""benchmarks.planning_time: every scene planned --repeats times, the medians over every call;
+benchmarks.translator_phases: where the translator's time goes on the same problems."""
 
 import json
 
 import pytest
 
-from benchmarks import planning_time
+from benchmarks import planning_time, translator_phases
 
 pytestmark = pytest.mark.sim
 
@@ -26,3 +27,15 @@ def test_no_repeats_is_bad_input(tmp_path, capsys):
     assert planning_time.main(["--repeats", "0", "--out", str(tmp_path / "pt")]) == 2
     assert "--repeats must be positive" in capsys.readouterr().err
     assert not (tmp_path / "pt").exists()
+
+
+def test_translator_phases_measure_the_lifted_effects_by_leaving_them_out(tmp_path):
+    out = tmp_path / "tp"
+    assert translator_phases.main(["--objects", "4", "--scenes", "1", "--out", str(out)]) == 0
+    variants = json.loads((out / "translator_phases.json").read_text())["summary"]["4"]["variants"]
+    assert list(variants) == list(translator_phases.VARIANTS)
+    full, no_pairs, none = (variants[v] for v in translator_phases.VARIANTS)
+    assert full["wall_s"] > 0 and full["Instantiating"] > 0 and full["operators"] > 0
+    # the pair rules and then every lifted effect make the task the translator writes smaller
+    assert full["task size"] > no_pairs["task size"] > none["task size"]
+    assert "| 4 | no lifted |" in (out / "translator_phases.md").read_text()
