@@ -98,8 +98,9 @@ def translate(problem, driver: Path) -> dict:
         writer.write_problem(os.path.join(tmp, "problem.pddl"))
         log = subprocess.run([sys.executable, str(driver), "--translate", "domain.pddl", "problem.pddl",
                               "--translate-options", *TRANSLATE_OPTIONS], cwd=tmp, capture_output=True, text=True)
-    if log.returncode != 0:
-        raise RuntimeError("Fast Downward's translator failed: " + " / ".join((log.stderr + log.stdout).strip().splitlines()[-6:]))
+    if log.returncode != 0:  # one line and the FAILED exit code (common.cli.exit_code)
+        tail = " / ".join((log.stderr + log.stdout).strip().splitlines()[-3:])
+        raise SystemExit(f"{PROG}: Fast Downward's translator failed (exit {log.returncode}): {tail}")
     out = {}
     for line in log.stdout.splitlines():
         line = line.strip()
@@ -111,7 +112,7 @@ def translate(problem, driver: Path) -> dict:
             out["wall_s"] = float(re.search(r"([\d.]+)s wall-clock", line).group(1))
     missing = {"wall_s", *PHASES, "operators", "axioms", "task size"} - set(out)
     if missing:
-        raise RuntimeError(f"Fast Downward's translator log lacks {sorted(missing)}: another version?")
+        raise SystemExit(f"{PROG}: Fast Downward's translator log lacks {sorted(missing)}: another version of it?")
     return out
 
 
