@@ -162,15 +162,13 @@ def _main(argv) -> int:
     p.add_argument("--domain", help="extracted domain folder (default: the embedded default domain)")
     p.add_argument("--objects", type=int, nargs="+", default=[10, 16])
     p.add_argument("--scenes", type=int, default=3)
-    p.add_argument("--actions", default=DEFAULT_ACTIONS, help="learned operators (planning.learned): the first set")
+    p.add_argument("--actions", default=DEFAULT_ACTIONS, choices=ACTION_SETS,
+                   help="learned operators (planning.learned): the first set")
     p.add_argument("--out", default=str(RESULTS))
     add_allow_dirty(p)
     args = p.parse_args(argv)
     if args.scenes < 1 or any(not 2 <= n <= 20 for n in args.objects):
         print("error: --scenes must be positive, --objects in 2..20", file=sys.stderr)
-        return 2
-    if args.actions not in ACTION_SETS:
-        print(f"error: --actions must be one of {', '.join(ACTION_SETS)}", file=sys.stderr)
         return 2
     driver = fast_downward_driver()
     if driver is None:
