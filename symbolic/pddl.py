@@ -82,6 +82,7 @@ def domain_problem(ops: OperatorSet, name: str = DOMAIN_NAME, costs: bool = Fals
             act.add_precondition(ups.Not(ups.Equals(x, y)))
         for c in op.preconditions:
             if isinstance(c, ExistsLiteral):
+                c = c.narrowed(op.preconditions)
                 v = terms[c.var]
                 body = [ups.Not(ups.Equals(v, terms[d])) for d in c.distinct_from]
                 body += [lit(b) for b in c.body]

@@ -222,6 +222,18 @@ class ExistsLiteral:
             found |= ok
         return found if self.positive else ~found
 
+    def narrowed(self, alongside: Iterable) -> "ExistsLiteral":
+        """The same condition, given the plain literals `alongside` it in a conjunction (an
+        operator's preconditions), with `distinct_from` left without each object those
+        literals already rule out as a witness (a body literal of ?z, with ?z that object,
+        is negated among them): the planner's translator grounds this condition once per
+        binding of its free variables, so ``(not (exists ?z (z != x, z != y, r0(z, x))))``
+        beside ``(not (r0 ?y ?x))`` costs N^3 ground axioms, its narrowed form N^2."""
+        plain = {c for c in alongside if isinstance(c, Literal)}
+        keep = tuple(d for d in self.distinct_from
+                     if not any(~lit.substitute({self.var: d}) in plain for lit in self.body))
+        return self if keep == self.distinct_from else ExistsLiteral(self.var, self.body, self.positive, keep)
+
     def to_json(self) -> dict:
         return {"exists": self.var, "distinct_from": list(self.distinct_from),
                 "body": [lit.pddl() for lit in self.body], "positive": self.positive}

@@ -55,6 +55,35 @@ def test_literal_evaluation_over_rows():
     assert ex.evaluate(bits, rels, rows, b, mask).tolist() == [False, False]
 
 
+
+def test_an_existential_narrowed_by_the_literals_beside_it_means_the_same():
+    """The planner gets existentials with fewer excluded objects where the preconditions
+    already rule those out as witnesses (fewer ground axioms); wherever the preconditions
+    hold, the narrowed condition is true exactly where the original is."""
+    pre = (~rel(0)(Y, X), bit(0)(X))
+    ex = ExistsLiteral(Z, (rel(0)(Z, X),), positive=False)
+    assert ex.narrowed(pre).distinct_from == (X,)  # ?y is no witness: not r0(?y, ?x)
+    assert ex.narrowed((rel(0)(Y, X),)) == ex  # ?y may be one: kept out as learned
+    assert ex.narrowed(()) == ex
+    both = ExistsLiteral(Z, (rel(0)(Z, Y), ~bit(1)(Z)))
+    assert both.narrowed((bit(1)(X),)).distinct_from == (Y,)  # ?x fails the body's second literal
+    rng = np.random.default_rng(0)
+    S, N = 200, 5
+    bits = rng.random((S, N, 2)) < 0.5
+    rels = rng.random((S, 1, N, N)) < 0.3
+    rows = np.arange(S)
+    x, y = rng.integers(0, N, S), rng.integers(0, N, S)
+    keep = x != y
+    b = {X: x, Y: y}
+    mask = np.ones((S, N), bool)
+    for cond, beside in ((ex, pre), (~ex, pre), (both, (bit(1)(X),)), (~both, (bit(1)(X),))):
+        holds = keep & np.all([lit.evaluate(bits, rels, rows, b) for lit in beside], axis=0)
+        assert holds.sum() > 10  # the check sees cases where the preconditions hold
+        before = cond.evaluate(bits, rels, rows, b, mask)
+        after = cond.narrowed(beside).evaluate(bits, rels, rows, b, mask)
+        assert (before[holds] == after[holds]).all()
+
+
 # ------------------------------------------------------------------------------------------
 # the symbolic dataset
 # ------------------------------------------------------------------------------------------

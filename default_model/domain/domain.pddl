@@ -25,7 +25,7 @@
   :parameters ( ?x - block ?y - block)
   :precondition (and (not (= ?x ?y)) (b0 ?x) (not (b0 ?y)) (not (r0 ?x ?y)) (not (r1 ?x ?x)) (r1 ?y ?y) (not (exists (?z - block)
  (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?z ?x)))) (not (exists (?z - block)
- (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?z ?y)))))
+ (and (not (= ?z ?y)) (r0 ?z ?y)))))
   :effect (and (r0 ?x ?y) (not (r3 ?x ?y))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?y ?z)) (not (r1 ?x ?z)) (not (r3 ?x ?z)) (r3 ?z ?y)) (not (r0 ?x ?z))))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?y ?z)) (not (r1 ?x ?z)) (not (r3 ?x ?z)) (r3 ?z ?y)) (r1 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?y ?z)) (not (r1 ?x ?z)) (not (r3 ?x ?z)) (r3 ?z ?y)) (r3 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?x ?z) (not (r0 ?z ?y)) (r1 ?x ?z) (not (r3 ?x ?z))) (not (r0 ?x ?z))))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?x ?z) (not (r0 ?z ?y)) (r1 ?x ?z) (not (r3 ?x ?z))) (r3 ?x ?z)))))
  ; pick-place-g0-r1-leaf1-ctx2: execute with g=0 r=1; stands for offsets (g=0,r=1) (g=0,r=-1) (g=1,r=0)
  ;   support=51 p=0.8371 lifted effects=2
@@ -34,7 +34,7 @@
   :parameters ( ?x - block ?y - block)
   :precondition (and (not (= ?x ?y)) (b0 ?x) (b0 ?y) (not (r0 ?x ?y)) (not (r1 ?x ?x)) (r1 ?y ?y) (not (exists (?z - block)
  (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?z ?x)))) (not (exists (?z - block)
- (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?z ?y)))))
+ (and (not (= ?z ?y)) (r0 ?z ?y)))))
   :effect (and (r0 ?x ?y) (not (r3 ?x ?y))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?y ?z)) (not (r1 ?x ?z)) (not (r3 ?x ?z)) (r3 ?z ?y)) (not (r0 ?x ?z))))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?y ?z)) (not (r1 ?x ?z)) (not (r3 ?x ?z)) (r3 ?z ?y)) (r1 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?y ?z)) (not (r1 ?x ?z)) (not (r3 ?x ?z)) (r3 ?z ?y)) (r3 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?x ?z) (not (r0 ?z ?y)) (r1 ?x ?z) (not (r3 ?x ?z))) (not (r0 ?x ?z))))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?x ?z) (not (r0 ?z ?y)) (r1 ?x ?z) (not (r3 ?x ?z))) (r3 ?x ?z)))))
  ; pick-place-g0-r1-leaf1-ctx3: execute with g=0 r=1; stands for offsets (g=0,r=1) (g=0,r=-1) (g=1,r=0)
  ;   support=146 p=0.8371 lifted effects=2
@@ -43,7 +43,7 @@
   :parameters ( ?x - block ?y - block)
   :precondition (and (not (= ?x ?y)) (b0 ?x) (not (r0 ?x ?y)) (not (r1 ?x ?x)) (r1 ?y ?y) (not (exists (?z - block)
  (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?z ?x)))) (exists (?z - block)
- (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?z ?y))))
+ (and (not (= ?z ?y)) (r0 ?z ?y))))
   :effect (and (r0 ?x ?y) (not (r3 ?x ?y))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?y ?z)) (not (r1 ?x ?z)) (not (r3 ?x ?z)) (r3 ?z ?y)) (not (r0 ?x ?z))))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?y ?z)) (not (r1 ?x ?z)) (not (r3 ?x ?z)) (r3 ?z ?y)) (r1 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?y ?z)) (not (r1 ?x ?z)) (not (r3 ?x ?z)) (r3 ?z ?y)) (r3 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?x ?z) (not (r0 ?z ?y)) (r1 ?x ?z) (not (r3 ?x ?z))) (not (r0 ?x ?z))))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?x ?z) (not (r0 ?z ?y)) (r1 ?x ?z) (not (r3 ?x ?z))) (r3 ?x ?z)))))
  ; pick-place-g0-r1-leaf1-ctx4: execute with g=0 r=1; stands for offsets (g=0,r=1) (g=0,r=-1) (g=1,r=0)
  ;   support=87 p=0.8371 lifted effects=2
@@ -52,7 +52,7 @@
   :parameters ( ?x - block ?y - block)
   :precondition (and (not (= ?x ?y)) (b0 ?x) (not (r0 ?x ?y)) (not (r1 ?x ?x)) (r1 ?y ?y) (exists (?z - block)
  (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?z ?x))) (not (exists (?z - block)
- (and (not (= ?z ?x)) (not (= ?z ?y)) (r1 ?z ?x)))))
+ (and (not (= ?z ?y)) (r1 ?z ?x)))))
   :effect (and (r0 ?x ?y) (not (r3 ?x ?y))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?y ?z)) (not (r1 ?x ?z)) (not (r3 ?x ?z)) (r3 ?z ?y)) (not (r0 ?x ?z))))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?y ?z)) (not (r1 ?x ?z)) (not (r3 ?x ?z)) (r3 ?z ?y)) (r1 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?y ?z)) (not (r1 ?x ?z)) (not (r3 ?x ?z)) (r3 ?z ?y)) (r3 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?x ?z) (not (r0 ?z ?y)) (r1 ?x ?z) (not (r3 ?x ?z))) (not (r0 ?x ?z))))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?x ?z) (not (r0 ?z ?y)) (r1 ?x ?z) (not (r3 ?x ?z))) (r3 ?x ?z)))))
  ; pick-place-g0-r1-leaf1-ctx5: execute with g=0 r=1; stands for offsets (g=0,r=1) (g=0,r=-1) (g=1,r=0)
  ;   support=164 p=0.8371 lifted effects=2
@@ -61,7 +61,7 @@
   :parameters ( ?x - block ?y - block)
   :precondition (and (not (= ?x ?y)) (b0 ?x) (not (r0 ?x ?y)) (not (r1 ?x ?x)) (r1 ?y ?y) (exists (?z - block)
  (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?z ?x))) (exists (?z - block)
- (and (not (= ?z ?x)) (not (= ?z ?y)) (r1 ?z ?x))))
+ (and (not (= ?z ?y)) (r1 ?z ?x))))
   :effect (and (r0 ?x ?y) (not (r3 ?x ?y))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?y ?z)) (not (r1 ?x ?z)) (not (r3 ?x ?z)) (r3 ?z ?y)) (not (r0 ?x ?z))))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?y ?z)) (not (r1 ?x ?z)) (not (r3 ?x ?z)) (r3 ?z ?y)) (r1 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?y ?z)) (not (r1 ?x ?z)) (not (r3 ?x ?z)) (r3 ?z ?y)) (r3 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?x ?z) (not (r0 ?z ?y)) (r1 ?x ?z) (not (r3 ?x ?z))) (not (r0 ?x ?z))))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?x ?z) (not (r0 ?z ?y)) (r1 ?x ?z) (not (r3 ?x ?z))) (r3 ?x ?z)))))
  ; pick-place-g0-r1-leaf2-ctx1: execute with g=0 r=1; stands for offsets (g=0,r=1) (g=0,r=-1) (g=1,r=0)
  ;   support=335 p=0.7337 lifted effects=2
@@ -69,8 +69,8 @@
  (:action pick-place-g0-r1-leaf2-ctx1
   :parameters ( ?x - block ?y - block)
   :precondition (and (not (= ?x ?y)) (b0 ?x) (not (r0 ?y ?x)) (not (r1 ?y ?y)) (r3 ?x ?y) (not (exists (?z - block)
- (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?y ?z)))) (not (exists (?z - block)
- (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?z ?x)))) (not (exists (?z - block)
+ (and (not (= ?z ?y)) (r0 ?y ?z)))) (not (exists (?z - block)
+ (and (not (= ?z ?x)) (r0 ?z ?x)))) (not (exists (?z - block)
  (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?z ?y)))) (not (exists (?z - block)
  (and (not (= ?z ?x)) (not (= ?z ?y)) (r1 ?x ?z)))))
   :effect (and (r0 ?x ?y) (not (r1 ?x ?y)) (not (r3 ?x ?y))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?y ?z)) (not (r1 ?x ?z)) (not (r3 ?x ?z)) (r3 ?z ?y)) (not (r0 ?x ?z))))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?y ?z)) (not (r1 ?x ?z)) (not (r3 ?x ?z)) (r3 ?z ?y)) (r1 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?y ?z)) (not (r1 ?x ?z)) (not (r3 ?x ?z)) (r3 ?z ?y)) (r3 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?x ?z) (not (r0 ?z ?y)) (r1 ?x ?z) (not (r3 ?x ?z))) (not (r0 ?x ?z))))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?x ?z) (not (r0 ?z ?y)) (r1 ?x ?z) (not (r3 ?x ?z))) (r3 ?x ?z)))))
@@ -80,8 +80,8 @@
  (:action pick-place-g0-r1-leaf2-ctx2
   :parameters ( ?x - block ?y - block)
   :precondition (and (not (= ?x ?y)) (b0 ?x) (not (r0 ?y ?x)) (not (r1 ?y ?y)) (r3 ?x ?y) (not (exists (?z - block)
- (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?y ?z)))) (not (exists (?z - block)
- (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?z ?x)))) (not (exists (?z - block)
+ (and (not (= ?z ?y)) (r0 ?y ?z)))) (not (exists (?z - block)
+ (and (not (= ?z ?x)) (r0 ?z ?x)))) (not (exists (?z - block)
  (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?z ?y)))) (exists (?z - block)
  (and (not (= ?z ?x)) (not (= ?z ?y)) (r1 ?x ?z))))
   :effect (and (r0 ?x ?y) (not (r1 ?x ?y)) (not (r3 ?x ?y))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?y ?z)) (not (r1 ?x ?z)) (not (r3 ?x ?z)) (r3 ?z ?y)) (not (r0 ?x ?z))))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?y ?z)) (not (r1 ?x ?z)) (not (r3 ?x ?z)) (r3 ?z ?y)) (r1 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?y ?z)) (not (r1 ?x ?z)) (not (r3 ?x ?z)) (r3 ?z ?y)) (r3 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?x ?z) (not (r0 ?z ?y)) (r1 ?x ?z) (not (r3 ?x ?z))) (not (r0 ?x ?z))))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?x ?z) (not (r0 ?z ?y)) (r1 ?x ?z) (not (r3 ?x ?z))) (r3 ?x ?z)))))
@@ -91,8 +91,8 @@
  (:action pick-place-g0-r1-leaf2-ctx3
   :parameters ( ?x - block ?y - block)
   :precondition (and (not (= ?x ?y)) (b0 ?x) (not (r0 ?y ?x)) (not (r1 ?y ?y)) (r3 ?x ?y) (not (exists (?z - block)
- (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?y ?z)))) (exists (?z - block)
- (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?z ?x))) (not (exists (?z - block)
+ (and (not (= ?z ?y)) (r0 ?y ?z)))) (exists (?z - block)
+ (and (not (= ?z ?x)) (r0 ?z ?x))) (not (exists (?z - block)
  (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?z ?y)))))
   :effect (and (r0 ?x ?y) (not (r1 ?x ?y)) (not (r3 ?x ?y))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?y ?z)) (not (r1 ?x ?z)) (not (r3 ?x ?z)) (r3 ?z ?y)) (not (r0 ?x ?z))))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?y ?z)) (not (r1 ?x ?z)) (not (r3 ?x ?z)) (r3 ?z ?y)) (r1 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?y ?z)) (not (r1 ?x ?z)) (not (r3 ?x ?z)) (r3 ?z ?y)) (r3 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?x ?z) (not (r0 ?z ?y)) (r1 ?x ?z) (not (r3 ?x ?z))) (not (r0 ?x ?z))))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?x ?z) (not (r0 ?z ?y)) (r1 ?x ?z) (not (r3 ?x ?z))) (r3 ?x ?z)))))
  ; pick-place-g0-r1-leaf2-ctx4: execute with g=0 r=1; stands for offsets (g=0,r=1) (g=0,r=-1) (g=1,r=0)
@@ -101,7 +101,7 @@
  (:action pick-place-g0-r1-leaf2-ctx4
   :parameters ( ?x - block ?y - block)
   :precondition (and (not (= ?x ?y)) (b0 ?x) (not (r0 ?y ?x)) (not (r1 ?y ?y)) (r3 ?x ?y) (exists (?z - block)
- (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?y ?z))) (not (exists (?z - block)
+ (and (not (= ?z ?y)) (r0 ?y ?z))) (not (exists (?z - block)
  (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?z ?y)))))
   :effect (and (r0 ?x ?y) (not (r1 ?x ?y)) (not (r3 ?x ?y))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?y ?z)) (not (r1 ?x ?z)) (not (r3 ?x ?z)) (r3 ?z ?y)) (not (r0 ?x ?z))))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?y ?z)) (not (r1 ?x ?z)) (not (r3 ?x ?z)) (r3 ?z ?y)) (r1 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?y ?z)) (not (r1 ?x ?z)) (not (r3 ?x ?z)) (r3 ?z ?y)) (r3 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?x ?z) (not (r0 ?z ?y)) (r1 ?x ?z) (not (r3 ?x ?z))) (not (r0 ?x ?z))))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?x ?z) (not (r0 ?z ?y)) (r1 ?x ?z) (not (r3 ?x ?z))) (r3 ?x ?z)))))
  ; pick-place-g0-r1-leaf3-ctx1: execute with g=0 r=1; stands for offsets (g=0,r=1) (g=0,r=-1) (g=1,r=0)
@@ -119,7 +119,7 @@
   :parameters ( ?x - block ?y - block)
   :precondition (and (not (= ?x ?y)) (not (b0 ?x)) (not (b0 ?y)) (not (r1 ?x ?x)) (not (r1 ?x ?y)) (r1 ?y ?y) (not (exists (?z - block)
  (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?z ?y)))) (not (exists (?z - block)
- (and (not (= ?z ?x)) (not (= ?z ?y)) (r1 ?z ?x)))))
+ (and (not (= ?z ?y)) (r1 ?z ?x)))))
   :effect (and (not (r0 ?x ?y)) (r1 ?x ?x) (r1 ?x ?y) (r3 ?x ?y)(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?y ?z)) (not (r1 ?x ?z)) (not (r3 ?x ?z)) (r3 ?z ?y)) (not (r0 ?x ?z))))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?y ?z)) (not (r1 ?x ?z)) (not (r3 ?x ?z)) (r3 ?z ?y)) (r1 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?y ?z)) (not (r1 ?x ?z)) (not (r3 ?x ?z)) (r3 ?z ?y)) (r3 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?x ?z) (not (r0 ?z ?y)) (r1 ?x ?z) (not (r3 ?x ?z))) (not (r0 ?x ?z))))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?x ?z) (not (r0 ?z ?y)) (r1 ?x ?z) (not (r3 ?x ?z))) (r3 ?x ?z)))))
  ; pick-place-g0-r1-leaf3-ctx3: execute with g=0 r=1; stands for offsets (g=0,r=1) (g=0,r=-1) (g=1,r=0)
  ;   support=101 p=0.5901 lifted effects=2
@@ -128,7 +128,7 @@
   :parameters ( ?x - block ?y - block)
   :precondition (and (not (= ?x ?y)) (not (b0 ?x)) (not (b0 ?y)) (not (r1 ?x ?x)) (not (r1 ?x ?y)) (r1 ?y ?y) (not (exists (?z - block)
  (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?z ?y)))) (exists (?z - block)
- (and (not (= ?z ?x)) (not (= ?z ?y)) (r1 ?z ?x))))
+ (and (not (= ?z ?y)) (r1 ?z ?x))))
   :effect (and (not (r0 ?x ?y)) (r1 ?x ?x) (r1 ?x ?y) (r3 ?x ?y)(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?y ?z)) (not (r1 ?x ?z)) (not (r3 ?x ?z)) (r3 ?z ?y)) (not (r0 ?x ?z))))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?y ?z)) (not (r1 ?x ?z)) (not (r3 ?x ?z)) (r3 ?z ?y)) (r1 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?y ?z)) (not (r1 ?x ?z)) (not (r3 ?x ?z)) (r3 ?z ?y)) (r3 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?x ?z) (not (r0 ?z ?y)) (r1 ?x ?z) (not (r3 ?x ?z))) (not (r0 ?x ?z))))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?x ?z) (not (r0 ?z ?y)) (r1 ?x ?z) (not (r3 ?x ?z))) (r3 ?x ?z)))))
  ; pick-place-g0-r1-leaf3-ctx4: execute with g=0 r=1; stands for offsets (g=0,r=1) (g=0,r=-1) (g=1,r=0)
  ;   support=75 p=0.5901 lifted effects=2
@@ -161,7 +161,7 @@
   :parameters ( ?x - block ?y - block)
   :precondition (and (not (= ?x ?y)) (b0 ?x) (not (r0 ?y ?x)) (not (r1 ?y ?y)) (r3 ?x ?y) (exists (?z - block)
  (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?z ?y))) (not (exists (?z - block)
- (and (not (= ?z ?x)) (not (= ?z ?y)) (r1 ?z ?y)))))
+ (and (not (= ?z ?x)) (r1 ?z ?y)))))
   :effect (and (r0 ?x ?y) (not (r3 ?x ?y))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?y ?z)) (not (r1 ?x ?z)) (not (r3 ?x ?z)) (r3 ?z ?y)) (not (r0 ?x ?z))))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?y ?z)) (not (r1 ?x ?z)) (not (r3 ?x ?z)) (r3 ?z ?y)) (r1 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?y ?z)) (not (r1 ?x ?z)) (not (r3 ?x ?z)) (r3 ?z ?y)) (r3 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?x ?z) (not (r0 ?z ?y)) (r1 ?x ?z) (not (r3 ?x ?z))) (not (r0 ?x ?z))))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?x ?z) (not (r0 ?z ?y)) (r1 ?x ?z) (not (r3 ?x ?z))) (r3 ?x ?z)))))
  ; pick-place-g0-r1-leaf5-ctx2: execute with g=0 r=1; stands for offsets (g=0,r=1) (g=0,r=-1) (g=1,r=0)
  ;   support=133 p=0.5174 lifted effects=2
@@ -170,7 +170,7 @@
   :parameters ( ?x - block ?y - block)
   :precondition (and (not (= ?x ?y)) (b0 ?x) (not (r0 ?y ?x)) (not (r1 ?y ?y)) (r3 ?x ?y) (exists (?z - block)
  (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?z ?y))) (exists (?z - block)
- (and (not (= ?z ?x)) (not (= ?z ?y)) (r1 ?z ?y))))
+ (and (not (= ?z ?x)) (r1 ?z ?y))))
   :effect (and (r0 ?x ?y) (not (r3 ?x ?y))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?y ?z)) (not (r1 ?x ?z)) (not (r3 ?x ?z)) (r3 ?z ?y)) (not (r0 ?x ?z))))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?y ?z)) (not (r1 ?x ?z)) (not (r3 ?x ?z)) (r3 ?z ?y)) (r1 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?y ?z)) (not (r1 ?x ?z)) (not (r3 ?x ?z)) (r3 ?z ?y)) (r3 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?x ?z) (not (r0 ?z ?y)) (r1 ?x ?z) (not (r3 ?x ?z))) (not (r0 ?x ?z))))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?x ?z) (not (r0 ?z ?y)) (r1 ?x ?z) (not (r3 ?x ?z))) (r3 ?x ?z)))))
  ; pick-place-g0-r0-leaf1-ctx1: execute with g=0 r=0; stands for offsets (g=0,r=0)
  ;   support=1055 p=0.7324 lifted effects=1
@@ -178,7 +178,7 @@
  (:action pick-place-g0-r0-leaf1-ctx1
   :parameters ( ?x - block ?y - block)
   :precondition (and (not (= ?x ?y)) (not (b0 ?x)) (not (r0 ?y ?x)) (r1 ?x ?x) (not (exists (?z - block)
- (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?z ?x)))) (not (exists (?z - block)
+ (and (not (= ?z ?x)) (r0 ?z ?x)))) (not (exists (?z - block)
  (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?z ?y)))))
   :effect (and (r0 ?x ?y) (not (r1 ?x ?x)) (not (r1 ?x ?y)) (not (r3 ?x ?y))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?z ?x)) (r3 ?x ?z) (not (r3 ?y ?z))) (r0 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?z ?x)) (r3 ?x ?z) (not (r3 ?y ?z))) (not (r3 ?x ?z))))))
  ; pick-place-g0-r0-leaf1-ctx2: execute with g=0 r=0; stands for offsets (g=0,r=0)
@@ -187,7 +187,7 @@
  (:action pick-place-g0-r0-leaf1-ctx2
   :parameters ( ?x - block ?y - block)
   :precondition (and (not (= ?x ?y)) (b0 ?x) (not (r0 ?y ?x)) (r1 ?x ?x) (not (exists (?z - block)
- (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?z ?x)))) (not (exists (?z - block)
+ (and (not (= ?z ?x)) (r0 ?z ?x)))) (not (exists (?z - block)
  (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?z ?y)))))
   :effect (and (r0 ?x ?y) (not (r1 ?x ?x)) (not (r1 ?x ?y)) (not (r3 ?x ?y))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?z ?x)) (r3 ?x ?z) (not (r3 ?y ?z))) (r0 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?z ?x)) (r3 ?x ?z) (not (r3 ?y ?z))) (not (r3 ?x ?z))))))
  ; pick-place-g0-r0-leaf1-ctx3: execute with g=0 r=0; stands for offsets (g=0,r=0)
@@ -196,7 +196,7 @@
  (:action pick-place-g0-r0-leaf1-ctx3
   :parameters ( ?x - block ?y - block)
   :precondition (and (not (= ?x ?y)) (not (r0 ?y ?x)) (r1 ?x ?x) (not (exists (?z - block)
- (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?z ?x)))) (exists (?z - block)
+ (and (not (= ?z ?x)) (r0 ?z ?x)))) (exists (?z - block)
  (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?z ?y))))
   :effect (and (r0 ?x ?y) (not (r1 ?x ?x)) (not (r1 ?x ?y)) (not (r3 ?x ?y))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?z ?x)) (r3 ?x ?z) (not (r3 ?y ?z))) (r0 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?z ?x)) (r3 ?x ?z) (not (r3 ?y ?z))) (not (r3 ?x ?z))))))
  ; pick-place-g0-r0-leaf1-ctx4: execute with g=0 r=0; stands for offsets (g=0,r=0)
@@ -205,7 +205,7 @@
  (:action pick-place-g0-r0-leaf1-ctx4
   :parameters ( ?x - block ?y - block)
   :precondition (and (not (= ?x ?y)) (not (r0 ?y ?x)) (r1 ?x ?x) (exists (?z - block)
- (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?z ?x))))
+ (and (not (= ?z ?x)) (r0 ?z ?x))))
   :effect (and (r0 ?x ?y) (not (r1 ?x ?x)) (not (r1 ?x ?y)) (not (r3 ?x ?y))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?z ?x)) (r3 ?x ?z) (not (r3 ?y ?z))) (r0 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?z ?x)) (r3 ?x ?z) (not (r3 ?y ?z))) (not (r3 ?x ?z))))))
  ; pick-place-g0-r0-leaf2-ctx1: execute with g=0 r=0; stands for offsets (g=0,r=0)
  ;   support=728 p=0.7414 lifted effects=1
@@ -213,9 +213,9 @@
  (:action pick-place-g0-r0-leaf2-ctx1
   :parameters ( ?x - block ?y - block)
   :precondition (and (not (= ?x ?y)) (not (r0 ?x ?y)) (not (r0 ?y ?x)) (not (r1 ?x ?x)) (not (exists (?z - block)
- (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?x ?z)))) (not (exists (?z - block)
- (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?z ?x)))) (not (exists (?z - block)
- (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?z ?y)))))
+ (and (not (= ?z ?x)) (r0 ?x ?z)))) (not (exists (?z - block)
+ (and (not (= ?z ?x)) (r0 ?z ?x)))) (not (exists (?z - block)
+ (and (not (= ?z ?y)) (r0 ?z ?y)))))
   :effect (and (r0 ?x ?y) (not (r1 ?x ?y)) (not (r3 ?x ?y))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?z ?x)) (r3 ?x ?z) (not (r3 ?y ?z))) (r0 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?z ?x)) (r3 ?x ?z) (not (r3 ?y ?z))) (not (r3 ?x ?z))))))
  ; pick-place-g0-r0-leaf2-ctx2: execute with g=0 r=0; stands for offsets (g=0,r=0)
  ;   support=94 p=0.7414 lifted effects=1
@@ -223,9 +223,9 @@
  (:action pick-place-g0-r0-leaf2-ctx2
   :parameters ( ?x - block ?y - block)
   :precondition (and (not (= ?x ?y)) (not (r0 ?x ?y)) (not (r0 ?y ?x)) (not (r1 ?x ?x)) (not (exists (?z - block)
- (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?x ?z)))) (not (exists (?z - block)
- (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?z ?x)))) (exists (?z - block)
- (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?z ?y))))
+ (and (not (= ?z ?x)) (r0 ?x ?z)))) (not (exists (?z - block)
+ (and (not (= ?z ?x)) (r0 ?z ?x)))) (exists (?z - block)
+ (and (not (= ?z ?y)) (r0 ?z ?y))))
   :effect (and (r0 ?x ?y) (not (r1 ?x ?y)) (not (r3 ?x ?y))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?z ?x)) (r3 ?x ?z) (not (r3 ?y ?z))) (r0 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?z ?x)) (r3 ?x ?z) (not (r3 ?y ?z))) (not (r3 ?x ?z))))))
  ; pick-place-g0-r0-leaf2-ctx3: execute with g=0 r=0; stands for offsets (g=0,r=0)
  ;   support=132 p=0.7414 lifted effects=1
@@ -233,8 +233,8 @@
  (:action pick-place-g0-r0-leaf2-ctx3
   :parameters ( ?x - block ?y - block)
   :precondition (and (not (= ?x ?y)) (not (r0 ?x ?y)) (not (r0 ?y ?x)) (not (r1 ?x ?x)) (not (exists (?z - block)
- (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?x ?z)))) (exists (?z - block)
- (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?z ?x))))
+ (and (not (= ?z ?x)) (r0 ?x ?z)))) (exists (?z - block)
+ (and (not (= ?z ?x)) (r0 ?z ?x))))
   :effect (and (r0 ?x ?y) (not (r1 ?x ?y)) (not (r3 ?x ?y))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?z ?x)) (r3 ?x ?z) (not (r3 ?y ?z))) (r0 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?z ?x)) (r3 ?x ?z) (not (r3 ?y ?z))) (not (r3 ?x ?z))))))
  ; pick-place-g0-r0-leaf2-ctx4: execute with g=0 r=0; stands for offsets (g=0,r=0)
  ;   support=322 p=0.7414 lifted effects=1
@@ -242,7 +242,7 @@
  (:action pick-place-g0-r0-leaf2-ctx4
   :parameters ( ?x - block ?y - block)
   :precondition (and (not (= ?x ?y)) (not (r0 ?x ?y)) (not (r0 ?y ?x)) (not (r1 ?x ?x)) (exists (?z - block)
- (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?x ?z))))
+ (and (not (= ?z ?x)) (r0 ?x ?z))))
   :effect (and (r0 ?x ?y) (not (r1 ?x ?y)) (not (r3 ?x ?y))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?z ?x)) (r3 ?x ?z) (not (r3 ?y ?z))) (r0 ?x ?z)))(forall (?z - block) (when (and (not (= ?z ?x)) (not (= ?z ?y)) (not (r0 ?z ?x)) (r3 ?x ?z) (not (r3 ?y ?z))) (not (r3 ?x ?z))))))
  ; pick-place-gm1-rm1-leaf1-ctx1: execute with g=-1 r=-1; stands for offsets (g=-1,r=-1) (g=1,r=1)
  ;   support=453 p=0.7824 lifted effects=0
@@ -363,9 +363,9 @@
  (:action pick-place-gm1-r1-leaf1-ctx1
   :parameters ( ?x - block ?y - block)
   :precondition (and (not (= ?x ?y)) (b0 ?x) (b0 ?y) (not (r0 ?x ?y)) (not (r0 ?y ?x)) (not (exists (?z - block)
- (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?x ?z)))) (not (exists (?z - block)
- (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?y ?z)))) (not (exists (?z - block)
- (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?z ?x)))))
+ (and (not (= ?z ?x)) (r0 ?x ?z)))) (not (exists (?z - block)
+ (and (not (= ?z ?y)) (r0 ?y ?z)))) (not (exists (?z - block)
+ (and (not (= ?z ?x)) (r0 ?z ?x)))))
   :effect (and (not (r3 ?x ?y))))
  ; pick-place-gm1-r1-leaf1-ctx2: execute with g=-1 r=1; stands for offsets (g=-1,r=1)
  ;   support=52 p=0.6281 lifted effects=0
@@ -373,9 +373,9 @@
  (:action pick-place-gm1-r1-leaf1-ctx2
   :parameters ( ?x - block ?y - block)
   :precondition (and (not (= ?x ?y)) (b0 ?x) (b0 ?y) (not (r0 ?x ?y)) (not (r0 ?y ?x)) (not (exists (?z - block)
- (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?x ?z)))) (not (exists (?z - block)
- (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?y ?z)))) (exists (?z - block)
- (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?z ?x))))
+ (and (not (= ?z ?x)) (r0 ?x ?z)))) (not (exists (?z - block)
+ (and (not (= ?z ?y)) (r0 ?y ?z)))) (exists (?z - block)
+ (and (not (= ?z ?x)) (r0 ?z ?x))))
   :effect (and (not (r3 ?x ?y))))
  ; pick-place-gm1-r1-leaf1-ctx3: execute with g=-1 r=1; stands for offsets (g=-1,r=1)
  ;   support=75 p=0.6281 lifted effects=0
@@ -383,8 +383,8 @@
  (:action pick-place-gm1-r1-leaf1-ctx3
   :parameters ( ?x - block ?y - block)
   :precondition (and (not (= ?x ?y)) (b0 ?x) (b0 ?y) (not (r0 ?x ?y)) (not (r0 ?y ?x)) (not (exists (?z - block)
- (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?x ?z)))) (exists (?z - block)
- (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?y ?z))))
+ (and (not (= ?z ?x)) (r0 ?x ?z)))) (exists (?z - block)
+ (and (not (= ?z ?y)) (r0 ?y ?z))))
   :effect (and (not (r3 ?x ?y))))
  ; pick-place-gm1-r1-leaf1-ctx4: execute with g=-1 r=1; stands for offsets (g=-1,r=1)
  ;   support=87 p=0.6281 lifted effects=0
@@ -392,7 +392,7 @@
  (:action pick-place-gm1-r1-leaf1-ctx4
   :parameters ( ?x - block ?y - block)
   :precondition (and (not (= ?x ?y)) (b0 ?x) (b0 ?y) (not (r0 ?x ?y)) (not (r0 ?y ?x)) (exists (?z - block)
- (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?x ?z))))
+ (and (not (= ?z ?x)) (r0 ?x ?z))))
   :effect (and (not (r3 ?x ?y))))
  ; pick-place-gm1-r1-leaf2-ctx1: execute with g=-1 r=1; stands for offsets (g=-1,r=1)
  ;   support=112 p=0.6794 lifted effects=0
@@ -575,8 +575,8 @@
  (:action pick-place-gm1-r0-leaf2-ctx2
   :parameters ( ?x - block ?y - block)
   :precondition (and (not (= ?x ?y)) (b0 ?x) (not (r0 ?x ?y)) (not (r0 ?y ?x)) (not (r1 ?y ?y)) (not (exists (?z - block)
- (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?x ?z)))) (not (exists (?z - block)
- (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?y ?z)))) (exists (?z - block)
+ (and (not (= ?z ?x)) (r0 ?x ?z)))) (not (exists (?z - block)
+ (and (not (= ?z ?y)) (r0 ?y ?z)))) (exists (?z - block)
  (and (not (= ?z ?x)) (not (= ?z ?y)) (r2 ?z ?x))))
   :effect (and (r0 ?x ?y) (not (r1 ?x ?y)) (not (r3 ?x ?y))))
  ; pick-place-gm1-r0-leaf2-ctx3: execute with g=-1 r=0; stands for offsets (g=-1,r=0)
@@ -585,8 +585,8 @@
  (:action pick-place-gm1-r0-leaf2-ctx3
   :parameters ( ?x - block ?y - block)
   :precondition (and (not (= ?x ?y)) (b0 ?x) (not (r0 ?x ?y)) (not (r0 ?y ?x)) (not (r1 ?y ?y)) (exists (?z - block)
- (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?x ?z))) (not (exists (?z - block)
- (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?y ?z)))) (exists (?z - block)
+ (and (not (= ?z ?x)) (r0 ?x ?z))) (not (exists (?z - block)
+ (and (not (= ?z ?y)) (r0 ?y ?z)))) (exists (?z - block)
  (and (not (= ?z ?x)) (not (= ?z ?y)) (r2 ?z ?x))))
   :effect (and (r0 ?x ?y) (not (r1 ?x ?y)) (not (r3 ?x ?y))))
  ; pick-place-gm1-r0-leaf2-ctx4: execute with g=-1 r=0; stands for offsets (g=-1,r=0)
@@ -595,7 +595,7 @@
  (:action pick-place-gm1-r0-leaf2-ctx4
   :parameters ( ?x - block ?y - block)
   :precondition (and (not (= ?x ?y)) (b0 ?x) (not (r0 ?x ?y)) (not (r0 ?y ?x)) (not (r1 ?y ?y)) (exists (?z - block)
- (and (not (= ?z ?x)) (not (= ?z ?y)) (r0 ?y ?z))) (exists (?z - block)
+ (and (not (= ?z ?y)) (r0 ?y ?z))) (exists (?z - block)
  (and (not (= ?z ?x)) (not (= ?z ?y)) (r2 ?z ?x))))
   :effect (and (r0 ?x ?y) (not (r1 ?x ?y)) (not (r3 ?x ?y))))
 )
