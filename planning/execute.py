@@ -125,7 +125,7 @@ class ExecutionReport:
 
 
 def plan_preferred(adapter, features, planner: str = "fast-downward", timeout: float = 30.0, banned=(),
-                   search: str | None = None, sets: int | None = None):
+                   search: str | None = None):
     """Plan with the adapter's preferred actions, then, while that finds no plan (none exists,
     or none within the time limit: a goal the preferred actions cannot reach may take the
     search longer to prove so than a wider set takes to reach it), with its less preferred
@@ -134,13 +134,13 @@ def plan_preferred(adapter, features, planner: str = "fast-downward", timeout: f
     the rest), w = 1 over every set before w = 3 over any, as w = 1's plans are shorter; a set
     proven unsolvable is not tried again. The ground actions in `banned` ((name, args), or
     (name, args, context)) are left out (`planner.forbid`); `search`: Fast Downward's search
-    configuration (then one stage); `sets`: try only the first `sets` action sets (default:
-    all). -> (problem, PlanResult, planning seconds in all, index of the action set)."""
+    configuration (then one stage). -> (problem, PlanResult, planning seconds in all, index of
+    the action set)."""
     problems = [forbid(adapter.problem(features), banned)]  # built as they are needed
     seconds, unsolvable, active = 0.0, set(), 0
     for stage_search, limit in search_stages(problems[0], planner, timeout, search):
         k = 0
-        while (sets is None or k < sets) and (k < len(problems) or (wider := adapter.problem(features, k)) is not None):
+        while k < len(problems) or (wider := adapter.problem(features, k)) is not None:
             if k == len(problems):
                 problems.append(forbid(wider, banned))
                 active = k
@@ -213,20 +213,9 @@ def run(world: TabletopWorld, adapter, goal, goal_features: np.ndarray | None = 
         else:
             banned = sorted(failed.get(frozenset(adapter.atoms(features)), ()))
         problem, result, seconds, fallback = plan_preferred(adapter, features, planner, timeout, banned)
-        if banned and (not result.solved or fallback > 0):
-            # the bans left no plan, or only one through less preferred actions (the preferred
-            # ones timed out or were proven unable without the banned steps): plan with the
-            # preferred actions again, bans lifted. A step that went otherwise once may go as
-            # planned the next time; an operator the domain marks unreliable mostly does not.
-            # Beside a plan of the wider actions, not one that begins with a step banned here.
-            retry = plan_preferred(adapter, features, planner, timeout, sets=fallback if result.solved else None)
-            seconds += retry[2]
-            first = retry[1].actions[:1]
-            if retry[1].solved and not (result.solved and first
-                                        and banned_here(first[0], banned, adapter.atoms(features))):
-                problem, result, _, fallback = retry
-            elif result.solved:
-                adapter.problem(features, fallback)  # the banned plan's actions are the ones to execute
+        if banned and result.status == "unsolvable":  # only through what failed: try it again
+            problem, result, more, fallback = plan_preferred(adapter, features, planner, timeout)
+            seconds += more
         return problem, result, seconds, fallback
 
     repeats = failure_memory == "repeats"
@@ -337,15 +326,6 @@ def run(world: TabletopWorld, adapter, goal, goal_features: np.ndarray | None = 
     if report.success:  # physics is the judge, whatever the symbols or a last replan said
         report.status = "reached"
     return report
-
-
-def banned_here(step, banned, atoms: set[str]) -> bool:
-    """Whether the ground action `step` ((name, args)) is banned by `banned` (as in
-    `planner.forbid`: (name, args), or (name, args, context)) in the state of `atoms`."""
-    name, args = step[0], tuple(step[1])
-    return any(b[0] == name and tuple(b[1]) == args
-               and all((text in atoms) == value for text, value in (b[2] if len(b) > 2 else ()))
-               for b in banned)
 
 
 def blocks_off_table(world, goal: Goal, n_objects: int) -> list[int]:
