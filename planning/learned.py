@@ -224,6 +224,7 @@ class LearnedAdapter:
         from planning.goals import Goal
 
         self.model, self.goal = model, Goal.of(goal)
+        self._last_encoded = None  # (scene key, symbols): `encode`
         self.operators, self.domain = self.action_sets[0], self.domains[0]
         n_bits = sum(1 for f in self.domain.fluents if f.arity == 1)
         n_heads = sum(1 for f in self.domain.fluents if f.arity == 2)
@@ -241,11 +242,21 @@ class LearnedAdapter:
         self.stop_literals = self._goal_literals(bits, rel, towers, goal_mode, tower_order_heads)
 
     def encode(self, features: np.ndarray):
+        """The scene's symbols, (N, B) bits and (H, N, N) relations (read-only). A run asks for
+        one scene's symbols many times (its atoms, each problem, the goal test): the last
+        scene's are kept."""
         from learning.symbols import encode
 
-        mask = np.ones((1, len(features)), dtype=bool)
-        bits, rel = encode(self.model, features[None].astype(np.float32), mask)
-        return bits[0], rel[0]  # (N, B), (H, N, N)
+        features = np.asarray(features, dtype=np.float32)
+        key = (features.shape, features.tobytes())
+        if self._last_encoded is None or self._last_encoded[0] != key:
+            mask = np.ones((1, len(features)), dtype=bool)
+            bits, rel = encode(self.model, features[None], mask)
+            bits, rel = bits[0], rel[0]  # (N, B), (H, N, N)
+            bits.setflags(write=False)
+            rel.setflags(write=False)
+            self._last_encoded = (key, (bits, rel))
+        return self._last_encoded[1]
 
     @staticmethod
     def _goal_literals(bits, rel, towers, goal_mode, order_heads=strict_order_heads) -> list[str]:

@@ -332,3 +332,22 @@ def test_a_tall_two_tower_goal_is_reachable_in_the_learned_domain(default):
         adapter = LearnedAdapter(model, ops, target, goal)
         result = plan(adapter.problem(world.observe()), timeout=30.0)
     assert result.status == "solved" and len(result.actions) >= 9
+
+
+def test_the_last_scene_encoded_is_kept_and_another_scene_is_encoded_afresh(default):
+    from learning.symbols import encode
+
+    model, ops, goal_features, towers = default
+    adapter = LearnedAdapter(model, ops, goal_features, towers)
+    start = flat_start(4, 3)
+    bits, rel = adapter.encode(start)
+    again = adapter.encode(start.copy())
+    assert again[0] is bits and again[1] is rel  # the same scene: not encoded again
+    with pytest.raises(ValueError):  # the kept symbols cannot be changed by a caller
+        bits[0, 0] = not bits[0, 0]
+    other = goal_features.copy()  # the goal tower
+    mask = np.ones((1, len(other)), dtype=bool)
+    fresh_bits, fresh_rel = encode(model, other[None].astype(np.float32), mask)
+    assert np.array_equal(adapter.encode(other)[0], fresh_bits[0])
+    assert np.array_equal(adapter.encode(other)[1], fresh_rel[0])
+    assert not np.array_equal(adapter.encode(start)[1], fresh_rel[0])  # the start scene's own, again
