@@ -100,16 +100,13 @@ def _main(argv) -> int:
     p.add_argument("--repeats", type=int, default=1, help="planning calls per scene (the medians are over all)")
     p.add_argument("--planner", default="fast-downward", choices=("fast-downward", "pyperplan"))
     p.add_argument("--timeout", type=float, default=120.0)
-    p.add_argument("--actions", default=DEFAULT_ACTIONS,
+    p.add_argument("--actions", default=DEFAULT_ACTIONS, choices=ACTION_SETS,
                    help="learned operators the planner may use (planning.learned)")
     p.add_argument("--out", default=str(RESULTS))
     add_allow_dirty(p)
     args = p.parse_args(argv)
     if args.scenes < 1 or args.repeats < 1 or any(not 2 <= n <= 20 for n in args.objects) or not args.timeout > 0:
         print("error: --scenes and --repeats must be positive, --objects in 2..20, --timeout > 0", file=sys.stderr)
-        return 2
-    if args.actions not in ACTION_SETS:
-        print(f"error: --actions must be one of {', '.join(ACTION_SETS)}", file=sys.stderr)
         return 2
     from perception.world import TabletopWorld
 
