@@ -110,6 +110,7 @@ BENCHMARKS = {
     "effect_frames": ["--data", "{tmp}", "--runs", "{tmp}/runs", "--results", "{out}"],
     "effect_prediction": ["--data", "{tmp}", "--results", "{out}"],
     "fidelity_agreement": ["--out", "{out}"],
+    "physics_settings": ["--out", "{out}"],
     "planning": ["--reference-only", "--out", "{out}"],
     "planning_ablation": ["--run", "{tmp}", "--domain", "{tmp}", "--results", "{out}"],
     "planner_search": ["--out", "{out}"],

@@ -38,6 +38,7 @@ ENTRY_POINTS = {
     "benchmarks.effect_frames": (["--data", MISSING, "--runs", OUT, "--results", OUT], MISSING),
     "benchmarks.effect_prediction": (["--data", MISSING, "--results", OUT], MISSING),
     "benchmarks.fidelity_agreement": (["--out", OUT], None),
+    "benchmarks.physics_settings": (["--out", OUT], None),
     "benchmarks.planning": (["--run", MISSING, "--domain", MISSING, "--out", OUT], MISSING),
     "benchmarks.planning_ablation": (["--run", MISSING, "--domain", MISSING, "--results", OUT], MISSING),
     "benchmarks.planner_search": (["--run", MISSING, "--domain", MISSING, "--out", OUT], MISSING),
