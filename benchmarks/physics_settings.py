@@ -9,7 +9,9 @@ collection's CPU time (docs/results/collection.md). This benchmark measures what
 setting that makes a step cheaper, or makes fewer of them, does to the outcomes the data is
 about, against the default (`perception.world.WorldConfig()`) and against finer settings
 than the default (half the time step, twice the solver iterations), which say whether the
-default's outcomes are converged.
+default's outcomes are converged. Every duration of the world (the grasp's closing, the settles'
+checks, the fingers' motor gain) is in seconds, so another time step changes the integration
+alone; at 1/60 s the fingers' gain reaches pybullet's limit of the whole error in one step.
 
 For every setting (SETTINGS) and object count:
 - random play: `--samples` kept samples of the paper's action set, in blocks of 1000 (the
@@ -57,7 +59,8 @@ MOVED_PICKUP_M, MOVED_RELEASE_M, MOVED_PAIR_M = 0.01, 0.02, 0.02
 BOOTSTRAP = 400
 
 # name -> (what it is, WorldConfig overrides, pybullet engine parameters set after the world is built).
-# A longer step keeps the settle's limit in seconds (WorldConfig.max_settle_steps counts steps).
+# The world's durations are in seconds (perception.world.WorldConfig.time_step); the settle's limit
+# counts steps, so another step keeps it in seconds here.
 SETTINGS = {
     "default": ("WorldConfig(): a 1/120 s step, 50 solver iterations, cone friction, multibody blocks", {}, {}),
     "step240": ("finer: a 1/240 s time step", {"time_step": 1 / 240, "max_settle_steps": 480}, {}),
@@ -68,8 +71,11 @@ SETTINGS = {
     "pyramid": ("pyramid friction (enableConeFriction=0)", {}, {"enableConeFriction": 0}),
     "residual": ("the solver stops at a residual of 1e-4", {}, {"solverResidualThreshold": 1e-4}),
     "rigid": ("blocks and table as rigid bodies (rigid_blocks=True)", {"rigid_blocks": True}, {}),
-    "step60-pyramid": ("a 1/60 s time step and pyramid friction", {"time_step": 1 / 60, "max_settle_steps": 120},
+    "step90-pyramid": ("a 1/90 s time step and pyramid friction", {"time_step": 1 / 90, "max_settle_steps": 180},
                        {"enableConeFriction": 0}),
+    "step90-pyramid-iter30": ("a 1/90 s time step, pyramid friction and 30 solver iterations",
+                              {"time_step": 1 / 90, "max_settle_steps": 180, "solver_iterations": 30},
+                              {"enableConeFriction": 0}),
 }
 STATISTICS = ("grasp_success", "ride_along", "moved_at_pickup", "on_target", "moved_by_release", "tower_3_plus")
 

@@ -18,7 +18,7 @@ import numpy as np
 import pybullet as pb
 
 from perception import freespace, grasp
-from perception.robot import DOWN, FINGER_OPEN, Arm
+from perception.robot import DEFAULT_STEP, DOWN, FINGER_OPEN, Arm, steps_for
 
 
 class Motion:
@@ -106,7 +106,7 @@ class Motion:
                 depth = min([c[8] for c in pb.getContactPoints(bodyA=self.arm.gripper, **self._cid)
                              if c[2] not in ignore], default=0.0)
                 self.arm.command_palm(self.arm.palm_position() + (0.0, 0.0, max(0.0, -depth)))
-        self._step(4)
+        self._step(steps_for(4 * DEFAULT_STEP, self.config.time_step))
 
     # --- free-space moves (no simulated time, unless said) ----------------------------------
     def shown(self) -> bool:
@@ -138,7 +138,7 @@ class Motion:
             pb.resetBasePositionAndOrientation(held, new_pos, new_orn, **cid)
             pb.resetBaseVelocity(held, (0, 0, 0), (0, 0, 0), **cid)
             self._wake([held])
-        self._step(2)
+        self._step(steps_for(2 * DEFAULT_STEP, self.config.time_step))
 
     def set_finger_joints(self, opening: float) -> None:
         """Put both fingers at `opening` in no time (a free-space move of the fingers)."""

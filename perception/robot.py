@@ -45,6 +45,15 @@ FINGER_HALF = (0.006, 0.012, 0.06)  # finger box half extents (m): 12 cm long, 1
 FINGER_OPEN = 0.045  # finger travel from the centre when open: 9 cm between the fingers
 # Downward-pointing gripper: palm z axis points down (fingers hang below the palm).
 DOWN = pb.getQuaternionFromEuler((np.pi, 0.0, 0.0))
+DEFAULT_STEP = 1.0 / 120.0  # the time step (s) the gains and durations below were tuned at
+# The fingers' position gain at DEFAULT_STEP: pybullet's motor closes this share of the error per
+# step, so the gain is scaled with the step for the fingers to close at the same rate in time.
+FINGER_GAIN = 0.5
+
+
+def steps_for(seconds: float, time_step: float) -> int:
+    """Simulation steps (at least 1) that last `seconds`."""
+    return max(1, int(round(seconds / time_step)))
 
 
 def _share_dir() -> pathlib.Path:
@@ -77,9 +86,10 @@ def ur10_urdf_path() -> str:
 class Arm:
     """UR10 + gripper. Every pybullet call passes physicsClientId."""
 
-    def __init__(self, client: int, base_position, fidelity: str):
+    def __init__(self, client: int, base_position, fidelity: str, time_step: float = DEFAULT_STEP):
         self.client = client
         self.fidelity = fidelity
+        self.finger_gain = min(1.0, FINGER_GAIN * DEFAULT_STEP / time_step)
         self.base_position = tuple(base_position)
         cid = dict(physicsClientId=client)
         # Fast mode: the kinematic arm lives in a client of its own (IK and FK only), since
@@ -238,7 +248,7 @@ class Arm:
         self.finger_target = opening
         pb.setJointMotorControlArray(
             self.gripper, [0, 1], pb.POSITION_CONTROL, targetPositions=[opening, opening],
-            forces=[force, force], positionGains=[0.5, 0.5], physicsClientId=self.client,
+            forces=[force, force], positionGains=[self.finger_gain] * 2, physicsClientId=self.client,
         )
 
     def reset_home(self, palm_position) -> None:

@@ -19,24 +19,24 @@ def max_speed(client: int, bodies) -> float:
     return math.sqrt(fastest)
 
 
-def until_rest(step, client: int, bodies, tol: float, max_steps: int) -> bool:
-    """Step (4 at a time) until every body moves slower than `tol` at two checks in a row, or
-    `max_steps` are done; -> whether they came to rest."""
+def until_rest(step, client: int, bodies, tol: float, max_steps: int, every: int = 4) -> bool:
+    """Step (`every` steps at a time) until every body moves slower than `tol` at two checks in a
+    row, or `max_steps` are done; -> whether they came to rest."""
     done, quiet = 0, 0
     while done < max_steps and quiet < 2:
-        step(4)
-        done += 4
+        step(every)
+        done += every
         quiet = quiet + 1 if max_speed(client, bodies) < tol else 0
     return quiet >= 2
 
 
-def until_calm(step, client: int, bodies, max_steps: int, tol: float = 0.02) -> None:
-    """Step (4 at a time) until every body moves slower than `tol` once, or `max_steps` are
-    done: what the lift set in motion, the held block excepted."""
+def until_calm(step, client: int, bodies, max_steps: int, tol: float = 0.02, every: int = 4) -> None:
+    """Step (`every` steps at a time) until every body moves slower than `tol` once, or
+    `max_steps` are done: what the lift set in motion, the held block excepted."""
     done = 0
     while done < max_steps:
-        step(4)
-        done += 4
+        step(every)
+        done += every
         if max_speed(client, bodies) < tol:
             break
 

@@ -86,7 +86,7 @@ from perception.layouts import (BLOCK_HALF, LONG, SHORT, TABLE_BODY_XY, TABLE_CE
                                 TABLE_HALF_XY, TABLE_MARGIN, TABLE_TOP_Z, TYPE_NAMES, WIDE_WORKSPACE,
                                 WORKSPACE, TableFullError, sample_layout, sample_piles)
 from perception.motion import Motion
-from perception.robot import FINGER_HALF, FINGER_OPEN, PALM_HALF, Arm
+from perception.robot import DEFAULT_STEP, FINGER_HALF, FINGER_OPEN, PALM_HALF, Arm, steps_for
 from perception.settle import Sleepers, max_speed, until_calm, until_rest
 
 ROBOT_BASE = (0.0, 0.0, TABLE_TOP_Z)
@@ -98,6 +98,7 @@ FEATURES = ("short", "long", "x", "y", "z", "qx", "qy", "qz", "qw")
 N_FEATURES = len(FEATURES)
 MAX_OBJECTS = 10
 FIDELITIES = ("fast", "full")  # WorldConfig.fidelity (see the module docstring)
+CHECK_EVERY = 4 * DEFAULT_STEP  # seconds between the settles' speed checks
 
 
 @dataclass(frozen=True)
@@ -106,7 +107,10 @@ class WorldConfig:
     # motor-controlled arm through every contact phase (see the module docstring).
     fidelity: str = "fast"
     gui: bool = False
-    time_step: float = 1.0 / 120.0
+    # Every duration of the world is in seconds (the fingers' motor gain scaled with the step), so a
+    # time step is an integration setting alone; max_settle_steps and the solver's settings are per
+    # step (benchmarks.physics_settings measures other steps and solvers).
+    time_step: float = DEFAULT_STEP
     solver_iterations: int = 50  # fewer lets tall towers sag and topple within seconds
     # ...and a scene of more than `tall_scene_blocks` blocks this many more per extra block:
     # the solver passes a contact's impulse about one block per iteration, and at 50 a tower
@@ -176,7 +180,7 @@ class TabletopWorld:
             useMaximalCoordinates=config.fidelity == "fast" and config.rigid_blocks, **cid,
         )
         pb.changeDynamics(self.table, -1, lateralFriction=config.friction, **cid)
-        self.arm = Arm(self.client, ROBOT_BASE, config.fidelity)
+        self.arm = Arm(self.client, ROBOT_BASE, config.fidelity, config.time_step)
         self._shapes = {}
         for kind, half in BLOCK_HALF.items():
             color = (0.85, 0.3, 0.25, 1) if kind == SHORT else (0.25, 0.45, 0.85, 1)
@@ -260,11 +264,11 @@ class TabletopWorld:
         puts them to sleep (`perception.settle.Sleepers`)."""
         max_steps = self.config.max_settle_steps if max_steps is None else max_steps
         self.sleepers.wake_moved()
-        if until_rest(self.step, self.client, self.bodies, self.config.settle_tol, max_steps):
+        if until_rest(self.step, self.client, self.bodies, self.config.settle_tol, max_steps, every=self._steps(CHECK_EVERY)):
             self.sleepers.sleep(self.bodies)
 
     def _steps(self, seconds: float) -> int:
-        return max(1, int(round(seconds / self.config.time_step)))
+        return steps_for(seconds, self.config.time_step)
 
     # --- the action ------------------------------------------------------------------------
     def execute(self, action: Action) -> StepResult:
@@ -304,7 +308,7 @@ class TabletopWorld:
             motion.put_palm(palm_grasp)  # nothing in the swept volume of the gripper
         else:
             motion.put_palm(palm_above)
-            self.step(2)
+            self.step(self._steps(2 * DEFAULT_STEP))
             motion.move(palm_above, palm_grasp, guarded=palm_above[2] > palm_grasp[2] + 1e-6)
             simulated.append("approach")
 
@@ -333,7 +337,8 @@ class TabletopWorld:
             motion.teleport_holding(holding, palm_lift)
         else:
             motion.move(palm_now, palm_lift, max_accel=cfg.gentle_accel)
-            until_calm(self.step, self.client, [b for b in self.bodies if b != held], max_steps=60)
+            until_calm(self.step, self.client, [b for b in self.bodies if b != held], max_steps=self._steps(0.5),
+                       every=self._steps(CHECK_EVERY))
             simulated.append("lift")
         after_lift = self.positions()
         lift = after_lift - pre[:, 2:5]

@@ -292,3 +292,21 @@ def test_the_same_scene_gives_the_same_numbers_in_a_used_world(fidelity):
         results.append(run(fresh, *scene, Action(0, 0, 2, 1)))
     assert np.array_equal(results[0].post, results[1].post)
     assert np.array_equal(results[0].effect, results[1].effect)
+
+
+@pytest.mark.parametrize("time_step", [1 / 240, 1 / 90])
+def test_another_time_step_changes_the_integration_not_the_durations(time_step):
+    # The fingers' gain and the world's waits are set in seconds: the grasp, the lift with its
+    # rider and the placement come out the same as at the default step.
+    scene = [SHORT, SHORT, SHORT], [(0.6, -0.2, Z + 0.025), (0.6, -0.2, Z + 0.075), (0.75, 0.2, Z + 0.025)]
+    results = []
+    for step in (WorldConfig().time_step, time_step):
+        with TabletopWorld(WorldConfig(time_step=step, max_settle_steps=round(2 / step))) as w:
+            r = run(w, *scene, Action(0, 0, 2, 0))
+            results.append((r, w.arm.finger_gain))
+    (base, gain), (other, other_gain) = results
+    assert other_gain == pytest.approx(gain * WorldConfig().time_step / time_step)
+    assert base.grasp_ok and other.grasp_ok
+    assert base.effect[1, 2] > 0.1 and other.effect[1, 2] > 0.1  # the top block rode along in both
+    assert np.abs(other.post[:, 2:5] - base.post[:, 2:5]).max() < 0.01
+    assert predicates.levels(other.post).tolist() == predicates.levels(base.post).tolist() == [2, 3, 1]
