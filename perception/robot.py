@@ -89,7 +89,7 @@ class Arm:
     def __init__(self, client: int, base_position, fidelity: str, time_step: float = DEFAULT_STEP):
         self.client = client
         self.fidelity = fidelity
-        self.finger_gain = min(1.0, FINGER_GAIN * DEFAULT_STEP / time_step)
+        self.finger_gain = min(1.0, FINGER_GAIN * time_step / DEFAULT_STEP)
         self.base_position = tuple(base_position)
         cid = dict(physicsClientId=client)
         # Fast mode: the kinematic arm lives in a client of its own (IK and FK only), since

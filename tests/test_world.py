@@ -294,8 +294,8 @@ def test_the_same_scene_gives_the_same_numbers_in_a_used_world(fidelity):
     assert np.array_equal(results[0].effect, results[1].effect)
 
 
-@pytest.mark.parametrize("time_step", [1 / 240, 1 / 90])
-def test_another_time_step_changes_the_integration_not_the_durations(time_step):
+@pytest.mark.parametrize("time_step", [1 / 240, 1 / 480])
+def test_a_finer_time_step_changes_the_integration_not_the_durations(time_step):
     # The fingers' gain and the world's waits are set in seconds: the grasp, the lift with its
     # rider and the placement come out the same as at the default step.
     scene = [SHORT, SHORT, SHORT], [(0.6, -0.2, Z + 0.025), (0.6, -0.2, Z + 0.075), (0.75, 0.2, Z + 0.025)]
@@ -305,7 +305,7 @@ def test_another_time_step_changes_the_integration_not_the_durations(time_step):
             r = run(w, *scene, Action(0, 0, 2, 0))
             results.append((r, w.arm.finger_gain))
     (base, gain), (other, other_gain) = results
-    assert other_gain == pytest.approx(gain * WorldConfig().time_step / time_step)
+    assert other_gain == pytest.approx(gain * time_step / WorldConfig().time_step)  # a share of the error per step
     assert base.grasp_ok and other.grasp_ok
     assert base.effect[1, 2] > 0.1 and other.effect[1, 2] > 0.1  # the top block rode along in both
     assert np.abs(other.post[:, 2:5] - base.post[:, 2:5]).max() < 0.01
