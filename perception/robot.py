@@ -47,7 +47,8 @@ FINGER_OPEN = 0.045  # finger travel from the centre when open: 9 cm between the
 DOWN = pb.getQuaternionFromEuler((np.pi, 0.0, 0.0))
 DEFAULT_STEP = 1.0 / 120.0  # the time step (s) the gains and durations below were tuned at
 # The fingers' position gain at DEFAULT_STEP: pybullet's motor closes this share of the error per
-# step, so the gain is scaled with the step for the fingers to close at the same rate in time.
+# step, so the gain is scaled with the step for the fingers to close at the same rate in time (at
+# most 1, the whole error in one step, which a 1/60 s step reaches).
 FINGER_GAIN = 0.5
 
 

@@ -107,9 +107,10 @@ class WorldConfig:
     # motor-controlled arm through every contact phase (see the module docstring).
     fidelity: str = "fast"
     gui: bool = False
-    # Every duration of the world is in seconds (the fingers' motor gain scaled with the step), so a
-    # time step is an integration setting alone; max_settle_steps and the solver's settings are per
-    # step (benchmarks.physics_settings measures other steps and solvers).
+    # The fast mode's durations are in seconds (the fingers' motor gain scaled with the step), so
+    # there a time step is an integration setting alone; max_settle_steps, the solver's settings
+    # and the full mode's arm motors are per step (benchmarks.physics_settings measures other
+    # steps and solvers).
     time_step: float = DEFAULT_STEP
     solver_iterations: int = 50  # fewer lets tall towers sag and topple within seconds
     # ...and a scene of more than `tall_scene_blocks` blocks this many more per extra block:
