@@ -42,7 +42,7 @@ import dataclasses
 import hashlib
 import json
 import time
-from concurrent.futures import ProcessPoolExecutor
+from concurrent.futures import ProcessPoolExecutor, as_completed
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -113,8 +113,8 @@ def parse(argv=None) -> Config:
     cfg = Config(**a)
     if cfg.samples < 1 or cfg.pairs < 1 or cfg.workers < 1:
         p.error("--samples, --pairs and --workers must be at least 1")
-    if any(not 1 <= n <= 6 for n in cfg.objects):
-        p.error(f"--objects must be in 1..6, got {cfg.objects}")
+    if any(not 2 <= n <= 6 for n in cfg.objects):
+        p.error(f"--objects must be in 2..6 (the action takes two blocks), got {cfg.objects}")
     if cfg.seed < 0:
         p.error(f"--seed must be >= 0, got {cfg.seed}")
     cfg.settings = ["default"] + [s for s in dict.fromkeys(cfg.settings) if s != "default"]
@@ -253,7 +253,7 @@ def _run_cached(cfg: Config, pool, jobs: list) -> list:
                 results[i] = {k: z[k] for k in z.files}
         else:
             pending[pool.submit(fn, task)] = (i, path)
-    for future in pending:  # in submission order; each one cached as it comes
+    for future in as_completed(pending):  # each one cached as it comes: an interrupted run keeps it
         i, path = pending[future]
         value = future.result()
         value = value if isinstance(value, dict) else {"rows": value}

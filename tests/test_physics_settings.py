@@ -72,3 +72,9 @@ def test_unknown_setting_is_refused_in_one_line(tmp_path, capsys):
     assert ps.main(["--settings", "warp", "--out", str(tmp_path)]) == 2
     err = [line for line in capsys.readouterr().err.splitlines() if line.strip()]
     assert len(err) == 1 and "--settings" in err[0]
+
+
+def test_one_object_is_refused_in_one_line(tmp_path, capsys):
+    assert ps.main(["--objects", "1", "--out", str(tmp_path)]) == 2
+    err = [line for line in capsys.readouterr().err.splitlines() if line.strip()]
+    assert len(err) == 1 and "--objects" in err[0]
