@@ -136,6 +136,12 @@ def write_results(prog: str, out, name: str, result: dict, markdown_text: str, *
     return path
 
 
+def add_learned_pair(parser) -> None:
+    """--run and --domain: the learned pair `load_learned` reads (neither: the embedded default)."""
+    parser.add_argument("--run", help="trained model folder (default: the embedded default model)")
+    parser.add_argument("--domain", help="extracted domain folder (default: the embedded default domain)")
+
+
 def load_learned(run: str | None, domain: str | None):
     """(model, operators) of `run` / `domain` (both None: the embedded default), as
     planning.solve loads them; None after printing a one-line error for the user."""

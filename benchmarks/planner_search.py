@@ -27,7 +27,7 @@ import time
 
 import numpy as np
 
-from benchmarks.common import (add_allow_dirty, check_out, load_learned, machine_text, result_meta,
+from benchmarks.common import (add_allow_dirty, add_learned_pair, check_out, load_learned, machine_text, result_meta,
                                write_results)
 from common.cli import Parser, exit_code
 from planning.suite import median_p95
@@ -135,8 +135,7 @@ def main(argv=None) -> int:
 
 def _main(argv) -> int:
     p = Parser(prog=PROG, description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("--run", help="trained model folder (default: the embedded default model)")
-    p.add_argument("--domain", help="extracted domain folder (default: the embedded default domain)")
+    add_learned_pair(p)
     p.add_argument("--families", nargs="+", default=list(FAMILIES), choices=FAMILIES)
     p.add_argument("--objects", type=int, nargs="+", default=[5, 7, 9])
     p.add_argument("--problems", type=int, default=6)

@@ -27,7 +27,7 @@ import time
 
 import numpy as np
 
-from benchmarks.common import (add_allow_dirty, check_out, flat_tower_problem, load_learned, machine_text,
+from benchmarks.common import (add_allow_dirty, add_learned_pair, check_out, flat_tower_problem, load_learned, machine_text,
                                result_meta, write_results)
 from common.cli import Parser, exit_code
 from planning.suite import median_p95
@@ -93,8 +93,7 @@ def _main(argv) -> int:
     from planning.learned import ACTION_SETS, DEFAULT_ACTIONS
 
     p = Parser(prog=PROG, description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("--run", help="trained model folder (default: the embedded default model)")
-    p.add_argument("--domain", help="extracted domain folder (default: the embedded default domain)")
+    add_learned_pair(p)
     p.add_argument("--objects", type=int, nargs="+", default=[4, 6, 8, 10, 12, 14, 16])
     p.add_argument("--scenes", type=int, default=5)
     p.add_argument("--repeats", type=int, default=1, help="planning calls per scene (the medians are over all)")

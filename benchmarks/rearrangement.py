@@ -46,7 +46,7 @@ import sys
 
 import numpy as np
 
-from benchmarks.common import (add_allow_dirty, check_out, load_learned, machine_text, result_meta,
+from benchmarks.common import (add_allow_dirty, add_learned_pair, check_out, load_learned, machine_text, result_meta,
                                write_results)
 from common import parallel
 from common.cli import Parser, exit_code, exit_with
@@ -199,8 +199,7 @@ def parse_args(argv=None):
     from planning.learned import DEFAULT_ACTIONS, RELIABILITY_FLOOR
 
     p = Parser(prog=PROG, description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("--run", help="trained model folder (default: the embedded default model)")
-    p.add_argument("--domain", help="extracted domain folder (default: the embedded default domain)")
+    add_learned_pair(p)
     p.add_argument("--reference-only", action="store_true")
     p.add_argument("--learned-only", action="store_true", help="skip the reference domain (e.g. comparing domains)")
     p.add_argument("--families", nargs="+", default=list(FAMILIES), choices=FAMILIES)

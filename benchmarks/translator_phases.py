@@ -34,7 +34,7 @@ from pathlib import Path
 
 import numpy as np
 
-from benchmarks.common import (add_allow_dirty, check_out, flat_tower_problem, load_learned, machine_text,
+from benchmarks.common import (add_allow_dirty, add_learned_pair, check_out, flat_tower_problem, load_learned, machine_text,
                                result_meta, write_results)
 from common.cli import Parser, exit_code
 from planning.planner import rekey_action_costs
@@ -158,8 +158,7 @@ def _main(argv) -> int:
     from planning.learned import ACTION_SETS, DEFAULT_ACTIONS
 
     p = Parser(prog=PROG, description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("--run", help="trained model folder (default: the embedded default model)")
-    p.add_argument("--domain", help="extracted domain folder (default: the embedded default domain)")
+    add_learned_pair(p)
     p.add_argument("--objects", type=int, nargs="+", default=[10, 16])
     p.add_argument("--scenes", type=int, default=3)
     p.add_argument("--actions", default=DEFAULT_ACTIONS, choices=ACTION_SETS,
