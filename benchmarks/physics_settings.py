@@ -138,31 +138,26 @@ def make_world(setting: str):
 
 def play(task) -> dict:
     """(setting, n, block, samples, seed) -> the block's kept samples, CPU seconds and steps."""
-    from perception.world import Action
+    from perception.shards import random_play
 
     setting, n, block, samples, seed = task
     cpu0 = time.thread_time()
     world = make_world(setting)
     rng = np.random.default_rng(np.random.SeedSequence([seed, n, block]))
     cols = {k: [] for k in ("pre", "post", "action", "effect", "grasp_ok", "episode")}
-    interactions = dropped = steps = episode = 0
+    interactions = dropped = steps = 0
     try:
-        while len(cols["pre"]) < samples:
-            world.reset(n, rng)
-            for _ in range(EPISODE):
-                action = Action.random(n, rng)
-                r = world.execute(action)
-                interactions += 1
-                steps += r.sim_steps
-                if not r.valid:
-                    dropped += 1
-                    break
-                for key, value in (("pre", r.pre), ("post", r.post), ("action", action.as_array()),
-                                   ("effect", r.effect), ("grasp_ok", r.grasp_ok), ("episode", episode)):
-                    cols[key].append(value)
-                if len(cols["pre"]) == samples:
-                    break
-            episode += 1
+        for episode, _, action, r in random_play(world, n, rng, EPISODE):
+            interactions += 1
+            steps += r.sim_steps
+            if not r.valid:
+                dropped += 1
+                continue
+            for key, value in (("pre", r.pre), ("post", r.post), ("action", action.as_array()),
+                               ("effect", r.effect), ("grasp_ok", r.grasp_ok), ("episode", episode)):
+                cols[key].append(value)
+            if len(cols["pre"]) == samples:
+                break
     finally:
         world.close()
     out = {k: np.asarray(v) for k, v in cols.items()}

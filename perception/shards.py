@@ -77,6 +77,38 @@ def shard_stats(arrays: dict, lift_height: float) -> dict:
     }
 
 
+def random_play(world: TabletopWorld, n: int, rng: np.random.Generator, episode_length: int,
+                table_share: float = 0.0, stacked_share: float = 0.0):
+    """Episodes of random actions in `world`, without end: each from `world.reset(n, rng)` (in
+    random piles with probability `stacked_share`), then up to `episode_length` actions
+    (`Action.random(n, rng, table_share)`); -> yields (episode, step, action, result) for every
+    action, result None for a table placement refused on a full table. An episode ends after
+    such a refusal or an invalid result. Stop by leaving the loop."""
+    episode = 0
+    while True:
+        for attempt in range(100):  # a random layout may (rarely) not fit: draw again
+            try:
+                # No generator call for the start kind when every episode starts flat, so that
+                # datasets of the paper's action set keep their bytes.
+                stacked = stacked_share > 0.0 and rng.random() < stacked_share
+                world.reset(n, rng, stacked=stacked)
+                break
+            except ValueError:
+                if attempt == 99:
+                    raise
+        for step in range(episode_length):
+            action = Action.random(n, rng, table_share)
+            try:
+                result = world.execute(action)
+            except TableFullError:
+                yield episode, step, action, None
+                break
+            yield episode, step, action, result
+            if not result.valid:
+                break
+        episode += 1
+
+
 def collect_shard(task: ShardTask, progress=None) -> dict:
     """Run one shard in a fresh world, write it atomically; -> its meta.json entry."""
     start, cpu_start = time.perf_counter(), time.thread_time()
@@ -86,50 +118,34 @@ def collect_shard(task: ShardTask, progress=None) -> dict:
     build_seconds, build_cpu = time.perf_counter() - start, time.thread_time() - cpu_start
     n, K = task.objects, task.episode_length
     cols = {k: [] for k in ("obj_pre", "obj_post", "action", "effect", "carry", "grasp_ok", "episode", "step")}
-    interactions = dropped = table_full = local_episode = kept = reported = sim_steps = 0
+    interactions = dropped = table_full = kept = reported = sim_steps = 0
     max_dropped = 10 * task.samples + 1000
     try:
-        while kept < task.samples:
-            for attempt in range(100):  # a random layout may (rarely) not fit: draw again
-                try:
-                    # No generator call for the start kind when every episode starts flat, so that
-                    # datasets of the paper's action set keep their bytes.
-                    stacked = task.stacked_share > 0.0 and rng.random() < task.stacked_share
-                    world.reset(n, rng, stacked=stacked)
-                    break
-                except ValueError:
-                    if attempt == 99:
-                        raise
-            episode = ds.episode_id(n, task.index, local_episode)
-            for step in range(K):
-                action = Action.random(n, rng, task.table_share)
-                try:
-                    result = world.execute(action)
-                except TableFullError:  # refused before anything moved (a crowded table with 6+
-                    table_full += 1     # blocks): no interaction; the episode restarts, as on a drop
-                    break
-                interactions += 1
-                sim_steps += result.sim_steps
-                if not result.valid:
-                    dropped += 1
-                    if dropped > max_dropped:
-                        raise RuntimeError(f"{dropped} invalid interactions for {kept} kept samples")
-                    break
-                cols["obj_pre"].append(result.pre)
-                cols["obj_post"].append(result.post)
-                cols["action"].append(action.as_array())
-                cols["effect"].append(result.effect)
-                cols["carry"].append(result.carry)
-                cols["grasp_ok"].append(result.grasp_ok)
-                cols["episode"].append(episode)
-                cols["step"].append(step)
-                kept += 1
-                if progress is not None and kept - reported >= PROGRESS_EVERY:
-                    progress(kept - reported)
-                    reported = kept
-                if kept == task.samples:
-                    break
-            local_episode += 1
+        for local_episode, step, action, result in random_play(world, n, rng, K, task.table_share, task.stacked_share):
+            if result is None:  # refused before anything moved (a crowded table with 6+ blocks): no
+                table_full += 1  # interaction; the episode restarts, as on a drop
+                continue
+            interactions += 1
+            sim_steps += result.sim_steps
+            if not result.valid:
+                dropped += 1
+                if dropped > max_dropped:
+                    raise RuntimeError(f"{dropped} invalid interactions for {kept} kept samples")
+                continue
+            cols["obj_pre"].append(result.pre)
+            cols["obj_post"].append(result.post)
+            cols["action"].append(action.as_array())
+            cols["effect"].append(result.effect)
+            cols["carry"].append(result.carry)
+            cols["grasp_ok"].append(result.grasp_ok)
+            cols["episode"].append(ds.episode_id(n, task.index, local_episode))
+            cols["step"].append(step)
+            kept += 1
+            if progress is not None and kept - reported >= PROGRESS_EVERY:
+                progress(kept - reported)
+                reported = kept
+            if kept == task.samples:
+                break
     finally:
         world.close()
     arrays = {
